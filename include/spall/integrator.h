@@ -38,6 +38,18 @@ typedef void (*spall_event_fn)(double t, const double *y, double *g, void *ctx);
  * Return 0 to go on, non-zero to stop the run (SPALL_EINTERRUPTED). */
 typedef int (*spall_event_action_fn)(double t, double *y, size_t k, void *ctx);
 
+/* Optional fused fixed-step kernel: classic RK4 steps of size h with the right-hand side
+ * inlined (a model's hot loop; rotor2dof has one). On entry (*t, y) is the state and
+ * k0 = f(*t, y); it takes plain steps t -> t + h (the same t + h rounding as the
+ * stepper) while the step is not a landing step, h < (t_target - t) - 1e-3 h, and its
+ * end t + h < t_before, at most max_steps of them; it stops before a step whose new
+ * state would be non-finite or beyond ode.bound (the stepper then takes that step and
+ * reports it). On return *t, y and k0 = f(*t, y) are the last state. Returns the number
+ * of steps taken (0: none, or the model declines for its current configuration). The
+ * bits must be those of the "rk4" stepper: the same operations in the same order. */
+typedef long (*spall_rk4_fused_fn)(void *ctx, double *t, double *y, double *k0, double h,
+                                   double t_target, double t_before, long max_steps);
+
 typedef struct spall_ode {
     size_t n;                                     /* state size                          */
     spall_rhs_fn rhs;                             /* required                            */
@@ -50,6 +62,11 @@ typedef struct spall_ode {
     const char *const *names;                     /* optional state names, for errors    */
     void *ctx;                                    /* passed to every callback (borrowed) */
     spall_event_action_fn on_event;               /* optional (NULL): action at an event */
+    spall_rk4_fused_fn rk4_fused;                 /* optional (NULL): used by the driver
+                                                     for rk4 runs that neither stop at
+                                                     discontinuities nor have events;
+                                                     SPALL_FUSED=0 in the environment
+                                                     turns it off                        */
 } spall_ode;
 
 /* Work counters of a run. */
@@ -59,6 +76,8 @@ typedef struct spall_counters {
     long rhs_calls;      /* right-hand-side evaluations            */
     long discontinuities;/* discontinuities stepped onto exactly   */
     double wall_s;       /* wall time of spall_integrate, s        */
+    long fused_steps;    /* of the accepted steps, those taken by the model's fused kernel
+                            (ode.rk4_fused)                         */
 } spall_counters;
 
 /* Options; start from spall_integrator_opts_default(). */

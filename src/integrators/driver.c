@@ -3,6 +3,7 @@
  * restarts there, resamples on the uniform grid t0 + k dt_out, limits the work and times
  * the run. Layering after GSL ode-initval2 (step / control / evolve / driver). */
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <string.h>
 #include <time.h>
@@ -140,7 +141,29 @@ spall_status spall_integrate(spall_integrator *w, const spall_ode *sys, double t
     }
     if (do_events) sys->events(t0, y, w->g_prev, sys->ctx);
 
+    /* a model's fused RK4 kernel (spall_rk4_fused_fn) takes the plain steps: same bits */
+    const int fusable = sys->rk4_fused && w->st == &spall_stepper_rk4 && !w->fused_off &&
+                        !w->opts.stop_at_discontinuities && !do_events;
     while (t < t1) {
+        if (fusable && w->f_valid && !w->after_edge && w->fixed_pending == 0.0 && t == w->t_cur &&
+            memcmp(y, w->ycur, w->n * sizeof *y) == 0) {
+            /* stop before the step that holds the next output sample: the stepper takes it,
+             * so that its dense output is there */
+            double t_before = sampling ? t0 + (double)k_out * dt_out : INFINITY;
+            long room = w->opts.max_steps > 0 ? w->opts.max_steps - work : LONG_MAX;
+            long nf = room > 0 ? sys->rk4_fused(sys->ctx, &t, y, w->k[0], w->opts.h, t1, t_before, room) : 0;
+            if (nf > 0) {
+                work += nf;
+                w->c.steps += nf;
+                w->c.fused_steps += nf;
+                w->c.rhs_calls += 4 * nf;
+                w->t_cur = t;
+                memcpy(w->ycur, y, w->n * sizeof *y);
+                w->have_step = 0; /* the dense output of a fused step is not kept */
+                w->landed_disc = 0;
+                if (!(t < t1)) break;
+            }
+        }
         if (w->opts.max_steps > 0 && work >= w->opts.max_steps) {
             s = SPALL_ERROR(SPALL_ESTEP, "max_steps = %ld steps reached at t = %.12g s before t1 = %.12g s",
                             w->opts.max_steps, t, t1);

@@ -63,6 +63,7 @@ struct spall_integrator {
     int last_rejected;                       /* the previous attempt was rejected          */
     double fixed_pending;                    /* fixed step: rest of a step cut by rhs > 0  */
     int landed_disc;                         /* the last step landed on a discontinuity    */
+    int fused_off;                           /* SPALL_FUSED=0: never use ode.rk4_fused      */
     spall_counters c;
 };
 

@@ -189,6 +189,10 @@ spall_status spall_integrator_create(const char *name, size_t n, const spall_int
     w->st = st;
     w->n = n;
     w->opts = o;
+    /* SPALL_FUSED=0 forces the generic stepper where a model offers a fused kernel (the
+     * tests compare the two bit for bit; benchmarks) */
+    const char *fz = getenv("SPALL_FUSED");
+    w->fused_off = fz && strcmp(fz, "0") == 0;
     spall_integrator_reset(w);
     *out = w;
     return SPALL_OK;
@@ -222,7 +226,7 @@ void spall_integrator_reset(spall_integrator *w)
 
 spall_counters spall_integrator_counters(const spall_integrator *w)
 {
-    spall_counters z = {0, 0, 0, 0, 0.0};
+    spall_counters z = {0, 0, 0, 0, 0.0, 0};
     return w ? w->c : z;
 }
 

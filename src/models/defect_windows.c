@@ -6,14 +6,6 @@
 
 #include "models/defect_windows_impl.h"
 
-static inline double wrap_pi(double a)
-{
-    a = fmod(a, 2.0 * M_PI);
-    if (a > M_PI) a -= 2.0 * M_PI;
-    if (a < -M_PI) a += 2.0 * M_PI;
-    return a;
-}
-
 spall_status spall_dwin_init(spall_dwin *w, const char *who, int z,
                              const spall_rotor2dof_defect *def, size_t n, double d, double r_inner,
                              double r_outer, double omega_i, double omega_o, double omega_c,
@@ -55,13 +47,6 @@ spall_status spall_dwin_init(spall_dwin *w, const char *who, int z,
     return SPALL_OK;
 }
 
-double spall_dwin_decision_time(const spall_dwin *w, double t)
-{
-    if (w->win_valid && t >= w->win_lo && t <= w->win_hi && isfinite(w->win_hi))
-        return 0.5 * (w->win_lo + w->win_hi);
-    return t;
-}
-
 void spall_dwin_set_interval(spall_dwin *w, double lo, double hi)
 {
     w->win_lo = lo;
@@ -69,26 +54,15 @@ void spall_dwin_set_interval(spall_dwin *w, double lo, double hi)
     w->win_valid = 1;
 }
 
-/* Angle of element 1 relative to defect k at kinematic time tau:
- *   outer:   phi_0 + (w_c - w_o) tau - c_k
- *   inner:   phi_0 + (w_c - w_i) tau - c_k
- *   element: spin phase c_k + w_b tau (defect facing the outer race at 0, the inner at pi) */
-static double rel_angle0(const spall_dwin *w, size_t k, double tau)
-{
-    const spall_rotor2dof_defect *d = &w->def[k];
-    if (d->race == SPALL_SIDE_ELEMENT) return d->centre + w->omega_b * tau;
-    return w->phase0 + w->rate[k] * tau - d->centre;
-}
-
 void spall_dwin_angles(const spall_dwin *w, double tau, double tau_decide, double *in1,
                        double *pos1)
 {
     for (size_t k = 0; k < w->n; k++) {
-        pos1[k] = rel_angle0(w, k, tau);
-        in1[k] = tau_decide == tau ? pos1[k] : rel_angle0(w, k, tau_decide);
+        pos1[k] = spall_dwin_rel_angle0(w, k, tau);
+        in1[k] = tau_decide == tau ? pos1[k] : spall_dwin_rel_angle0(w, k, tau_decide);
         if (w->def[k].race != SPALL_SIDE_ELEMENT) {
-            pos1[k] = wrap_pi(pos1[k]);
-            in1[k] = wrap_pi(in1[k]);
+            pos1[k] = spall_wrap_pi(pos1[k]);
+            in1[k] = spall_wrap_pi(in1[k]);
         }
     }
 }
@@ -107,10 +81,10 @@ double spall_dwin_drop(const spall_dwin *w, int j, const double *in1, const doub
         if (d->race == SPALL_SIDE_ELEMENT) {
             if (j != d->element) continue;
             /* the defect faces the outer race at spin phase 0 and the inner at pi */
-            double a_out = wrap_pi(in1[k]), a_in = wrap_pi(in1[k] - M_PI);
+            double a_out = spall_wrap_pi(in1[k]), a_in = spall_wrap_pi(in1[k] - M_PI);
             int outer = fabs(a_out) < fabs(a_in);
             ad = outer ? a_out : a_in;
-            a = outer ? wrap_pi(pos1[k]) : wrap_pi(pos1[k] - M_PI);
+            a = outer ? spall_wrap_pi(pos1[k]) : spall_wrap_pi(pos1[k] - M_PI);
         } else {
             ad = in1[k] + w->step * j + eps_j;
             while (ad > M_PI)
@@ -140,7 +114,7 @@ double spall_dwin_next_edge(const spall_dwin *w, double t, const double *eps)
         const int elem = w->def[k].race == SPALL_SIDE_ELEMENT;
         double rate = elem ? w->omega_b : w->rate[k];
         if (rate == 0.0) continue;
-        double aw = fabs(rate), a0 = rel_angle0(w, k, t);
+        double aw = fabs(rate), a0 = spall_dwin_rel_angle0(w, k, t);
         int nel = elem ? 1 : w->z;
         double offs[4];
         int noff;

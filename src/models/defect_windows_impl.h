@@ -19,6 +19,7 @@
 #ifndef SPALL_DEFECT_WINDOWS_IMPL_H
 #define SPALL_DEFECT_WINDOWS_IMPL_H
 
+#include <math.h>
 #include <stddef.h>
 
 #include "spall/rotor2dof.h"
@@ -46,9 +47,41 @@ spall_status spall_dwin_init(spall_dwin *w, const char *who, int z,
                              double r_outer, double omega_i, double omega_o, double omega_c,
                              double omega_b, double phase0);
 
+
+/* a - 2 pi n with n the nearest integer to a / 2 pi, then one correction each way:
+ * [-pi, pi] up to rounding of a itself (an integer conversion instead of fmod, which
+ * costs a libm call per evaluation; |a| beyond 1e15 rad keeps fmod). */
+static inline double spall_wrap_pi(double a)
+{
+    const double x = a * (1.0 / (2.0 * M_PI));
+    if (fabs(x) < 1e15)
+        a -= 2.0 * M_PI * (double)(long long)(x >= 0.0 ? x + 0.5 : x - 0.5);
+    else
+        a = fmod(a, 2.0 * M_PI);
+    if (a > M_PI) a -= 2.0 * M_PI;
+    if (a < -M_PI) a += 2.0 * M_PI;
+    return a;
+}
+
+/* Angle of element 1 relative to defect k at kinematic time tau:
+ *   outer:   phi_0 + (w_c - w_o) tau - c_k
+ *   inner:   phi_0 + (w_c - w_i) tau - c_k
+ *   element: spin phase c_k + w_b tau (defect facing the outer race at 0, the inner at pi) */
+static inline double spall_dwin_rel_angle0(const spall_dwin *w, size_t k, double tau)
+{
+    const spall_rotor2dof_defect *d = &w->def[k];
+    if (d->race == SPALL_SIDE_ELEMENT) return d->centre + w->omega_b * tau;
+    return w->phase0 + w->rate[k] * tau - d->centre;
+}
+
 /* The time at which stages at model time t take their in/out decision: the midpoint of
  * the last edge-free interval when t lies in it, else t. */
-double spall_dwin_decision_time(const spall_dwin *w, double t);
+static inline double spall_dwin_decision_time(const spall_dwin *w, double t)
+{
+    if (w->win_valid && t >= w->win_lo && t <= w->win_hi && isfinite(w->win_hi))
+        return 0.5 * (w->win_lo + w->win_hi);
+    return t;
+}
 
 /* Record the edge-free interval [lo, hi] (model time) found by a next-discontinuity call. */
 void spall_dwin_set_interval(spall_dwin *w, double lo, double hi);

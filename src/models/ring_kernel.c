@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "models/ring_kernel_impl.h"
+#include "models/ring_kernel_avx_impl.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -15,6 +16,10 @@
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(SPALL_RING_NO_AVX)
 #include <immintrin.h>
 #define SPALL_RING_AVX 1
+#endif
+
+#ifdef SPALL_RING_AVX
+static int have_avx(void);
 #endif
 
 spall_status spall_ring_init(spall_ring *r, int z, double K, double n, double u)
@@ -28,6 +33,13 @@ spall_status spall_ring_init(spall_ring *r, int z, double K, double n, double u)
     r->zpad = (z + SPALL_RING_LANES - 1) / SPALL_RING_LANES * SPALL_RING_LANES;
     r->K = K;
     r->n = n;
+#ifdef SPALL_RING_AVX
+    /* the AVX helpers (window fill) follow the kernel choice: SPALL_KERNEL=scalar|sse2
+     * forces the portable ones too */
+    const char *forced = getenv("SPALL_KERNEL");
+    r->avx = have_avx() && (!forced || strcmp(forced, "avx") == 0 ||
+                            !spall_ring_kernel_find(forced));
+#endif
     for (int j = 0; j < r->zpad; j++) {
         if (j < z) {
             double a = 2.0 * M_PI * j / z;
@@ -67,6 +79,60 @@ void spall_ring_window_add(const spall_ring *r, double a1, double half, double d
         out[j] += fabs(a) <= half ? drop : 0.0;
     }
 #endif
+}
+
+/* All the constant-drop windows at once: out[j] = sum_k (|wrap(a1[k] + stepj[j])| <=
+ * half[k] ? drop[k] : 0), the sum started from 0.0 and taken in the order of k: the
+ * result of zeroing out[] and calling spall_ring_window_add for k = 0, 1, ... (the same
+ * operations; 0.0 + d = d). Portable loop, and an AVX one chosen at run time. */
+static void window_fill_c(const spall_ring *r, size_t n, const double *a1, const double *half,
+                          const double *drop, double *out)
+{
+    for (int j = 0; j < r->zpad; j++) {
+        double acc = 0.0;
+        for (size_t k = 0; k < n; k++) {
+            double a = a1[k] + r->stepj[j];
+            a = a > M_PI ? a - 2.0 * M_PI : a;
+            a = a < -M_PI ? a + 2.0 * M_PI : a;
+            acc += fabs(a) <= half[k] ? drop[k] : 0.0;
+        }
+        out[j] = acc;
+    }
+}
+
+#ifdef SPALL_RING_AVX
+__attribute__((target("avx"))) static void window_fill_avx(const spall_ring *r, size_t n,
+                                                           const double *a1, const double *half,
+                                                           const double *drop, double *out)
+{
+    const __m256d pi = _mm256_set1_pd(M_PI), mpi = _mm256_set1_pd(-M_PI),
+                  twopi = _mm256_set1_pd(2.0 * M_PI),
+                  absmask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
+    for (int j = 0; j < r->zpad; j += 4) {
+        const __m256d sj = _mm256_loadu_pd(r->stepj + j);
+        __m256d acc = _mm256_setzero_pd();
+        for (size_t k = 0; k < n; k++) {
+            __m256d a = _mm256_add_pd(_mm256_set1_pd(a1[k]), sj);
+            a = _mm256_sub_pd(a, _mm256_and_pd(_mm256_cmp_pd(a, pi, _CMP_GT_OQ), twopi));
+            a = _mm256_add_pd(a, _mm256_and_pd(_mm256_cmp_pd(a, mpi, _CMP_LT_OQ), twopi));
+            __m256d in = _mm256_cmp_pd(_mm256_and_pd(a, absmask), _mm256_set1_pd(half[k]), _CMP_LE_OQ);
+            acc = _mm256_add_pd(acc, _mm256_and_pd(in, _mm256_set1_pd(drop[k])));
+        }
+        _mm256_storeu_pd(out + j, acc);
+    }
+}
+#endif
+
+void spall_ring_window_fill(const spall_ring *r, size_t n, const double *a1, const double *half,
+                            const double *drop, double *out)
+{
+#ifdef SPALL_RING_AVX
+    if (r->avx) {
+        window_fill_avx(r, n, a1, half, drop, out);
+        return;
+    }
+#endif
+    window_fill_c(r, n, a1, half, drop, out);
 }
 
 /* Portable kernel: four lane accumulators (lane = j mod 4), combined as
@@ -167,36 +233,15 @@ static void kernel_sse2(const spall_ring *r, double x, double y, double c1, doub
 #endif
 
 #ifdef SPALL_RING_AVX
-/* Four elements per register, one accumulator holding lanes 0..3. Compiled for AVX by a
- * function attribute and chosen at run time only when the CPU (and OS) support AVX. */
+/* Four elements per register (src/models/ring_kernel_avx_impl.h, also inlined into the
+ * fused RK4 kernel of rotor2dof). Chosen at run time only when the CPU (and OS) support
+ * AVX. */
 __attribute__((target("avx,popcnt"))) static void kernel_avx(const spall_ring *r, double x,
                                                              double y, double c1, double s1,
                                                              const double *drop, double *Q,
                                                              spall_ring_sums *o)
 {
-    const __m256d vc1 = _mm256_set1_pd(c1), vs1 = _mm256_set1_pd(s1), vx = _mm256_set1_pd(x),
-                  vy = _mm256_set1_pd(y), vK = _mm256_set1_pd(r->K), zero = _mm256_setzero_pd();
-    __m256d ax = zero, ay = zero;
-    int nl = 0;
-    for (int j = 0; j < r->zpad; j += SPALL_RING_LANES) {
-        __m256d cj = _mm256_loadu_pd(r->cj + j), sj = _mm256_loadu_pd(r->sj + j);
-        __m256d c = _mm256_sub_pd(_mm256_mul_pd(vc1, cj), _mm256_mul_pd(vs1, sj));
-        __m256d s = _mm256_add_pd(_mm256_mul_pd(vs1, cj), _mm256_mul_pd(vc1, sj));
-        __m256d d = _mm256_add_pd(_mm256_mul_pd(vx, c), _mm256_mul_pd(vy, s));
-        d = _mm256_sub_pd(_mm256_sub_pd(d, _mm256_loadu_pd(r->off + j)), _mm256_loadu_pd(drop + j));
-        int mk = _mm256_movemask_pd(_mm256_cmp_pd(d, zero, _CMP_GT_OQ));
-        nl += __builtin_popcount((unsigned)mk);
-        d = _mm256_max_pd(d, zero);
-        __m256d q = _mm256_mul_pd(_mm256_mul_pd(vK, d), _mm256_sqrt_pd(d));
-        _mm256_storeu_pd(Q + j, q);
-        ax = _mm256_add_pd(ax, _mm256_mul_pd(q, c));
-        ay = _mm256_add_pd(ay, _mm256_mul_pd(q, s));
-    }
-    __m128d sx = _mm_add_pd(_mm256_castpd256_pd128(ax), _mm256_extractf128_pd(ax, 1));
-    __m128d sy = _mm_add_pd(_mm256_castpd256_pd128(ay), _mm256_extractf128_pd(ay, 1));
-    o->qx = _mm_cvtsd_f64(sx) + _mm_cvtsd_f64(_mm_unpackhi_pd(sx, sx));
-    o->qy = _mm_cvtsd_f64(sy) + _mm_cvtsd_f64(_mm_unpackhi_pd(sy, sy));
-    o->nloaded = nl;
+    spall_ring_avx_body(r, x, y, c1, s1, drop, Q, o);
 }
 
 static int have_avx(void)

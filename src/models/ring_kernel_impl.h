@@ -46,6 +46,7 @@ typedef struct spall_ring {
     double sj[SPALL_RING_MAX];    /* sin(2 pi j / Z), 0 for padding           */
     double off[SPALL_RING_MAX];   /* clearance u, +INFINITY for padding, m    */
     double stepj[SPALL_RING_MAX]; /* (2 pi / Z) j, the element offsets, rad   */
+    int avx;                      /* 1: the AVX helpers run on this CPU       */
 } spall_ring;
 
 /* Sums of one evaluation. */
@@ -85,6 +86,12 @@ spall_ring_kernel_fn spall_ring_kernel_choose(const spall_ring *r);
  * angle. The same arithmetic, in the same order, as the per-element window test of
  * rotor2dof.c, so the result is bit-identical to it; branch-free and vectorisable. */
 void spall_ring_window_add(const spall_ring *r, double a1, double half, double drop, double *out);
+
+/* All n constant-drop windows at once into out[0..zpad-1] (overwritten): the result of
+ * zeroing out and calling spall_ring_window_add for each window in order, bit for bit
+ * (a1, half, drop: per window). */
+void spall_ring_window_fill(const spall_ring *r, size_t n, const double *a1, const double *half,
+                            const double *drop, double *out);
 
 /* The generic kernel (any exponent, pow()), same summation order. */
 void spall_ring_kernel_pow(const spall_ring *r, double x, double y, double c1, double s1,

@@ -15,10 +15,22 @@
 
 #include "models/defect_windows_impl.h"
 #include "models/ring_kernel_impl.h"
+#include "models/ring_kernel_avx_impl.h"
 #include "models/model_util_impl.h"
+#include "models/phasor_impl.h"
 #include "spall/rotor2dof.h"
 
 enum { IX = 0, IY = 1, IVX = 2, IVY = 3, NSTATE = 4 };
+
+/* Everything an evaluation needs that depends on the time only (not on the state): the
+ * azimuth of element 1, the unbalance direction and the defect drops. RK stages that
+ * share a time (rk4: t + h/2 twice, t + h twice) share it. */
+typedef struct tslot {
+    double t, td;                  /* time, and the defect decision time, s           */
+    double c, s;                   /* cos, sin of element 1's azimuth                 */
+    double cu, su;                 /* cos, sin of the unbalance direction w_i t       */
+    double drop[SPALL_RING_MAX];   /* per-element defect drop, m (zeros: no defect)   */
+} tslot;
 
 typedef struct rotor2dof {
     spall_rotor2dof_params p;
@@ -30,12 +42,17 @@ typedef struct rotor2dof {
     int nloaded;
     spall_ring ring;               /* tabulated element angles for the kernel         */
     spall_ring_kernel_fn kernel;   /* element loop (src/models/ring_kernel.c)         */
-    double drop[SPALL_RING_MAX];   /* per-element defect drop of this evaluation, m   */
     int const_windows;             /* 1: every defect is a race window of constant drop */
     double cdrop[SPALL_ROTOR2DOF_MAX_DEFECTS]; /* that drop, m                           */
-    double trig_t, trig_c, trig_s; /* cos, sin of element 1's azimuth at time trig_t    */
+    spall_phasor az;               /* element 1's azimuth phase0 + w_c t               */
+    spall_phasor unb;              /* the unbalance direction w_i t                    */
     double inv_mass;               /* 1 / M, 1/kg                                     */
-    double drop_t, drop_td;        /* (time, decision time) that drop[] was made for  */
+    tslot slot;                    /* the time-dependent data of the last evaluation  */
+    int wref_valid;                /* the last full window test (window_ref)          */
+    int wref_off;                  /* SPALL_WINDOW_REUSE=0: always the full test      */
+    double wref_a1[SPALL_ROTOR2DOF_MAX_DEFECTS], wref_margin[SPALL_ROTOR2DOF_MAX_DEFECTS];
+    double wref_drop[SPALL_RING_MAX];
+    tslot fslot[2];                /* the fused kernel's: half step, step end         */
     spall_output_info *out;
     size_t n_out;
 } rotor2dof;
@@ -58,68 +75,90 @@ void spall_rotor2dof_params_seed000(spall_rotor2dof_params *p)
     p->r_outer = 14.131e-3;
 }
 
-/* Right-hand side: contact, defects, friction, unbalance, support. */
+/* Remember a full window test (decision angles a1 of element 1, and the drops) and, per
+ * defect, the distance of the nearest element to an edge of its window, less a margin
+ * that covers the rounding of the test (a few ulps of 2 pi; 1e-12 rad, chosen): while
+ * element 1 has moved less than that since, no decision can have changed. */
+static void window_ref(rotor2dof *m, const double *a1, const double *drop)
+{
+    for (size_t k = 0; k < m->p.n_defects; k++) {
+        double dmin = INFINITY;
+        for (int j = 0; j < m->p.z; j++) {
+            /* the arithmetic of the window test (spall_ring_window_add) */
+            double a = a1[k] + m->ring.stepj[j];
+            a = a > M_PI ? a - 2.0 * M_PI : a;
+            a = a < -M_PI ? a + 2.0 * M_PI : a;
+            dmin = fmin(dmin, fabs(fabs(a) - m->dw.half[k]));
+        }
+        m->wref_a1[k] = a1[k];
+        m->wref_margin[k] = dmin - 1e-12;
+    }
+    memcpy(m->wref_drop, drop, (size_t)m->ring.zpad * sizeof *drop);
+    m->wref_valid = 1;
+}
+
+/* Fill a time slot for time t with decision time td: one phasor evaluation each for the
+ * azimuth and the unbalance (src/models/phasor_impl.h: no libm call), and the drops of
+ * the defect windows (constant-drop windows by the vectorised test of ring_kernel.c). */
+static void slot_fill(rotor2dof *m, tslot *sl, double t, double td)
+{
+    const spall_rotor2dof_params *p = &m->p;
+    spall_phasor_eval(&m->az, t, &sl->c, &sl->s);
+    if (p->ecc != 0.0) spall_phasor_eval(&m->unb, t, &sl->cu, &sl->su);
+    if (p->n_defects) {
+        double pos1[SPALL_ROTOR2DOF_MAX_DEFECTS], in1[SPALL_ROTOR2DOF_MAX_DEFECTS];
+        if (m->const_windows) {
+            /* only the decision angles matter (in1 of spall_dwin_angles, same bits) */
+            int reuse = m->wref_valid && !m->wref_off;
+            for (size_t k = 0; k < p->n_defects; k++) {
+                in1[k] = spall_wrap_pi(spall_dwin_rel_angle0(&m->dw, k, td));
+                reuse &= fabs(in1[k] - m->wref_a1[k]) < m->wref_margin[k];
+            }
+            if (reuse) {
+                /* no element is nearer an edge than the angle has moved since the last
+                 * full test: every decision, so every drop, is the same */
+                memcpy(sl->drop, m->wref_drop, (size_t)m->ring.zpad * sizeof *sl->drop);
+            } else {
+                spall_ring_window_fill(&m->ring, p->n_defects, in1, m->dw.half, m->cdrop, sl->drop);
+                window_ref(m, in1, sl->drop);
+            }
+        } else {
+            spall_dwin_angles(&m->dw, t, td, in1, pos1);
+            for (int j = 0; j < p->z; j++) sl->drop[j] = spall_dwin_drop(&m->dw, j, in1, pos1, 0.0);
+        }
+    }
+    sl->t = t;
+    sl->td = td;
+}
+
+/* deriv() and rk4_fused(): src/models/rotor2dof_fused_impl.h, once with the kernel
+ * through its pointer (every CPU), once compiled for AVX with the AVX kernel inlined */
+#define R2_NAME(x) x##_generic
+#define R2_ATTR
+#define R2_KERNEL m->kernel
+#include "models/rotor2dof_fused_impl.h"
+#undef R2_NAME
+#undef R2_ATTR
+#undef R2_KERNEL
+#ifdef SPALL_RING_AVX
+#define R2_NAME(x) x##_avx
+#define R2_ATTR __attribute__((target("avx,popcnt")))
+#define R2_KERNEL spall_ring_avx_body
+#include "models/rotor2dof_fused_impl.h"
+#undef R2_NAME
+#undef R2_ATTR
+#undef R2_KERNEL
+#endif
+
+/* Right-hand side: contact, defects, friction, unbalance, support. The in/out decision of
+ * each element is taken once per edge-free interval (decision time td); the slot is
+ * refilled when (t, td) changes. */
 static int rhs(double t, const double *y, double *dy, void *ctx)
 {
     rotor2dof *m = (rotor2dof *)ctx;
-    const spall_rotor2dof_params *p = &m->p;
-    const double x = y[IX], yy = y[IY];
-    /* RK stages share times (rk4: t + h/2 twice, t + h twice): reuse the last cos/sin */
-    if (t != m->trig_t) {
-        double phi1 = p->phase0 + p->omega_c * t;
-        m->trig_c = cos(phi1);
-        m->trig_s = sin(phi1);
-        m->trig_t = t;
-    }
-    const double c = m->trig_c, s = m->trig_s;
-    double ft = 0.0, fx_t = 0.0, fy_t = 0.0;
-    if (p->n_defects) {
-        /* the in/out decision of each element is taken once per edge-free interval */
-        const double td = spall_dwin_decision_time(&m->dw, t);
-        /* the drops depend on (t, td) only, not on the state: stages at the same time
-         * reuse them */
-        if (t != m->drop_t || td != m->drop_td) {
-            double pos1[SPALL_ROTOR2DOF_MAX_DEFECTS], in1[SPALL_ROTOR2DOF_MAX_DEFECTS];
-            spall_dwin_angles(&m->dw, t, td, in1, pos1);
-            if (m->const_windows) {
-                memset(m->drop, 0, (size_t)m->ring.zpad * sizeof *m->drop);
-                for (size_t k = 0; k < p->n_defects; k++)
-                    spall_ring_window_add(&m->ring, in1[k], m->dw.half[k], m->cdrop[k], m->drop);
-            } else {
-                for (int j = 0; j < p->z; j++) m->drop[j] = spall_dwin_drop(&m->dw, j, in1, pos1, 0.0);
-            }
-            m->drop_t = t;
-            m->drop_td = td;
-        }
-    }
-    /* the element loop: src/models/ring_kernel.c (drop[] stays zero without defects) */
-    spall_ring_sums rs;
-    m->kernel(&m->ring, x, yy, c, s, m->drop, m->Q, &rs);
-    const double qx = rs.qx, qy = rs.qy;
-    m->nloaded = rs.nloaded;
-    if (p->mu != 0.0) {
-        fx_t = -qy; /* sum_j Q_j (-sin phi_j) */
-        fy_t = qx;  /* sum_j Q_j cos phi_j    */
-    }
-    double fx = m->fx0 - qx, fy = m->fy0 - qy;
-    if (p->mu != 0.0) {
-        ft = -p->mu * ((p->omega_i - p->omega_c) >= 0.0 ? 1.0 : -1.0);
-        fx += ft * fx_t;
-        fy += ft * fy_t;
-    }
-    if (p->ecc != 0.0) {
-        double w = p->omega_i, a = p->mass * p->ecc * w * w;
-        fx += a * cos(w * t);
-        fy += a * sin(w * t);
-    }
-    fx -= (p->damping + p->cx) * y[IVX] + p->kx * x;
-    fy -= (p->damping + p->cy) * y[IVY] + p->ky * yy;
-    dy[IX] = y[IVX];
-    dy[IY] = y[IVY];
-    /* times 1/M: a division sits on the critical path of every RK stage (1 ulp more
-     * rounding, far below any integrator error) */
-    dy[IVX] = fx * m->inv_mass;
-    dy[IVY] = fy * m->inv_mass;
+    const double td = m->p.n_defects ? spall_dwin_decision_time(&m->dw, t) : t;
+    if (t != m->slot.t || td != m->slot.td) slot_fill(m, &m->slot, t, td);
+    deriv_generic(m, &m->slot, y, dy, m->Q, &m->nloaded);
     return 0;
 }
 
@@ -222,8 +261,12 @@ spall_status spall_rotor2dof_create(const spall_rotor2dof_params *p, spall_model
         return st;
     }
     m->kernel = spall_ring_kernel_choose(&m->ring);
-    m->trig_t = NAN;
-    m->drop_t = m->drop_td = NAN;
+    m->slot.t = m->slot.td = NAN;
+    const char *wr = getenv("SPALL_WINDOW_REUSE"); /* tests compare the two, bit for bit */
+    m->wref_off = wr && strcmp(wr, "0") == 0;
+    m->fslot[0].t = m->fslot[0].td = m->fslot[1].t = m->fslot[1].td = NAN;
+    spall_phasor_init(&m->az, p->omega_c, p->phase0);
+    spall_phasor_init(&m->unb, p->omega_i, 0.0);
     m->inv_mass = 1.0 / p->mass;
     /* windows of constant drop take the vectorised test (ring_kernel.c): race defects with
      * a rectangular profile and a window drop model (drop = spall_defect_drop anywhere in
@@ -275,6 +318,12 @@ spall_status spall_rotor2dof_create(const spall_rotor2dof_params *p, spall_model
     mm->ode.bound = m->bound;
     mm->ode.names = state_names;
     mm->ode.ctx = m;
+    mm->ode.rk4_fused = rk4_fused_generic;
+#ifdef SPALL_RING_AVX
+    /* the AVX copy exactly when the chosen kernel is the AVX one (same bits either way) */
+    const spall_ring_kernel *kavx = spall_ring_kernel_find("avx");
+    if (kavx && m->kernel == kavx->fn) mm->ode.rk4_fused = rk4_fused_avx;
+#endif
     mm->n_outputs = m->n_out;
     mm->outputs = m->out;
     /* frequencies from the kinematic speeds */

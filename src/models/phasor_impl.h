@@ -1,0 +1,69 @@
+/* spall internal: cos and sin of a phase that grows linearly in time, phase0 + w t,
+ * without a transcendental call per evaluation (issue 7: "no transcendental call per
+ * element per evaluation").
+ *
+ * The time axis is cut into anchors t_k = k da, da = SPALL_PHASOR_STEP / |w|; the exact
+ * cos/sin of the anchor phase phase0 + w t_k is computed once per anchor (and kept while
+ * evaluations stay near it), and the rest theta = w (t - t_k), |theta| <= 0.005 rad, is
+ * added by the angle-addition formula with cos/sin theta from their Taylor series to
+ * theta^10 (truncation below 1e-26, far under one rounding). The result is a pure
+ * function of t (the anchor depends on t only, never on the order of the calls), so runs
+ * are reproducible whatever the history of the queries, and it agrees with
+ * cos/sin(phase0 + w t) to a few roundings (tests/test_phasor.c). */
+#ifndef SPALL_PHASOR_IMPL_H
+#define SPALL_PHASOR_IMPL_H
+
+#include <math.h>
+
+#define SPALL_PHASOR_STEP 0.01 /* chosen: anchor spacing in phase, rad (|theta| <= 0.005) */
+
+typedef struct spall_phasor {
+    double w, phase0;          /* rate (rad/s) and phase at t = 0 (rad)           */
+    double da, inv_da;         /* anchor spacing in time (s), and its inverse     */
+    double k;                  /* current anchor index (NAN: none yet)            */
+    double ta, ca, sa;         /* its time, and cos/sin of its phase              */
+} spall_phasor;
+
+/* Set up for the phase phase0 + w t. */
+static inline void spall_phasor_init(spall_phasor *p, double w, double phase0)
+{
+    p->w = w;
+    p->phase0 = phase0;
+    p->da = w != 0.0 ? SPALL_PHASOR_STEP / fabs(w) : INFINITY;
+    p->inv_da = w != 0.0 ? fabs(w) / SPALL_PHASOR_STEP : 0.0;
+    p->k = NAN;
+    p->ta = 0.0;
+    p->ca = cos(phase0);
+    p->sa = sin(phase0);
+}
+
+/* cos and sin of phase0 + w t. */
+static inline void spall_phasor_eval(spall_phasor *p, double t, double *c, double *s)
+{
+    const double x = t * p->inv_da;
+    if (!(fabs(x) < 1e15)) { /* NaN, or beyond the anchor grid: the direct evaluation */
+        *c = cos(p->phase0 + p->w * t);
+        *s = sin(p->phase0 + p->w * t);
+        return;
+    }
+    /* round to the nearest anchor by an integer conversion (SSE2, no libm call) */
+    const double k = (double)(long long)(x >= 0.0 ? x + 0.5 : x - 0.5);
+    if (k != p->k) {
+        p->k = k;
+        p->ta = k != 0.0 ? k * p->da : 0.0;
+        const double a = p->phase0 + p->w * p->ta;
+        p->ca = cos(a);
+        p->sa = sin(a);
+    }
+    const double th = p->w * (t - p->ta), t2 = th * th;
+    /* Taylor series of sin (to theta^9) and cos (to theta^10) in Horner form */
+    const double sn =
+        th + th * t2 * (-1.0 / 6.0 + t2 * (1.0 / 120.0 + t2 * (-1.0 / 5040.0 + t2 * (1.0 / 362880.0))));
+    const double cs =
+        1.0 + t2 * (-0.5 + t2 * (1.0 / 24.0 + t2 * (-1.0 / 720.0 + t2 * (1.0 / 40320.0 +
+                                                                        t2 * (-1.0 / 3628800.0)))));
+    *c = p->ca * cs - p->sa * sn;
+    *s = p->sa * cs + p->ca * sn;
+}
+
+#endif

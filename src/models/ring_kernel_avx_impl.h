@@ -1,0 +1,50 @@
+/* spall internal: the AVX body of the ring kernel (see ring_kernel_impl.h), as an inline
+ * function so that the fused RK4 kernel of rotor2dof can inline it; ring_kernel.c wraps
+ * it as the "avx" implementation. Four elements per register, one accumulator holding
+ * lanes 0..3 (the summation order of every implementation). */
+#ifndef SPALL_RING_KERNEL_AVX_IMPL_H
+#define SPALL_RING_KERNEL_AVX_IMPL_H
+
+#include "models/ring_kernel_impl.h"
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(SPALL_RING_NO_AVX)
+#include <immintrin.h>
+#define SPALL_RING_AVX 1
+
+static inline __attribute__((always_inline, target("avx,popcnt"))) void
+spall_ring_avx_body(const spall_ring *r, double x, double y, double c1, double s1,
+                    const double *drop, double *Q, spall_ring_sums *o)
+{
+    const __m256d vc1 = _mm256_set1_pd(c1), vs1 = _mm256_set1_pd(s1), vx = _mm256_set1_pd(x),
+                  vy = _mm256_set1_pd(y), vK = _mm256_set1_pd(r->K), zero = _mm256_setzero_pd();
+    __m256d ax = zero, ay = zero;
+    int nl = 0;
+    for (int j = 0; j < r->zpad; j += SPALL_RING_LANES) {
+        __m256d cj = _mm256_loadu_pd(r->cj + j), sj = _mm256_loadu_pd(r->sj + j);
+        __m256d c = _mm256_sub_pd(_mm256_mul_pd(vc1, cj), _mm256_mul_pd(vs1, sj));
+        __m256d s = _mm256_add_pd(_mm256_mul_pd(vs1, cj), _mm256_mul_pd(vc1, sj));
+        __m256d d = _mm256_add_pd(_mm256_mul_pd(vx, c), _mm256_mul_pd(vy, s));
+        d = _mm256_sub_pd(_mm256_sub_pd(d, _mm256_loadu_pd(r->off + j)), _mm256_loadu_pd(drop + j));
+        int mk = _mm256_movemask_pd(_mm256_cmp_pd(d, zero, _CMP_GT_OQ));
+        if (!mk) {
+            /* no element of these four is loaded: Q = 0, and adding the zero products
+             * would not change the sums (x + 0 = x; +0 + -0 = +0): skip the sqrt */
+            _mm256_storeu_pd(Q + j, zero);
+            continue;
+        }
+        nl += __builtin_popcount((unsigned)mk);
+        d = _mm256_max_pd(d, zero);
+        __m256d q = _mm256_mul_pd(_mm256_mul_pd(vK, d), _mm256_sqrt_pd(d));
+        _mm256_storeu_pd(Q + j, q);
+        ax = _mm256_add_pd(ax, _mm256_mul_pd(q, c));
+        ay = _mm256_add_pd(ay, _mm256_mul_pd(q, s));
+    }
+    __m128d sx = _mm_add_pd(_mm256_castpd256_pd128(ax), _mm256_extractf128_pd(ax, 1));
+    __m128d sy = _mm_add_pd(_mm256_castpd256_pd128(ay), _mm256_extractf128_pd(ay, 1));
+    o->qx = _mm_cvtsd_f64(sx) + _mm_cvtsd_f64(_mm_unpackhi_pd(sx, sx));
+    o->qy = _mm_cvtsd_f64(sy) + _mm_cvtsd_f64(_mm_unpackhi_pd(sy, sy));
+    o->nloaded = nl;
+}
+
+#endif
+#endif

@@ -1,0 +1,118 @@
+/* spall internal: a template (GSL's "templates_on" habit) included by rotor2dof.c once
+ * per kernel: R2_NAME(x) names the copy, R2_ATTR its function attribute (the AVX copy is
+ * compiled for AVX), R2_KERNEL the ring-kernel call (a function pointer, or the inline
+ * AVX body). The copies give the same bits: the same operations in the same order. */
+
+/* The derivative from a filled slot: contact (ring kernel), friction, unbalance, support,
+ * damping; seed 000 eq. 14. Shared by rhs() and the fused kernel, so both give the same
+ * bits. Q receives the element loads. */
+R2_ATTR static inline void R2_NAME(deriv)(const rotor2dof *m, const tslot *sl, const double *y, double *dy,
+                         double *Q, int *nloaded)
+{
+    const spall_rotor2dof_params *p = &m->p;
+    const double x = y[IX], yy = y[IY];
+    spall_ring_sums rs;
+    R2_KERNEL(&m->ring, x, yy, sl->c, sl->s, sl->drop, Q, &rs);
+    const double qx = rs.qx, qy = rs.qy;
+    *nloaded = rs.nloaded;
+    double fx = m->fx0 - qx, fy = m->fy0 - qy;
+    if (p->mu != 0.0) {
+        /* tangential friction: fx_t = sum_j Q_j (-sin phi_j), fy_t = sum_j Q_j cos phi_j */
+        const double ft = -p->mu * ((p->omega_i - p->omega_c) >= 0.0 ? 1.0 : -1.0);
+        fx += ft * -qy;
+        fy += ft * qx;
+    }
+    if (p->ecc != 0.0) {
+        const double w = p->omega_i, a = p->mass * p->ecc * w * w;
+        fx += a * sl->cu;
+        fy += a * sl->su;
+    }
+    fx -= (p->damping + p->cx) * y[IVX] + p->kx * x;
+    fy -= (p->damping + p->cy) * y[IVY] + p->ky * yy;
+    dy[IX] = y[IVX];
+    dy[IY] = y[IVY];
+    /* times 1/M: a division sits on the critical path of every RK stage (1 ulp more
+     * rounding, far below any integrator error) */
+    dy[IVX] = fx * m->inv_mass;
+    dy[IVY] = fy * m->inv_mass;
+}
+
+/* The fused RK4 kernel (spall_rk4_fused_fn, include/spall/integrator.h): classic RK4 with
+ * the operations of the generic engine in its order (spall_erk_attempt_body on the rk4
+ * tableau: Y_i = y + h (a_i k), y_new = y + h (((b0 k0 + b1 k1) + b2 k2) + b3 k3), each
+ * sum started from 0.0), the end derivative at t + h as the next step's k0, and one slot
+ * fill per new time (t + h/2 and t + h). tests/test_rotor2dof.c checks it against the
+ * generic stepper bit for bit. It applies to every configuration: the slot data are pure
+ * functions of (t, td), and td = t when the steps do not stop at discontinuities (the
+ * only case in which the driver calls it). */
+R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double *k0, double h, double t_target,
+                      double t_before, long max_steps)
+{
+    rotor2dof *m = (rotor2dof *)ctx;
+    static const double b0 = 1.0 / 6.0, b1 = 1.0 / 3.0, b2 = 1.0 / 3.0, b3 = 1.0 / 6.0;
+    double t = *tp, Y[NSTATE], K0[NSTATE], k1[NSTATE], k2[NSTATE], k3[NSTATE], ke[NSTATE];
+    double a[NSTATE], yn[NSTATE], Qs[SPALL_RING_MAX];
+    int nl;
+    tslot *sh = &m->fslot[0], *se = &m->fslot[1];
+    memcpy(Y, y, sizeof Y);
+    memcpy(K0, k0, sizeof K0);
+    long n = 0;
+    while (n < max_steps) {
+        if (h >= (t_target - t) - 1e-3 * h) break; /* a landing step: the stepper's */
+        const double tn = t + h, th = t + 0.5 * h;
+        if (!(tn < t_before)) break;
+        const double tdh = m->p.n_defects ? spall_dwin_decision_time(&m->dw, th) : th;
+        if (th != sh->t || tdh != sh->td) slot_fill(m, sh, th, tdh);
+        for (int i = 0; i < NSTATE; i++) {
+            double acc = 0.0;
+            acc += 0.5 * K0[i];
+            a[i] = Y[i] + h * acc;
+        }
+        R2_NAME(deriv)(m, sh, a, k1, Qs, &nl);
+        for (int i = 0; i < NSTATE; i++) {
+            double acc = 0.0;
+            acc += 0.5 * k1[i];
+            a[i] = Y[i] + h * acc;
+        }
+        R2_NAME(deriv)(m, sh, a, k2, Qs, &nl);
+        const double tdn = m->p.n_defects ? spall_dwin_decision_time(&m->dw, tn) : tn;
+        if (tn != se->t || tdn != se->td) slot_fill(m, se, tn, tdn);
+        for (int i = 0; i < NSTATE; i++) {
+            double acc = 0.0;
+            acc += 1.0 * k2[i];
+            a[i] = Y[i] + h * acc;
+        }
+        R2_NAME(deriv)(m, se, a, k3, Qs, &nl);
+        int ok = 1;
+        for (int i = 0; i < NSTATE; i++) {
+            double acc = 0.0;
+            acc += b0 * K0[i];
+            acc += b1 * k1[i];
+            acc += b2 * k2[i];
+            acc += b3 * k3[i];
+            yn[i] = Y[i] + h * acc;
+            ok &= isfinite(yn[i]) && !(fabs(yn[i]) > m->bound[i]);
+        }
+        if (!ok) break; /* the stepper redoes this step and reports it */
+        R2_NAME(deriv)(m, se, yn, ke, Qs, &nl);
+        memcpy(Y, yn, sizeof Y);
+        memcpy(K0, ke, sizeof K0);
+        t = tn;
+        /* the end slot becomes the next step's start; the next half slot is new */
+        tslot *tmp = sh;
+        sh = se;
+        se = tmp;
+        n++;
+    }
+    /* the slots stay valid (pure functions of the time): keep them for the next call */
+    if (sh != &m->fslot[0]) {
+        tslot tmp = m->fslot[0];
+        m->fslot[0] = m->fslot[1];
+        m->fslot[1] = tmp;
+    }
+    *tp = t;
+    memcpy(y, Y, sizeof Y);
+    memcpy(k0, K0, sizeof K0);
+    return n;
+}
+

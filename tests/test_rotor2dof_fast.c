@@ -1,0 +1,242 @@
+/* The fast paths of the 2-DOF rotor (issue 7) give the bits of the plain ones:
+ *  - the phasor (src/models/phasor_impl.h) against cos/sin of the phase, and its result
+ *    independent of the order of the queries;
+ *  - the fused RK4 kernel (ode.rk4_fused) against the generic "rk4" stepper
+ *    (SPALL_FUSED=0), bit for bit, with and without defects of every kind, friction,
+ *    unbalance and support, through spall_integrate with output sampling and through
+ *    spall_sim_run with Poincare sections;
+ *  - the reuse of the defect-window decisions against the full test on every evaluation
+ *    (SPALL_WINDOW_REUSE=0), bit for bit. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "models/phasor_impl.h"
+#include "spall/bearing.h"
+#include "spall/integrator.h"
+#include "spall/rotor2dof.h"
+#include "spall/sim.h"
+
+#define RPM(x) ((x) * 2.0 * M_PI / 60.0)
+
+enum { CFG_HEALTHY, CFG_OUTER, CFG_INNER2, CFG_FINITE, CFG_ELEMENT, CFG_FRICTION, CFG_N };
+static const char *const cfg_name[CFG_N] = {
+    "healthy", "outer 1 mm", "two inner 0.5 mm", "outer finite-size", "element", "friction+unbalance+support"};
+
+static void params(int cfg, double rpm, spall_rotor2dof_params *p)
+{
+    spall_bearing b;
+    spall_catalogue_find("6002", &b);
+    spall_rotor2dof_params_from_bearing(&b, RPM(rpm), 0.0, 7.055e9, p);
+    const spall_defect_profile *rect = spall_defect_profile_find("rectangular");
+    switch (cfg) {
+    case CFG_OUTER:
+        p->n_defects = 1;
+        p->defects[0].race = SPALL_SIDE_OUTER;
+        spall_defect_geom_init(&p->defects[0].geom, rect, SPALL_DROP_SEED000, 1e-3, INFINITY,
+                               0.5 * p->d, p->r_outer, SPALL_SIDE_OUTER);
+        break;
+    case CFG_INNER2:
+        p->n_defects = 2;
+        for (int k = 0; k < 2; k++) {
+            p->defects[k].race = SPALL_SIDE_INNER;
+            p->defects[k].centre = k * M_PI;
+            spall_defect_geom_init(&p->defects[k].geom, rect, SPALL_DROP_SEED000, 0.5e-3, INFINITY,
+                                   0.5 * p->d, p->r_inner, SPALL_SIDE_INNER);
+        }
+        break;
+    case CFG_FINITE:
+        p->n_defects = 1;
+        p->defects[0].race = SPALL_SIDE_OUTER;
+        spall_defect_geom_init(&p->defects[0].geom, rect, SPALL_DROP_FINITE, 1e-3, 20e-6,
+                               0.5 * p->d, p->r_outer, SPALL_SIDE_OUTER);
+        break;
+    case CFG_ELEMENT:
+        p->n_defects = 1;
+        p->defects[0].race = SPALL_SIDE_ELEMENT;
+        p->defects[0].element = 2;
+        spall_defect_geom_init(&p->defects[0].geom, rect, SPALL_DROP_SEED000, 0.5e-3, INFINITY,
+                               0.5 * p->d, 0.5 * p->d, SPALL_SIDE_ELEMENT);
+        break;
+    case CFG_FRICTION:
+        p->mu = 0.01;
+        p->ecc = 2e-6;
+        p->kx = p->ky = 1e6;
+        p->cx = p->cy = 50.0;
+        break;
+    default:
+        break;
+    }
+}
+
+/* rk4 from rest over n_steps of T/1000, sampling every 7.3 steps (off the step grid, so
+ * the stepper takes the steps that hold samples); returns a hash-free record: final
+ * state, the sampled x values' sum of bits as two doubles, and the rhs calls. */
+typedef struct run_rec {
+    double y[4];
+    double xs[64];
+    int nxs;
+    long calls, steps, fused;
+} run_rec;
+
+static int on_sample(double t, const double *y, void *user)
+{
+    (void)t;
+    run_rec *r = (run_rec *)user;
+    if (r->nxs < 64) r->xs[r->nxs] = y[0];
+    r->nxs++;
+    return 0;
+}
+
+static int integrate(int cfg, double rpm, long n_steps, int sample, run_rec *r)
+{
+    spall_rotor2dof_params p;
+    params(cfg, rpm, &p);
+    spall_model m;
+    if (spall_rotor2dof_create(&p, &m)) {
+        printf("create failed: %s\n", spall_last_error());
+        return 1;
+    }
+    const double T = 1.0 / m.freqs.bpfo, h = T / 1000.0;
+    spall_integrator_opts o = spall_integrator_opts_default();
+    o.h = h;
+    spall_integrator *w = NULL;
+    if (spall_integrator_create("rk4", 4, &o, &w)) return 1;
+    memset(r, 0, sizeof *r);
+    spall_status st = spall_integrate(w, &m.ode, 0.0, r->y, (double)n_steps * h,
+                                      sample ? 7.3 * h : 0.0, sample ? on_sample : NULL, r);
+    if (st) printf("integrate failed: %s\n", spall_last_error());
+    spall_counters c = spall_integrator_counters(w);
+    r->calls = c.rhs_calls;
+    r->steps = c.steps;
+    r->fused = c.fused_steps;
+    spall_integrator_free(w);
+    spall_model_destroy(&m);
+    return st != SPALL_OK;
+}
+
+static int same_bits(const double *a, const double *b, size_t n)
+{
+    return memcmp(a, b, n * sizeof *a) == 0;
+}
+
+static void compare_runs(int cfg, double rpm, long n_steps, int sample, const char *env,
+                         const char *what)
+{
+    run_rec a, b;
+    unsetenv("SPALL_FUSED");
+    unsetenv("SPALL_WINDOW_REUSE");
+    int ea = integrate(cfg, rpm, n_steps, sample, &a);
+    setenv(env, "0", 1);
+    int eb = integrate(cfg, rpm, n_steps, sample, &b);
+    unsetenv(env);
+    char nm[160], det[200];
+    snprintf(nm, sizeof nm, "%s, %s, %.0f rpm%s: final state", what, cfg_name[cfg], rpm,
+             sample ? ", sampled" : "");
+    snprintf(det, sizeof det, "x %.17g vs %.17g, y %.17g vs %.17g", a.y[0], b.y[0], a.y[1], b.y[1]);
+    CHECK_TRUE(nm, !ea && !eb && same_bits(a.y, b.y, 4), det);
+    if (sample) {
+        snprintf(nm, sizeof nm, "%s, %s: %d samples", what, cfg_name[cfg], a.nxs);
+        snprintf(det, sizeof det, "sample counts %d vs %d", a.nxs, b.nxs);
+        CHECK_TRUE(nm, a.nxs == b.nxs && same_bits(a.xs, b.xs, (size_t)(a.nxs < 64 ? a.nxs : 64)), det);
+    }
+    snprintf(nm, sizeof nm, "%s, %s: rhs calls", what, cfg_name[cfg]);
+    CHECK_INT(nm, b.calls, a.calls);
+    if (strcmp(env, "SPALL_FUSED") == 0) {
+        /* the comparison means something only if the fused kernel took the steps: all but
+         * the last one, and those that hold a sample (1 in 7.3) */
+        snprintf(nm, sizeof nm, "%s, %s: fused steps (of %ld) >= 85 %%; generic run: 0", what,
+                 cfg_name[cfg], a.steps);
+        snprintf(det, sizeof det, "fused %ld of %ld; generic run %ld", a.fused, a.steps, b.fused);
+        CHECK_TRUE(nm, a.fused >= 0.85 * (double)a.steps && b.fused == 0, det);
+    }
+}
+
+/* spall_sim_run (chunks at Poincare times off the grid, outputs every period) fused vs
+ * generic: the Poincare points and the statistics, bit for bit. */
+static void compare_sim(int cfg, double rpm)
+{
+    spall_sim_result r[2];
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass) setenv("SPALL_FUSED", "0", 1);
+        spall_rotor2dof_params p;
+        params(cfg, rpm, &p);
+        spall_model m;
+        spall_rotor2dof_create(&p, &m);
+        const double T = 1.0 / m.freqs.bpfo;
+        spall_sim_opts o = spall_sim_opts_default();
+        o.integrator = "rk4";
+        o.iopts.h = T / 1000.0;
+        o.t_end = 60 * T;
+        o.t_transient = 20 * T;
+        o.dt_out = T / 37.0;
+        o.n_sections = 1;
+        o.section_period[0] = m.period_shaft;
+        snprintf(o.section_name[0], sizeof o.section_name[0], "shaft");
+        if (spall_sim_run(&m, &o, NULL, &r[pass])) printf("sim failed: %s\n", spall_last_error());
+        spall_model_destroy(&m);
+        unsetenv("SPALL_FUSED");
+    }
+    char nm[160], det[160];
+    snprintf(nm, sizeof nm, "spall_sim_run, %s: Poincare points (%zu)", cfg_name[cfg], r[0].n_points[0]);
+    snprintf(det, sizeof det, "%zu vs %zu points", r[0].n_points[0], r[1].n_points[0]);
+    CHECK_TRUE(nm, r[0].n_points[0] == r[1].n_points[0] && r[0].n_points[0] > 0 &&
+                       same_bits(r[0].points[0], r[1].points[0], 4 * r[0].n_points[0]), det);
+    snprintf(nm, sizeof nm, "spall_sim_run, %s: RMS of x", cfg_name[cfg]);
+    snprintf(det, sizeof det, "%.17g vs %.17g", r[0].stats[0].rms, r[1].stats[0].rms);
+    CHECK_TRUE(nm, r[0].stats[0].rms == r[1].stats[0].rms, det);
+    spall_sim_result_free(&r[0]);
+    spall_sim_result_free(&r[1]);
+}
+
+int main(void)
+{
+    /* 1. phasor against cos/sin(phase0 + w t): the direct evaluation rounds its argument
+     * to about eps |w t|, the phasor its anchor's likewise; allow 8 eps (1 + |w t|) */
+    {
+        const double w = 1234.5678, ph0 = 0.3;
+        spall_phasor a, b;
+        spall_phasor_init(&a, w, ph0);
+        spall_phasor_init(&b, w, ph0);
+        double worst = 0.0;
+        int order_same = 1;
+        unsigned s = 12345u;
+        for (int i = 0; i < 200000; i++) {
+            /* times in [0, 100] s, queried in a scrambled order by b and in sequence by a */
+            double t = 100.0 * i / 200000.0;
+            s = s * 1103515245u + 12345u;
+            double tr = 100.0 * (double)(s >> 8) / 16777216.0;
+            double ca, sa, cb, sb, c2, s2;
+            spall_phasor_eval(&a, t, &ca, &sa);
+            double tol = 1.0 + fabs(w * t);
+            worst = fmax(worst, fmax(fabs(ca - cos(ph0 + w * t)), fabs(sa - sin(ph0 + w * t))) / tol);
+            spall_phasor_eval(&b, tr, &cb, &sb);
+            spall_phasor_eval(&a, tr, &c2, &s2);
+            order_same &= cb == c2 && sb == s2;
+        }
+        CHECK_TRUE("phasor: |error| / (1 + |w t|) <= 8 eps over 2e5 times in [0, 100] s",
+                   worst <= 8.0 * 2.220446049250313e-16, "");
+        printf("  phasor worst scaled error: %.3g eps (bound 8)\n", worst / 2.220446049250313e-16);
+        CHECK_TRUE("phasor: the value at a time does not depend on the queries before it", order_same, "");
+        spall_phasor z;
+        spall_phasor_init(&z, 0.0, 0.7);
+        double cz, sz;
+        spall_phasor_eval(&z, 3.0, &cz, &sz);
+        CHECK_CLOSE("phasor, w = 0: cos(phase0)", cos(0.7), cz, 1e-15);
+        spall_phasor_eval(&z, NAN, &cz, &sz);
+        CHECK_TRUE("phasor, t = NaN: NaN out, no crash", isnan(cz), "");
+    }
+    /* 2. fused RK4 = generic rk4, every configuration; 12000 rpm, 30 periods; one
+     * sampled run; one at a low speed */
+    for (int cfg = 0; cfg < CFG_N; cfg++) compare_runs(cfg, 12000.0, 30000, 0, "SPALL_FUSED", "fused vs generic rk4");
+    compare_runs(CFG_OUTER, 12000.0, 20000, 1, "SPALL_FUSED", "fused vs generic rk4");
+    compare_runs(CFG_INNER2, 3000.0, 20000, 1, "SPALL_FUSED", "fused vs generic rk4");
+    compare_sim(CFG_HEALTHY, 12000.0);
+    compare_sim(CFG_OUTER, 9000.0);
+    /* 3. window-decision reuse = full test on every evaluation */
+    compare_runs(CFG_OUTER, 12000.0, 30000, 1, "SPALL_WINDOW_REUSE", "window reuse vs full test");
+    compare_runs(CFG_INNER2, 7000.0, 30000, 0, "SPALL_WINDOW_REUSE", "window reuse vs full test");
+    return check_summary();
+}
