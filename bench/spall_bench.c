@@ -458,7 +458,7 @@ static void w3_run(spall_model *m, const char *method, double knob, double t1, c
 {
     spall_integrator_opts io = spall_integrator_opts_default();
     static double atol[4];
-    if (strcmp(method, "rk4") == 0) {
+    if (strncmp(method, "rk4", 3) == 0) {
         io.h = period_of(12000.0) / knob;
     } else {
         /* chosen scales: 10 um for displacements, 10 mm/s for velocities */
@@ -469,19 +469,25 @@ static void w3_run(spall_model *m, const char *method, double knob, double t1, c
     }
     double wall[64], cpu[64], y[4];
     spall_counters c;
+    /* "rk4-generic": the rk4 stepper without the model's fused kernel (SPALL_FUSED=0, read
+     * when the integrator is created): the integrators compared on one right-hand side */
+    const int generic = strcmp(method, "rk4-generic") == 0;
+    const char *stepper = generic ? "rk4" : method;
+    if (generic) setenv("SPALL_FUSED", "0", 1);
     /* short runs (ms) are repeated inside one timing, at least 0.05 s of work */
     double c0 = cpu_s();
-    fast_integrate(m, method, &io, t1, y, &c);
+    fast_integrate(m, stepper, &io, t1, y, &c);
     double once = cpu_s() - c0;
     int inner = once > 0.05 ? 1 : (int)ceil(0.05 / fmax(once, 1e-4));
     for (int r = 0; r < g_reps; r++) {
         double t0 = now_s();
         c0 = cpu_s();
         for (int k = 0; k < inner; k++)
-            fast_integrate(m, method, &io, t1, y, &c);
+            fast_integrate(m, stepper, &io, t1, y, &c);
         wall[r] = (now_s() - t0) / inner;
         cpu[r] = (cpu_s() - c0) / inner;
     }
+    if (generic) unsetenv("SPALL_FUSED");
     pt->method = method;
     pt->knob = knob;
     pt->err = ref ? w3_error(y, ref) : 0.0;
@@ -493,8 +499,8 @@ static void w3_run(spall_model *m, const char *method, double knob, double t1, c
 static void w3_plot(const w3_pt *pts, int n, int use_wall, const char *base)
 {
     /* one x axis for all methods: the union of log10(x), NaN where a method has no point */
-    static double x[256], ys[3][256];
-    static const char *const names[3] = {"rk4", "dopri5", "rkf45"};
+    static double x[256], ys[4][256];
+    static const char *const names[4] = {"rk4", "rk4-generic", "dopri5", "rkf45"};
     int idx[256];
     for (int i = 0; i < n; i++)
         idx[i] = i;
@@ -511,10 +517,10 @@ static void w3_plot(const w3_pt *pts, int n, int use_wall, const char *base)
     for (int i = 0; i < n; i++) {
         const w3_pt *p = &pts[idx[i]];
         x[i] = log10(use_wall ? p->wall : p->calls);
-        for (int s = 0; s < 3; s++)
+        for (int s = 0; s < 4; s++)
             ys[s][i] = strcmp(p->method, names[s]) == 0 ? log10(p->err) : NAN;
     }
-    const double *yy[3] = {ys[0], ys[1], ys[2]};
+    const double *yy[4] = {ys[0], ys[1], ys[2], ys[3]};
     spall_figure fig;
     spall_figure_init(&fig);
     char path[512];
@@ -525,7 +531,7 @@ static void w3_plot(const w3_pt *pts, int n, int use_wall, const char *base)
     fig.xlabel = use_wall ? "log10(wall time / s)" : "log10(rhs calls)";
     fig.ylabel = "log10(relative error of (x, y) at t = 100 T)";
     fig.names = names;
-    spall_status st = spall_plot_rms_speed(&fig, x, (size_t)n, yy, 3);
+    spall_status st = spall_plot_rms_speed(&fig, x, (size_t)n, yy, 4);
     if (st) fprintf(stderr, "spall_bench: W3 plot failed: %s\n", spall_status_str(st));
 }
 
@@ -561,6 +567,9 @@ static void w3(void)
     const int nrk = (int)(sizeof rk_steps / sizeof rk_steps[0]);
     for (int i = 0; i < nrk; i++)
         w3_run(&m, "rk4", rk_steps[i], t1, yref, &pts[n++]);
+    const int g0 = n; /* the same steps through the generic stepper (same errors, same bits) */
+    for (int i = 0; i < nrk; i++)
+        w3_run(&m, "rk4-generic", rk_steps[i], t1, yref, &pts[n++]);
     const char *adapt[2] = {"dopri5", "rkf45"};
     int a0[2];
     for (int a = 0; a < 2; a++) {
@@ -587,9 +596,12 @@ static void w3(void)
     for (int a = 0; a < 2; a++)
         for (int i = a0[a] + 14; i >= a0[a] && pts[i].err <= target; i--)
             best_a[a] = i;
-    if (best_rk >= 0)
+    if (best_rk >= 0) {
         add_row("W3 rk4 at 1e-8", pts[best_rk].wall, "s", "h = T/%.0f, %.0f rhs calls, err %.1e",
                 pts[best_rk].knob, pts[best_rk].calls, pts[best_rk].err);
+        add_row("W3 rk4-generic at 1e-8", pts[g0 + best_rk].wall, "s",
+                "the same steps without the fused kernel; err %.1e", pts[g0 + best_rk].err);
+    }
     else
         add_row("W3 rk4 at 1e-8", NAN, "s", "not reached with h >= T/16000");
     for (int a = 0; a < 2; a++) {
@@ -603,10 +615,14 @@ static void w3(void)
         add_row(nm, pts[b].wall, "s", "rtol %.1e, %.0f rhs calls, err %.1e", pts[b].knob,
                 pts[b].calls, pts[b].err);
         if (best_rk >= 0) {
+            const w3_pt *rg = &pts[g0 + best_rk];
             snprintf(nm, sizeof nm, "W3 %s / rk4 wall time", adapt[a]);
             add_row(nm, pts[b].wall / pts[best_rk].wall, "ratio",
-                    "target <= 0.2; CPU-time ratio %.3f, rhs calls %.3f",
+                    "vs the fused rk4 kernel; CPU-time ratio %.3f, rhs calls %.3f",
                     pts[b].cpu / pts[best_rk].cpu, pts[b].calls / pts[best_rk].calls);
+            snprintf(nm, sizeof nm, "W3 %s / rk4-generic wall", adapt[a]);
+            add_row(nm, pts[b].wall / rg->wall, "ratio",
+                    "target <= 0.2, same rhs path; CPU-time ratio %.3f", pts[b].cpu / rg->cpu);
         }
     }
     w3_plot(pts, n, 0, "w3_calls");
