@@ -5,6 +5,7 @@
  *    (SPALL_FUSED=0), bit for bit, with and without defects of every kind, friction,
  *    unbalance and support, through spall_integrate with output sampling and through
  *    spall_sim_run with Poincare sections;
+ *  - the fused kernel on the portable path (SPALL_KERNEL=scalar) against the AVX one;
  *  - the reuse of the defect-window decisions against the full test on every evaluation
  *    (SPALL_WINDOW_REUSE=0), bit for bit. */
 #include <math.h>
@@ -123,13 +124,14 @@ static int same_bits(const double *a, const double *b, size_t n)
 }
 
 static void compare_runs(int cfg, double rpm, long n_steps, int sample, const char *env,
-                         const char *what)
+                         const char *val, const char *what)
 {
     run_rec a, b;
     unsetenv("SPALL_FUSED");
     unsetenv("SPALL_WINDOW_REUSE");
+    unsetenv("SPALL_KERNEL");
     int ea = integrate(cfg, rpm, n_steps, sample, &a);
-    setenv(env, "0", 1);
+    setenv(env, val, 1);
     int eb = integrate(cfg, rpm, n_steps, sample, &b);
     unsetenv(env);
     char nm[160], det[200];
@@ -230,13 +232,19 @@ int main(void)
     }
     /* 2. fused RK4 = generic rk4, every configuration; 12000 rpm, 30 periods; one
      * sampled run; one at a low speed */
-    for (int cfg = 0; cfg < CFG_N; cfg++) compare_runs(cfg, 12000.0, 30000, 0, "SPALL_FUSED", "fused vs generic rk4");
-    compare_runs(CFG_OUTER, 12000.0, 20000, 1, "SPALL_FUSED", "fused vs generic rk4");
-    compare_runs(CFG_INNER2, 3000.0, 20000, 1, "SPALL_FUSED", "fused vs generic rk4");
+    for (int cfg = 0; cfg < CFG_N; cfg++)
+        compare_runs(cfg, 12000.0, 30000, 0, "SPALL_FUSED", "0", "fused vs generic rk4");
+    compare_runs(CFG_OUTER, 12000.0, 20000, 1, "SPALL_FUSED", "0", "fused vs generic rk4");
+    compare_runs(CFG_INNER2, 3000.0, 20000, 1, "SPALL_FUSED", "0", "fused vs generic rk4");
+    /* the fused kernel on the portable path (scalar ring kernel, C window fill) against the
+     * default (AVX where the CPU has it): the same bits, on a periodic case (healthy
+     * 12000 rpm, period-1) and with a defect */
+    compare_runs(CFG_HEALTHY, 12000.0, 30000, 0, "SPALL_KERNEL", "scalar", "portable vs default kernel");
+    compare_runs(CFG_OUTER, 12000.0, 30000, 1, "SPALL_KERNEL", "scalar", "portable vs default kernel");
     compare_sim(CFG_HEALTHY, 12000.0);
     compare_sim(CFG_OUTER, 9000.0);
     /* 3. window-decision reuse = full test on every evaluation */
-    compare_runs(CFG_OUTER, 12000.0, 30000, 1, "SPALL_WINDOW_REUSE", "window reuse vs full test");
-    compare_runs(CFG_INNER2, 7000.0, 30000, 0, "SPALL_WINDOW_REUSE", "window reuse vs full test");
+    compare_runs(CFG_OUTER, 12000.0, 30000, 1, "SPALL_WINDOW_REUSE", "0", "window reuse vs full test");
+    compare_runs(CFG_INNER2, 7000.0, 30000, 0, "SPALL_WINDOW_REUSE", "0", "window reuse vs full test");
     return check_summary();
 }
