@@ -72,9 +72,9 @@ static void params(int cfg, double rpm, spall_rotor2dof_params *p)
     }
 }
 
-/* rk4 from rest over n_steps of T/1000, sampling every 7.3 steps (off the step grid, so
- * the stepper takes the steps that hold samples); returns a hash-free record: final
- * state, the sampled x values' sum of bits as two doubles, and the rhs calls. */
+/* rk4 from rest over n_steps of T/1000, sampling every `sample` steps (0: none; 7.3 is
+ * off the step grid, 1 is every step end, as `spall simulate` samples by default);
+ * records the final state, the first 64 sampled x, the counters. */
 typedef struct run_rec {
     double y[4];
     double xs[64];
@@ -91,7 +91,7 @@ static int on_sample(double t, const double *y, void *user)
     return 0;
 }
 
-static int integrate(int cfg, double rpm, long n_steps, int sample, run_rec *r)
+static int integrate(int cfg, double rpm, long n_steps, double sample, run_rec *r)
 {
     spall_rotor2dof_params p;
     params(cfg, rpm, &p);
@@ -107,7 +107,7 @@ static int integrate(int cfg, double rpm, long n_steps, int sample, run_rec *r)
     if (spall_integrator_create("rk4", 4, &o, &w)) return 1;
     memset(r, 0, sizeof *r);
     spall_status st = spall_integrate(w, &m.ode, 0.0, r->y, (double)n_steps * h,
-                                      sample ? 7.3 * h : 0.0, sample ? on_sample : NULL, r);
+                                      sample * h, sample > 0 ? on_sample : NULL, r);
     if (st) printf("integrate failed: %s\n", spall_last_error());
     spall_counters c = spall_integrator_counters(w);
     r->calls = c.rhs_calls;
@@ -123,7 +123,7 @@ static int same_bits(const double *a, const double *b, size_t n)
     return memcmp(a, b, n * sizeof *a) == 0;
 }
 
-static void compare_runs(int cfg, double rpm, long n_steps, int sample, const char *env,
+static void compare_runs(int cfg, double rpm, long n_steps, double sample, const char *env,
                          const char *val, const char *what)
 {
     run_rec a, b;
@@ -135,11 +135,12 @@ static void compare_runs(int cfg, double rpm, long n_steps, int sample, const ch
     int eb = integrate(cfg, rpm, n_steps, sample, &b);
     unsetenv(env);
     char nm[160], det[200];
-    snprintf(nm, sizeof nm, "%s, %s, %.0f rpm%s: final state", what, cfg_name[cfg], rpm,
-             sample ? ", sampled" : "");
+    char smp[48] = "";
+    if (sample > 0) snprintf(smp, sizeof smp, ", sampled every %g steps", sample);
+    snprintf(nm, sizeof nm, "%s, %s, %.0f rpm%s: final state", what, cfg_name[cfg], rpm, smp);
     snprintf(det, sizeof det, "x %.17g vs %.17g, y %.17g vs %.17g", a.y[0], b.y[0], a.y[1], b.y[1]);
     CHECK_TRUE(nm, !ea && !eb && same_bits(a.y, b.y, 4), det);
-    if (sample) {
+    if (sample > 0) {
         snprintf(nm, sizeof nm, "%s, %s: %d samples", what, cfg_name[cfg], a.nxs);
         snprintf(det, sizeof det, "sample counts %d vs %d", a.nxs, b.nxs);
         CHECK_TRUE(nm, a.nxs == b.nxs && same_bits(a.xs, b.xs, (size_t)(a.nxs < 64 ? a.nxs : 64)), det);
@@ -148,7 +149,7 @@ static void compare_runs(int cfg, double rpm, long n_steps, int sample, const ch
     CHECK_INT(nm, b.calls, a.calls);
     if (strcmp(env, "SPALL_FUSED") == 0) {
         /* the comparison means something only if the fused kernel took the steps: all but
-         * the last one, and those that hold a sample (1 in 7.3) */
+         * the first and the last one */
         snprintf(nm, sizeof nm, "%s, %s: fused steps (of %ld) >= 85 %%; generic run: 0", what,
                  cfg_name[cfg], a.steps);
         snprintf(det, sizeof det, "fused %ld of %ld; generic run %ld", a.fused, a.steps, b.fused);
@@ -158,7 +159,7 @@ static void compare_runs(int cfg, double rpm, long n_steps, int sample, const ch
 
 /* spall_sim_run (chunks at Poincare times off the grid, outputs every period) fused vs
  * generic: the Poincare points and the statistics, bit for bit. */
-static void compare_sim(int cfg, double rpm)
+static void compare_sim(int cfg, double rpm, double out_per_step)
 {
     spall_sim_result r[2];
     for (int pass = 0; pass < 2; pass++) {
@@ -173,7 +174,7 @@ static void compare_sim(int cfg, double rpm)
         o.iopts.h = T / 1000.0;
         o.t_end = 60 * T;
         o.t_transient = 20 * T;
-        o.dt_out = T / 37.0;
+        o.dt_out = out_per_step * o.iopts.h;
         o.n_sections = 1;
         o.section_period[0] = m.period_shaft;
         snprintf(o.section_name[0], sizeof o.section_name[0], "shaft");
@@ -189,6 +190,12 @@ static void compare_sim(int cfg, double rpm)
     snprintf(nm, sizeof nm, "spall_sim_run, %s: RMS of x", cfg_name[cfg]);
     snprintf(det, sizeof det, "%.17g vs %.17g", r[0].stats[0].rms, r[1].stats[0].rms);
     CHECK_TRUE(nm, r[0].stats[0].rms == r[1].stats[0].rms, det);
+    snprintf(nm, sizeof nm, "spall_sim_run, %s, output every %.3g steps: fused steps >= 80 %%", cfg_name[cfg],
+             out_per_step);
+    snprintf(det, sizeof det, "fused %ld of %ld steps; generic run %ld", r[0].counters.fused_steps,
+             r[0].counters.steps, r[1].counters.fused_steps);
+    CHECK_TRUE(nm, r[0].counters.fused_steps >= 0.8 * (double)r[0].counters.steps &&
+                       r[1].counters.fused_steps == 0, det);
     spall_sim_result_free(&r[0]);
     spall_sim_result_free(&r[1]);
 }
@@ -234,17 +241,20 @@ int main(void)
      * sampled run; one at a low speed */
     for (int cfg = 0; cfg < CFG_N; cfg++)
         compare_runs(cfg, 12000.0, 30000, 0, "SPALL_FUSED", "0", "fused vs generic rk4");
-    compare_runs(CFG_OUTER, 12000.0, 20000, 1, "SPALL_FUSED", "0", "fused vs generic rk4");
-    compare_runs(CFG_INNER2, 3000.0, 20000, 1, "SPALL_FUSED", "0", "fused vs generic rk4");
+    compare_runs(CFG_OUTER, 12000.0, 20000, 7.3, "SPALL_FUSED", "0", "fused vs generic rk4");
+    compare_runs(CFG_INNER2, 3000.0, 20000, 7.3, "SPALL_FUSED", "0", "fused vs generic rk4");
+    compare_runs(CFG_OUTER, 12000.0, 20000, 1.0, "SPALL_FUSED", "0", "fused vs generic rk4");
+    compare_runs(CFG_FINITE, 12000.0, 20000, 2.0, "SPALL_FUSED", "0", "fused vs generic rk4");
     /* the fused kernel on the portable path (scalar ring kernel, C window fill) against the
      * default (AVX where the CPU has it): the same bits, on a periodic case (healthy
      * 12000 rpm, period-1) and with a defect */
     compare_runs(CFG_HEALTHY, 12000.0, 30000, 0, "SPALL_KERNEL", "scalar", "portable vs default kernel");
-    compare_runs(CFG_OUTER, 12000.0, 30000, 1, "SPALL_KERNEL", "scalar", "portable vs default kernel");
-    compare_sim(CFG_HEALTHY, 12000.0);
-    compare_sim(CFG_OUTER, 9000.0);
+    compare_runs(CFG_OUTER, 12000.0, 30000, 7.3, "SPALL_KERNEL", "scalar", "portable vs default kernel");
+    compare_sim(CFG_HEALTHY, 12000.0, 1000.0 / 37.0);
+    compare_sim(CFG_OUTER, 9000.0, 1000.0 / 37.0);
+    compare_sim(CFG_OUTER, 12000.0, 1.0); /* spall simulate's default: a sample every step */
     /* 3. window-decision reuse = full test on every evaluation */
-    compare_runs(CFG_OUTER, 12000.0, 30000, 1, "SPALL_WINDOW_REUSE", "0", "window reuse vs full test");
+    compare_runs(CFG_OUTER, 12000.0, 30000, 7.3, "SPALL_WINDOW_REUSE", "0", "window reuse vs full test");
     compare_runs(CFG_INNER2, 7000.0, 30000, 0, "SPALL_WINDOW_REUSE", "0", "window reuse vs full test");
     return check_summary();
 }

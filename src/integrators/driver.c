@@ -82,6 +82,58 @@ static spall_status emit_samples(spall_integrator *w, double t0, double dt_out, 
     return SPALL_OK;
 }
 
+/* The plain steps of a fused run (spall_rk4_fused_fn): as many as fit before the step
+ * that holds the next output sample, then that step alone with its dense output (cubic
+ * Hermite from y0, y1, f0, f1: the rk4 stepper's), and its samples; again, until the
+ * kernel stops (a landing step, a non-finite or out-of-bound state, the work limit). The
+ * stepper's bookkeeping is kept as its own steps leave it (t_prev, h_last, the derivative
+ * at the end), so the next stepper step and dense queries see no difference. */
+static spall_status fused_steps(spall_integrator *w, const spall_ode *sys, double *t, double *y,
+                                double t0, double t1, double dt_out, long *k_out, long *work,
+                                spall_sample_fn sample, void *user)
+{
+    const size_t n = w->n;
+    const double h = w->opts.h;
+    for (;;) {
+        long room = w->opts.max_steps > 0 ? w->opts.max_steps - *work : LONG_MAX;
+        if (room <= 0) return SPALL_OK;
+        double t_before = dt_out > 0.0 ? t0 + (double)*k_out * dt_out : INFINITY;
+        long nf = sys->rk4_fused(sys->ctx, t, y, w->k[0], h, t1, t_before, room);
+        *work += nf;
+        w->c.steps += nf;
+        w->c.fused_steps += nf;
+        w->c.rhs_calls += 4 * nf;
+        if (nf > 0) {
+            w->have_step = 0; /* the dense output of these steps is not kept */
+            w->landed_disc = 0;
+        }
+        room -= nf;
+        if (dt_out <= 0.0 || room <= 0 || nf < 0) break;
+        /* the step that holds the sample, with its dense output */
+        const double ta = *t;
+        memcpy(w->yerr, y, n * sizeof *y);       /* y0 (yerr is free: rk4 has no estimate) */
+        memcpy(w->kend, w->k[0], n * sizeof *y); /* f0 */
+        long n1 = sys->rk4_fused(sys->ctx, t, y, w->k[0], h, t1, INFINITY, 1);
+        if (n1 != 1) break;
+        (*work)++;
+        w->c.steps++;
+        w->c.fused_steps++;
+        w->c.rhs_calls += 4;
+        spall_erk_hermite_set_n(w, w->yerr, y, w->kend, w->k[0], h, n);
+        w->t_prev = ta;
+        w->h_last = *t - ta;
+        w->have_step = 1;
+        w->landed_disc = 0;
+        w->t_cur = *t;
+        memcpy(w->ycur, y, n * sizeof *y);
+        spall_status s = emit_samples(w, t0, dt_out, k_out, *t, 0, t1, y, sample, user);
+        if (s != SPALL_OK) return s;
+    }
+    w->t_cur = *t;
+    memcpy(w->ycur, y, n * sizeof *y);
+    return SPALL_OK;
+}
+
 /* Steps: validate; sample t0; loop { one step; events: earliest sign change of any g_k
  * in the step, located on the dense output, the state moved back there and the cached
  * derivative dropped; emit the grid samples that the step covers } ; time the run. */
@@ -147,22 +199,9 @@ spall_status spall_integrate(spall_integrator *w, const spall_ode *sys, double t
     while (t < t1) {
         if (fusable && w->f_valid && !w->after_edge && w->fixed_pending == 0.0 && t == w->t_cur &&
             memcmp(y, w->ycur, w->n * sizeof *y) == 0) {
-            /* stop before the step that holds the next output sample: the stepper takes it,
-             * so that its dense output is there */
-            double t_before = sampling ? t0 + (double)k_out * dt_out : INFINITY;
-            long room = w->opts.max_steps > 0 ? w->opts.max_steps - work : LONG_MAX;
-            long nf = room > 0 ? sys->rk4_fused(sys->ctx, &t, y, w->k[0], w->opts.h, t1, t_before, room) : 0;
-            if (nf > 0) {
-                work += nf;
-                w->c.steps += nf;
-                w->c.fused_steps += nf;
-                w->c.rhs_calls += 4 * nf;
-                w->t_cur = t;
-                memcpy(w->ycur, y, w->n * sizeof *y);
-                w->have_step = 0; /* the dense output of a fused step is not kept */
-                w->landed_disc = 0;
-                if (!(t < t1)) break;
-            }
+            s = fused_steps(w, sys, &t, y, t0, t1, sampling ? dt_out : 0.0, &k_out, &work, sample, user);
+            if (s != SPALL_OK) goto done;
+            if (!(t < t1)) break;
         }
         if (w->opts.max_steps > 0 && work >= w->opts.max_steps) {
             s = SPALL_ERROR(SPALL_ESTEP, "max_steps = %ld steps reached at t = %.12g s before t1 = %.12g s",

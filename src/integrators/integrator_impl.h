@@ -92,16 +92,23 @@ int spall_erk_attempt(spall_integrator *w, const spall_ode *sys, double t, const
 
 /* spall_erk_hermite_prepare for a state of size n (n a constant where it is inlined, so
  * that the loop unrolls; the operations are the same). */
-SPALL_ALWAYS_INLINE void spall_erk_hermite_prepare_n(spall_integrator *w, const double *y0,
-                                                     const double *y1, const double *fend, double h,
-                                                     const size_t n)
+SPALL_ALWAYS_INLINE void spall_erk_hermite_set_n(spall_integrator *w, const double *y0,
+                                                 const double *y1, const double *f0,
+                                                 const double *fend, double h, const size_t n)
 {
     for (size_t m = 0; m < n; m++) {
         w->dens[0][m] = y0[m];
         w->dens[1][m] = y1[m] - y0[m];
-        w->dens[2][m] = h * w->k[0][m];
+        w->dens[2][m] = h * f0[m];
         w->dens[3][m] = h * fend[m];
     }
+}
+
+SPALL_ALWAYS_INLINE void spall_erk_hermite_prepare_n(spall_integrator *w, const double *y0,
+                                                     const double *y1, const double *fend, double h,
+                                                     const size_t n)
+{
+    spall_erk_hermite_set_n(w, y0, y1, w->k[0], fend, h, n);
 }
 
 /* The generic engine's attempt (see spall_erk_attempt). A stepper passes its own static
