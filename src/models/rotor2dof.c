@@ -53,6 +53,7 @@ typedef struct rotor2dof {
     double wref_a1[SPALL_ROTOR2DOF_MAX_DEFECTS], wref_margin[SPALL_ROTOR2DOF_MAX_DEFECTS];
     double wref_drop[SPALL_RING_MAX];
     tslot fslot[2];                /* the fused kernel's: half step, step end         */
+    int fs_half;                   /* index of the half-step slot in fslot            */
     spall_output_info *out;
     size_t n_out;
 } rotor2dof;
@@ -191,7 +192,8 @@ static int outputs(spall_model *mm, double t, const double *y, double *out)
     out[4] = dy[IVX];
     out[5] = dy[IVY];
     /* total bearing force on the shaft, from the element loads */
-    double phi1 = m->p.phase0 + m->p.omega_c * t, c = cos(phi1), s = sin(phi1), qx = 0, qy = 0;
+    /* element 1's azimuth from the slot that rhs() just filled for t (no libm call) */
+    double c = m->slot.c, s = m->slot.s, qx = 0, qy = 0;
     for (int j = 0; j < m->p.z; j++) {
         qx += m->Q[j] * c;
         qy += m->Q[j] * s;

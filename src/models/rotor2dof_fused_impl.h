@@ -53,7 +53,7 @@ R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double 
     double t = *tp, Y[NSTATE], K0[NSTATE], k1[NSTATE], k2[NSTATE], k3[NSTATE], ke[NSTATE];
     double a[NSTATE], yn[NSTATE], Qs[SPALL_RING_MAX];
     int nl;
-    tslot *sh = &m->fslot[0], *se = &m->fslot[1];
+    tslot *sh = &m->fslot[m->fs_half], *se = &m->fslot[1 - m->fs_half];
     memcpy(Y, y, sizeof Y);
     memcpy(K0, k0, sizeof K0);
     long n = 0;
@@ -105,11 +105,7 @@ R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double 
         n++;
     }
     /* the slots stay valid (pure functions of the time): keep them for the next call */
-    if (sh != &m->fslot[0]) {
-        tslot tmp = m->fslot[0];
-        m->fslot[0] = m->fslot[1];
-        m->fslot[1] = tmp;
-    }
+    m->fs_half = (int)(sh - m->fslot); /* which slot is the next half step's */
     *tp = t;
     memcpy(y, Y, sizeof Y);
     memcpy(k0, K0, sizeof K0);

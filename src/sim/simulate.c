@@ -30,6 +30,7 @@ typedef struct run_ctx {
     double *wmean, *wm2;  /* Welford accumulators              */
     double last_t;        /* last emitted sample time          */
     long next_k;          /* index of the next grid sample     */
+    int sampling;         /* a chunk has taken samples         */
     spall_status sink_status;
 } run_ctx;
 
@@ -57,7 +58,7 @@ static int on_sample(double t, const double *y, void *user)
     }
     spall_sim_result *r = c->r;
     r->n_samples++;
-    double nn = (double)r->n_samples;
+    double nn = (double)r->n_samples, inv_nn = 1.0 / nn;
     for (size_t i = 0; i < n; i++) {
         double v = c->out[i];
         spall_sim_stats *s = &r->stats[i];
@@ -68,7 +69,7 @@ static int on_sample(double t, const double *y, void *user)
             if (v > s->max) s->max = v;
         }
         double d = v - c->wmean[i];
-        c->wmean[i] += d / nn;
+        c->wmean[i] += d * inv_nn; /* Welford; one division per sample, not per output */
         c->wm2[i] += d * (v - c->wmean[i]);
     }
     if (c->sink && c->sink->sample) {
@@ -206,6 +207,15 @@ spall_status spall_sim_run(spall_model *m, const spall_sim_opts *o, const spall_
         }
         double kk = floor(t / o->dt_out + 0.5);
         int on_grid = fabs(t - kk * o->dt_out) <= 1e-6 * o->dt_out;
+        /* chunks that end before the transient does take no samples (on_sample would drop
+         * them all), so that the integrator's fast paths run undisturbed; the sample count
+         * starts at the first chunk that reaches the kept window */
+        if (on_grid && t1 < o->t_transient - 1e-12 * fmax(1.0, t1)) {
+            on_grid = 0;
+        } else if (on_grid && !c.sampling) {
+            c.sampling = 1;
+            c.next_k = (long)kk;
+        }
         if (t1 > t) {
             st = spall_integrate(w, &m->ode, t, y, t1, on_grid ? o->dt_out : 0.0,
                                  on_grid ? on_sample : NULL, &c);
