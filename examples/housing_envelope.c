@@ -70,7 +70,7 @@ int main(int argc, char **argv)
     for (size_t i = 0; i < m.n_outputs; i++)
         if (strcmp(m.outputs[i].name, "a_sensor") == 0) c.ch = (int)i;
     c.x = malloc(c.cap * sizeof *c.x);
-    spall_sim_sink s = {sample, &c};
+    spall_sim_sink s = {sample, &c, NULL};
     spall_sim_result r;
     st = spall_sim_run(&m, &o, &s, &r);
     if (st) {

@@ -48,7 +48,7 @@ static spall_status run(spall_model *m, double t_end, double dt, const double *y
     o.iopts.rtol = 1e-9;
     o.iopts.atol = 1e-15;
     o.y0 = y0;
-    spall_sim_sink s = {rec_sample, r};
+    spall_sim_sink s = {rec_sample, r, NULL};
     spall_sim_result res;
     spall_status st = spall_sim_run(m, &o, &s, &res);
     if (st) printf("sim failed: %s\n", spall_last_error());

@@ -58,7 +58,7 @@ static void one(const char *file, int expect)
     for (size_t i = 0; i < m.n_outputs; i++)
         if (strcmp(m.outputs[i].name, "a_sensor") == 0) c.ch = (int)i;
     c.x = malloc(c.cap * sizeof *c.x);
-    spall_sim_sink s = {sample, &c};
+    spall_sim_sink s = {sample, &c, NULL};
     spall_sim_result r;
     st = spall_sim_run(&m, &o, &s, &r);
     printf("  %s: %zu samples at %.0f Hz, %ld steps\n", file, c.n, fs_sim, r.counters.steps);

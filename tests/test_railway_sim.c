@@ -43,7 +43,7 @@ static int run(spall_railway_params *p, double t_end, double t_tr, size_t chan, 
     r->x = calloc(r->cap, sizeof(double));
     r->n = 0;
     r->chan = chan;
-    spall_sim_sink s = {sink_fn, r};
+    spall_sim_sink s = {sink_fn, r, NULL};
     spall_sim_result res;
     memset(&res, 0, sizeof res);
     spall_status st = spall_sim_run(&m, &o, &s, &res);

@@ -5,7 +5,10 @@
  * uniform grid to a sink (so memory does not grow with the duration), accumulates
  * steady-state statistics of every output, and records stroboscopic Poincaré points at
  * each requested period. The integration is chunked at the Poincaré times, so the
- * points are exact states, not interpolations. */
+ * points are exact states, not interpolations. Every steady-state Poincaré point goes to
+ * the sink's point callback as it is taken; the result keeps only the last
+ * points_window of each section (a bounded window), so memory does not grow with the
+ * duration either. */
 #ifndef SPALL_SIM_H
 #define SPALL_SIM_H
 
@@ -22,6 +25,14 @@ extern "C" {
 
 #define SPALL_SIM_MAX_SECTIONS 4
 
+/* Default number of Poincaré points kept per section in the result (the last ones).
+ * Chosen: 4096 = 64 x the largest period-n that spall_motion_classify looks for by
+ * default (max_period 64), i.e. 64 repetitions of the longest period for period
+ * detection, its "settled second half" and "transient quarters" tests, and enough
+ * neighbours for its Rosenstein estimate, whose O(n^2) search it also bounds. At 4
+ * states this is 128 kB a section. */
+#define SPALL_SIM_POINTS_WINDOW ((size_t)4096)
+
 typedef struct spall_sim_opts {
     const char *integrator;        /* registry name ("rk4", "dopri5")               */
     spall_integrator_opts iopts;   /* step / tolerances                             */
@@ -32,6 +43,9 @@ typedef struct spall_sim_opts {
     double section_period[SPALL_SIM_MAX_SECTIONS]; /* stroboscopic periods, s       */
     char section_name[SPALL_SIM_MAX_SECTIONS][16]; /* "ballpass", "shaft", ...      */
     const double *y0;              /* initial state, or NULL for the model's own    */
+    size_t points_window;          /* Poincaré points kept per section in the result
+                                      (the last ones): 0 = SPALL_SIM_POINTS_WINDOW,
+                                      SIZE_MAX = every point (grows with the duration) */
     volatile int *stop_flag;       /* optional: set non-zero (e.g. by SIGINT) to stop
                                       cleanly; the result is then marked partial    */
     void (*progress)(double t, double t_end, void *user); /* optional, called per chunk */
@@ -44,6 +58,11 @@ typedef struct spall_sim_sink {
      * (the sink reports it through SPALL_ERROR and the run stops with that status) */
     spall_status (*sample)(void *user, double t, const double *out, size_t n);
     void *user;
+    /* optional (may be NULL): called once per steady-state Poincaré point, in time order
+     * within a section, with the section index, its time k*T (s) and the n_state state
+     * values; non-zero = error, as for sample. Every point is streamed, also those that
+     * the result's bounded window no longer holds. */
+    spall_status (*point)(void *user, size_t section, double t, const double *y, size_t n_state);
 } spall_sim_sink;
 
 /* Steady-state statistics of one output. */
@@ -60,8 +79,14 @@ typedef struct spall_sim_result {
     size_t n_sections;
     char section_name[SPALL_SIM_MAX_SECTIONS][16];
     double section_period[SPALL_SIM_MAX_SECTIONS];
-    size_t n_points[SPALL_SIM_MAX_SECTIONS];   /* steady-state Poincaré points       */
-    double *points[SPALL_SIM_MAX_SECTIONS];    /* owned, n_points x n_state, row-major */
+    size_t n_points[SPALL_SIM_MAX_SECTIONS];   /* Poincaré points kept: the last
+                                                  min(n_points_total, points_window)  */
+    size_t n_points_total[SPALL_SIM_MAX_SECTIONS]; /* steady-state Poincaré points taken
+                                                  (and streamed to sink->point); the
+                                                  first kept one is point number
+                                                  n_points_total - n_points (from 0)  */
+    double *points[SPALL_SIM_MAX_SECTIONS];    /* owned, n_points x n_state, row-major,
+                                                  in time order                       */
     double t_final;                /* time reached                                  */
     double *y_final;               /* owned, n_state: state at t_final              */
     int partial;                   /* 1 when stopped early (stop_flag)              */

@@ -1,11 +1,12 @@
 /* spall CLI: one simulation run and its result folder.
  *
  *   DIR/timeseries.csv, DIR/timeseries.mat   every model output on the sample grid
- *   DIR/poincare_<section>.csv               Poincaré points (state) of each section
+ *   DIR/poincare_<section>.csv               Poincaré points (state) of each section: every
+ *                                            steady-state point, streamed as it is taken
  *   DIR/sensor.csv, DIR/sensor.mat           housing model: the sensor channel (anti-alias,
  *                                            decimation, noise) that the analysis uses
  *   DIR/summary.json                         case echo, frequencies, counters, statistics,
- *                                            Poincaré points, motion type (written last)
+ *                                            the last Poincaré points, motion type (written last)
  *   DIR/<figure>.png and .svg, report.html   figures and the report (unless --no-plots)
  */
 #include <math.h>
@@ -28,9 +29,12 @@
 
 /* On top of the writer, the sink keeps bounded ring buffers: the last `cap` samples of
  * the analysis channel (for spectra and diagnosis) and the last `pcap` samples of every
- * output (for the figures). Memory does not grow with the duration. */
+ * output (for the figures). The Poincaré points stream to one table writer per section
+ * (sink_point), and the simulator keeps only its bounded window of them
+ * (SPALL_SIM_POINTS_WINDOW). Memory does not grow with the duration. */
 #define ANALYSIS_CAP ((size_t)1 << 17) /* 2^17 samples: the analysis pipeline needs ~150 bytes a sample */
 #define PLOT_CAP ((size_t)20000)
+#define JSON_POINTS ((size_t)200) /* Poincaré points listed in summary.json per section (the last; chosen) */
 
 typedef struct sink_state {
     spall_table_writer *w;
@@ -40,6 +44,7 @@ typedef struct sink_state {
     size_t nout;      /* outputs per sample                           */
     double *pbuf;     /* ring buffer: pcap rows of (t, outputs)       */
     size_t pcap;
+    spall_table_writer *pw[SPALL_SIM_MAX_SECTIONS]; /* poincare_<section>.csv  */
 } sink_state;
 
 static spall_status sink_sample(void *user, double t, const double *out, size_t n)
@@ -53,6 +58,16 @@ static spall_status sink_sample(void *user, double t, const double *out, size_t 
     }
     s->n++;
     return s->w ? spall_ts_writer_append(s->w, t, out) : SPALL_OK;
+}
+
+/* One Poincaré point: a row of its section's table (the first min(n_state, 16) states,
+ * the columns of poincare_table_create). */
+static spall_status sink_point(void *user, size_t sec, double t, const double *y, size_t n_state)
+{
+    (void)t;
+    (void)n_state;
+    sink_state *s = (sink_state *)user;
+    return s->pw[sec] ? spall_table_writer_row(s->pw[sec], y) : SPALL_OK;
 }
 
 /* The ring buffer in time order: copies the last min(n, cap) entries of a ring of
@@ -137,35 +152,36 @@ static cJSON *counters_json(const spall_counters *k)
     return o;
 }
 
-/* Write the Poincaré points of each section as a table. */
-static spall_status write_poincare(spall_outdir *d, const spall_model *m, const spall_sim_result *r)
+/* One streaming table per Poincaré section, DIR/poincare_<section>.csv: a column per
+ * state (at most 16), a row per steady-state point (sink_point). */
+static spall_status poincare_tables_create(spall_outdir *d, const spall_model *m,
+                                           const spall_sim_opts *so, sink_state *ss)
 {
-    for (size_t k = 0; k < r->n_sections; k++) {
-        if (!r->n_points[k]) continue;
+    spall_column cols[16];
+    size_t nc = m->n_state < 16 ? m->n_state : 16;
+    for (size_t i = 0; i < nc; i++) {
+        cols[i].name = m->state_names[i];
+        cols[i].unit = m->state_units[i];
+    }
+    for (size_t k = 0; k < so->n_sections; k++) {
         char base[48];
-        snprintf(base, sizeof base, "poincare_%s", r->section_name[k]);
-        spall_column cols[16];
-        size_t nc = m->n_state < 16 ? m->n_state : 16;
-        for (size_t i = 0; i < nc; i++) {
-            cols[i].name = m->state_names[i];
-            cols[i].unit = m->state_units[i];
-        }
-        const double **data = calloc(nc, sizeof *data);
-        double *colbuf = calloc(nc * r->n_points[k], sizeof *colbuf);
-        if (!data || !colbuf) {
-            free(data);
-            free(colbuf);
-            return SPALL_ERROR(SPALL_ENOMEM, "out of memory");
-        }
-        for (size_t i = 0; i < nc; i++) {
-            for (size_t p = 0; p < r->n_points[k]; p++)
-                colbuf[i * r->n_points[k] + p] = r->points[k][p * r->n_state + i];
-            data[i] = colbuf + i * r->n_points[k];
-        }
-        spall_status st = spall_table_write(d, base, SPALL_OUT_CSV, nc, cols, r->n_points[k],
-                                            (const double *const *)data);
-        free(data);
-        free(colbuf);
+        snprintf(base, sizeof base, "poincare_%s", so->section_name[k]);
+        spall_status st = spall_table_writer_create(d, base, SPALL_OUT_CSV, nc, cols, &ss->pw[k]);
+        if (st) return st;
+    }
+    return SPALL_OK;
+}
+
+/* Commit the Poincaré tables; a section with no steady-state point writes no file (its
+ * writer is freed, which removes its temporary). */
+static spall_status poincare_tables_commit(const spall_sim_result *r, sink_state *ss)
+{
+    for (size_t k = 0; k < SPALL_SIM_MAX_SECTIONS; k++) {
+        if (!ss->pw[k]) continue;
+        spall_status st = k < r->n_sections && r->n_points_total[k] ? spall_table_writer_commit(ss->pw[k])
+                                                                    : SPALL_OK;
+        spall_table_writer_free(ss->pw[k]);
+        ss->pw[k] = NULL;
         if (st) return st;
     }
     return SPALL_OK;
@@ -354,14 +370,16 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
         st = SPALL_ERROR(SPALL_ENOMEM, "out of memory");
         goto fail;
     }
-    spall_sim_sink sink = {sink_sample, &ss};
+    st = poincare_tables_create(d, &m, &so, &ss);
+    if (st) goto fail;
+    spall_sim_sink sink = {sink_sample, &ss, sink_point};
     st = spall_sim_run(&m, &so, &sink, &r);
     if (st) goto fail;
     if (ss.w) {
         st = r.partial ? spall_table_writer_commit_partial(ss.w) : spall_table_writer_commit(ss.w);
         if (st) goto fail;
     }
-    st = write_poincare(d, &m, &r);
+    st = poincare_tables_commit(&r, &ss);
     if (st) goto fail;
 
     root = cJSON_CreateObject();
@@ -392,9 +410,12 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
     for (size_t k = 0; k < r.n_sections; k++) {
         cJSON *sec = cJSON_AddObjectToObject(pc, r.section_name[k]);
         cli_json_num(sec, "period_s", r.section_period[k]);
-        cJSON_AddNumberToObject(sec, "count", (double)r.n_points[k]);
+        /* count: every steady-state point (all in poincare_<section>.csv); points: the
+         * last `listed` of them (at most JSON_POINTS) */
+        cJSON_AddNumberToObject(sec, "count", (double)r.n_points_total[k]);
+        size_t first = r.n_points[k] > JSON_POINTS ? r.n_points[k] - JSON_POINTS : 0;
+        cJSON_AddNumberToObject(sec, "listed", (double)(r.n_points[k] - first));
         cJSON *pts = cJSON_AddArrayToObject(sec, "points");
-        size_t first = r.n_points[k] > 200 ? r.n_points[k] - 200 : 0; /* the last 200 in JSON */
         for (size_t p = first; p < r.n_points[k]; p++) {
             cJSON *row = cJSON_CreateDoubleArray(r.points[k] + p * r.n_state, (int)r.n_state);
             cJSON_AddItemToArray(pts, row);
@@ -479,6 +500,10 @@ fail:
     rc = cli_fail("simulate", st);
     if (ss.w) spall_table_writer_free(ss.w);
     ss.w = NULL;
+    for (size_t k = 0; k < SPALL_SIM_MAX_SECTIONS; k++) {
+        spall_table_writer_free(ss.pw[k]);
+        ss.pw[k] = NULL;
+    }
     spall_outdir_abort(d);
     d = NULL;
 done:

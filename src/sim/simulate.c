@@ -5,7 +5,10 @@
  * them, so that the Poincaré states are exact; 3. in each chunk the integrator driver
  * samples the outputs on the global grid k*dt_out; samples at or after t_transient go
  * to the sink and into running statistics (Welford); 4. the final state is kept, so
- * that continuation sweeps can start the next point from it. */
+ * that continuation sweeps can start the next point from it; 5. each steady-state
+ * Poincaré point goes to the sink's point callback as it is taken (the CLI streams it to
+ * poincare_<section>.csv) and into a bounded window of the last points_window points of
+ * its section, so memory does not grow with the duration. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -82,18 +85,57 @@ static int on_sample(double t, const double *y, void *user)
     return 0;
 }
 
-static spall_status push_point(spall_sim_result *r, size_t sec, const double *y, size_t *cap)
+/* Keep one Poincaré point in the bounded window of its section: a buffer that grows by
+ * doubling (from 256 rows) up to `window` rows, then a ring that overwrites its oldest
+ * row (row n_points_total % window). The ring is put back in time order at the end of
+ * the run (window_unroll). */
+static spall_status push_point(spall_sim_result *r, size_t sec, const double *y, size_t *cap,
+                               size_t window)
 {
-    if (r->n_points[sec] == cap[sec]) {
-        size_t nc = cap[sec] ? 2 * cap[sec] : 256;
-        double *p = realloc(r->points[sec], nc * r->n_state * sizeof *p);
-        if (!p) return SPALL_ERROR(SPALL_ENOMEM, "out of memory storing Poincare points");
-        r->points[sec] = p;
-        cap[sec] = nc;
+    const size_t n = r->n_state;
+    if (r->n_points[sec] < window) {
+        if (r->n_points[sec] == cap[sec]) {
+            size_t nc = cap[sec] ? 2 * cap[sec] : 256;
+            if (nc > window || nc < cap[sec]) nc = window;
+            double *p = realloc(r->points[sec], nc * n * sizeof *p);
+            if (!p) return SPALL_ERROR(SPALL_ENOMEM, "out of memory storing Poincare points");
+            r->points[sec] = p;
+            cap[sec] = nc;
+        }
+        memcpy(r->points[sec] + r->n_points[sec] * n, y, n * sizeof *y);
+        r->n_points[sec]++;
+    } else {
+        memcpy(r->points[sec] + (r->n_points_total[sec] % window) * n, y, n * sizeof *y);
     }
-    memcpy(r->points[sec] + r->n_points[sec] * r->n_state, y, r->n_state * sizeof *y);
-    r->n_points[sec]++;
+    r->n_points_total[sec]++;
     return SPALL_OK;
+}
+
+/* Reverse rows [a, b) of a row-major array of width n, in place. */
+static void reverse_rows(double *p, size_t a, size_t b, size_t n)
+{
+    while (b > a + 1) {
+        b--;
+        for (size_t j = 0; j < n; j++) {
+            double t = p[a * n + j];
+            p[a * n + j] = p[b * n + j];
+            p[b * n + j] = t;
+        }
+        a++;
+    }
+}
+
+/* Put a full ring back in time order: its oldest row is row n_points_total % window, so
+ * the rows are rotated left by that many, in place by three reversals (no allocation). */
+static void window_unroll(spall_sim_result *r, size_t sec, size_t window)
+{
+    const size_t cnt = r->n_points[sec];
+    if (r->n_points_total[sec] <= window || cnt != window) return;
+    const size_t k = r->n_points_total[sec] % window;
+    if (k == 0) return;
+    reverse_rows(r->points[sec], 0, k, r->n_state);
+    reverse_rows(r->points[sec], k, cnt, r->n_state);
+    reverse_rows(r->points[sec], 0, cnt, r->n_state);
 }
 
 spall_status spall_sim_run(spall_model *m, const spall_sim_opts *o, const spall_sim_sink *sink,
@@ -154,6 +196,7 @@ spall_status spall_sim_run(spall_model *m, const spall_sim_opts *o, const spall_
     c.last_t = -INFINITY;
     c.next_k = 0;
     size_t cap[SPALL_SIM_MAX_SECTIONS] = {0};
+    const size_t window = o->points_window ? o->points_window : SPALL_SIM_POINTS_WINDOW;
     long kidx[SPALL_SIM_MAX_SECTIONS];
     for (size_t k = 0; k < o->n_sections; k++) kidx[k] = 1;
     double t = 0.0;
@@ -227,7 +270,11 @@ spall_status spall_sim_run(spall_model *m, const spall_sim_opts *o, const spall_
                 if (st) break;
                 pt = yp;
             }
-            st = push_point(r, k, pt, cap);
+            if (sink && sink->point) {
+                st = sink->point(sink->user, k, tp, pt, n);
+                if (st) break;
+            }
+            st = push_point(r, k, pt, cap, window);
             if (st) break;
         }
         if (st) break;
@@ -239,6 +286,7 @@ spall_status spall_sim_run(spall_model *m, const spall_sim_opts *o, const spall_
     }
     free(yp);
     free(ypend);
+    for (size_t k = 0; k < o->n_sections; k++) window_unroll(r, k, window);
     r->counters = spall_integrator_counters(w);
     spall_integrator_free(w);
     r->t_final = t;

@@ -13,6 +13,7 @@
  * the Poincare points (spall_motion_classify). Every step is deterministic and depends
  * only on the point, never on the thread or the order. */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -241,8 +242,11 @@ spall_status spall_sweep_point_run(const spall_case *base, const spall_sweep_opt
     p->n_state = m->n_state;
     p->n_outputs = m->n_outputs;
     s.so.y0 = y0;
+    /* a sweep point keeps every steady-state Poincare point (its protocol bounds them:
+     * N_t - N_q periods), so its results do not depend on the simulator's window */
+    s.so.points_window = SIZE_MAX;
     keep_sink ks = {s.chan, NULL, 0, 0, 0};
-    spall_sim_sink sink = {keep_sample, &ks};
+    spall_sim_sink sink = {keep_sample, &ks, NULL};
     spall_sim_result r;
     double *yp = NULL, *outbuf = NULL, *amp = NULL, *scale = NULL;
     spall_spectrum *sp = NULL;
@@ -283,7 +287,7 @@ spall_status spall_sweep_point_run(const spall_case *base, const spall_sweep_opt
         st = SPALL_ERROR(SPALL_ENOMEM, "sweep: out of memory");
         goto done;
     }
-    double t0 = poincare_time(&s.so, s.sec, 0);
+    double t0 = poincare_time(&s.so, s.sec, r.n_points_total[s.sec] - np);
     for (size_t i = 0; i < np; i++) {
         double tk = t0 + (double)i * s.so.section_period[s.sec];
         if (m->type->outputs(m, tk, r.points[s.sec] + i * m->n_state,
