@@ -15,6 +15,9 @@
 #include <string.h>
 
 #include <cJSON.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "cli/cli.h"
 #include "cli/run_output.h"
@@ -381,6 +384,13 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
     }
     st = poincare_tables_commit(&r, &ss);
     if (st) goto fail;
+#if defined(__GLIBC__)
+    /* The MAT 7.3 commit (records over 2^20 rows, io.h) frees HDF5's per-chunk metadata,
+     * which grows with the record (matio writes 4096-row chunks), in many small blocks
+     * that glibc keeps: give them back before the analysis allocates, so that its peak
+     * does not sit on top of them (measured: 120 s at 50 kHz, docs/parts). */
+    malloc_trim(0);
+#endif
 
     root = cJSON_CreateObject();
     cJSON_AddStringToObject(root, "spall_result", "simulate");
