@@ -64,7 +64,7 @@ static spall_status sink_sample(void *user, double t, const double *out, size_t 
 }
 
 /* One Poincaré point: a row of its section's table (the first min(n_state, 16) states,
- * the columns of poincare_table_create). */
+ * the columns of poincare_tables_create). */
 static spall_status sink_point(void *user, size_t sec, double t, const double *y, size_t n_state)
 {
     (void)t;
