@@ -54,6 +54,7 @@ typedef struct rotor2dof {
     double wref_drop[SPALL_RING_MAX];
     tslot fslot[2];                /* the fused kernel's: half step, step end         */
     int fs_half;                   /* index of the half-step slot in fslot            */
+    const tslot *cur;              /* the slot of the last rhs() evaluation           */
     spall_output_info *out;
     size_t n_out;
 } rotor2dof;
@@ -158,8 +159,20 @@ static int rhs(double t, const double *y, double *dy, void *ctx)
 {
     rotor2dof *m = (rotor2dof *)ctx;
     const double td = m->p.n_defects ? spall_dwin_decision_time(&m->dw, t) : t;
-    if (t != m->slot.t || td != m->slot.td) slot_fill(m, &m->slot, t, td);
-    deriv_generic(m, &m->slot, y, dy, m->Q, &m->nloaded);
+    const tslot *sl = m->cur;
+    if (t != sl->t || td != sl->td) {
+        /* the fused kernel's slots hold the last step's times (an output sample at a step
+         * end finds its data there), else a fill */
+        sl = NULL;
+        for (int k = 0; k < 2 && !sl; k++)
+            if (t == m->fslot[k].t && td == m->fslot[k].td) sl = &m->fslot[k];
+        if (!sl) {
+            slot_fill(m, &m->slot, t, td);
+            sl = &m->slot;
+        }
+        m->cur = sl;
+    }
+    deriv_generic(m, sl, y, dy, m->Q, &m->nloaded);
     return 0;
 }
 
@@ -193,7 +206,7 @@ static int outputs(spall_model *mm, double t, const double *y, double *out)
     out[5] = dy[IVY];
     /* total bearing force on the shaft, from the element loads */
     /* element 1's azimuth from the slot that rhs() just filled for t (no libm call) */
-    double c = m->slot.c, s = m->slot.s, qx = 0, qy = 0;
+    double c = m->cur->c, s = m->cur->s, qx = 0, qy = 0;
     for (int j = 0; j < m->p.z; j++) {
         qx += m->Q[j] * c;
         qy += m->Q[j] * s;
@@ -264,6 +277,7 @@ spall_status spall_rotor2dof_create(const spall_rotor2dof_params *p, spall_model
     }
     m->kernel = spall_ring_kernel_choose(&m->ring);
     m->slot.t = m->slot.td = NAN;
+    m->cur = &m->slot;
     const char *wr = getenv("SPALL_WINDOW_REUSE"); /* tests compare the two, bit for bit */
     m->wref_off = wr && strcmp(wr, "0") == 0;
     m->fslot[0].t = m->fslot[0].td = m->fslot[1].t = m->fslot[1].td = NAN;
