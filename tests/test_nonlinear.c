@@ -381,12 +381,60 @@ static void test_benettin_linear(void)
     CHECK_CLOSE_ABS("damped linear oscillator: lambda = -zeta w (scaled norm)", -l.zeta * l.w, lam, 0.002);
 }
 
+/* A torus whose section is five loops visited in turn (the period-5 orbit of seed 000
+ * after its Neimark-Sacker bifurcation near 10975 rpm): loop j = n mod 5 centred at
+ * angle 2 pi j / 5 on the unit circle, radius 0.2, the phase on each loop advancing by the
+ * golden rotation number per visit (irrational: the points fill the loops). It is no
+ * single closed curve about the centroid (the roughness test fails), but the points lie
+ * on curves: the nearest-neighbour cosine is near -1 and the motion is quasi-periodic.
+ * A uniform cloud with the same (zero) Lyapunov exponent is not. */
+static void test_k_loop_torus(void)
+{
+    enum { NP = 200 };
+    static double pts[NP * 2], cloud[NP * 2];
+    const double rho = 0.5 * (sqrt(5.0) - 1.0);
+    unsigned long long st = 88172645463325252ull;
+    for (int n = 0; n < NP; n++) {
+        const int j = n % 5, v = n / 5;
+        const double a = 2.0 * M_PI * j / 5.0, th = 2.0 * M_PI * rho * v;
+        pts[2 * n] = cos(a) + 0.2 * cos(th);
+        pts[2 * n + 1] = sin(a) + 0.2 * sin(th);
+        for (int k = 0; k < 2; k++) {
+            st ^= st << 13;
+            st ^= st >> 7;
+            st ^= st << 17;
+            cloud[2 * n + k] = (double)(st >> 11) / 9007199254740992.0;
+        }
+    }
+    double rough, al, alc;
+    spall_poincare_closed_curve(pts, NP, 2, &rough);
+    spall_poincare_curve_alignment(pts, NP, 2, &al);
+    spall_poincare_curve_alignment(cloud, NP, 2, &alc);
+    printf("5-loop torus: roughness %.3f, nearest-neighbour cos %.3f; cloud: %.3f\n", rough, al, alc);
+    CHECK_TRUE("5-loop torus is no single closed curve (roughness >= 0.05)", rough >= 0.05, NULL);
+    CHECK_TRUE("5-loop torus lies on curves (median nearest-neighbour cos < -0.95)", al < -0.95, NULL);
+    CHECK_TRUE("uniform cloud does not (median cos > -0.5)", alc > -0.5, NULL);
+    spall_motion_opts mo = spall_motion_opts_default();
+    mo.lyapunov = 0.0; /* a torus: zero exponent */
+    spall_motion_info mi;
+    spall_motion_classify(pts, NP, 2, &mo, &mi);
+    printf("5-loop torus: %s: %s\n", spall_motion_str(mi.type), mi.reason);
+    CHECK_INT("5-loop torus is quasi-periodic", SPALL_MOTION_QUASIPERIODIC, mi.type);
+    spall_motion_classify(cloud, NP, 2, &mo, &mi);
+    printf("cloud: %s: %s\n", spall_motion_str(mi.type), mi.reason);
+    CHECK_INT("a cloud with lambda = 0 stays unresolved", SPALL_MOTION_UNRESOLVED, mi.type);
+    double dummy;
+    CHECK_TRUE("curve alignment: 7 points are refused",
+               spall_poincare_curve_alignment(pts, 7, 2, &dummy) != SPALL_OK, NULL);
+}
+
 int main(void)
 {
     test_benettin_linear();
     test_sections();
     test_logistic();
     test_two_tone();
+    test_k_loop_torus();
     test_duffing();
     test_lorenz();
     return check_summary();

@@ -90,6 +90,15 @@ SPALL_API spall_status spall_spectrum_line_fraction(const double *x, size_t n, s
  * (quasi-periodic), of order 0.1-1 for a strange-attractor section. */
 SPALL_API spall_status spall_poincare_closed_curve(const double *p, size_t n, size_t dim, double *roughness);
 
+/* One-dimensionality of a 2-D Poincare set (components 0 and 1 of dim, each scaled by
+ * its RMS): for every point the two nearest neighbours, and the cosine of the angle
+ * between the vectors to them; *median_cos is the median over the points. Near -1 when
+ * the points lie on curves (neighbours on either side along the curve: a torus section,
+ * also one of k loops visited in turn), near 0 for a cloud. O(n^2); needs n >= 8
+ * distinct points. */
+SPALL_API spall_status spall_poincare_curve_alignment(const double *p, size_t n, size_t dim,
+                                                      double *median_cos);
+
 /* X(name, text) */
 #define SPALL_MOTION_LIST(X)                                                                       \
     X(SPALL_MOTION_UNRESOLVED, "unresolved")                                                       \
@@ -117,6 +126,8 @@ typedef struct spall_motion_opts {
                                points with Rosenstein)                     default NAN   */
     double chaos_threshold; /* chaotic when lambda * sample_period > this  default 0.05 (chosen) */
     double curve_threshold; /* closed curve when roughness < this          default 0.05 (chosen) */
+    double align_threshold; /* points on curves when the median nearest-neighbour cosine
+                               (spall_poincare_curve_alignment) < this    default -0.9 (chosen) */
     double f_forcing1, f_forcing2; /* forcing frequencies, Hz; both > 0 = two forcings
                                that are tested for commensurability        default 0, 0  */
     size_t max_ratio_q;     /* p/q with q <= this counts as commensurate  default 64    */
@@ -130,13 +141,15 @@ typedef struct spall_motion_info {
     size_t period;          /* n for period-n, else 0                                   */
     double lyapunov;        /* exponent used, 1/s (NAN when none)                       */
     double roughness;       /* closed-curve roughness (NAN when not computed)           */
+    double alignment;       /* median nearest-neighbour cosine (NAN when not computed)  */
     char reason[200];       /* one line: the evidence                                   */
 } spall_motion_info;
 
 /* Classify the motion from n Poincare points (dim components each): period-n (also
  * when only the second half has settled, else "transient" when the mismatch is still
  * shrinking), then two incommensurate forcings (reported as such), then chaotic
- * (lambda T > threshold) or quasi-periodic (lambda T <= threshold and a closed curve),
+ * (lambda T > threshold) or quasi-periodic (lambda T <= threshold and a closed curve, or
+ * points on curves by the nearest-neighbour test: a torus whose section is k loops),
  * else unresolved. */
 SPALL_API spall_status spall_motion_classify(const double *p, size_t n, size_t dim,
                                              const spall_motion_opts *o, spall_motion_info *out);

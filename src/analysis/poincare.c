@@ -247,6 +247,76 @@ spall_status spall_poincare_closed_curve(const double *p, size_t n, size_t dim, 
     return SPALL_OK;
 }
 
+static int cmp_dbl(const void *x, const void *y)
+{
+    double a = *(const double *)x, b = *(const double *)y;
+    return (a > b) - (a < b);
+}
+
+/* Steps: scale both axes by their RMS about the centroid; for each point the two nearest
+ * others (brute force); the cosine between the two neighbour vectors; the median. */
+spall_status spall_poincare_curve_alignment(const double *p, size_t n, size_t dim, double *median_cos)
+{
+    spall_status s = check_points(p, n, dim, "curve alignment test");
+    if (s) return s;
+    if (dim < 2) return SPALL_ERROR(SPALL_EINVAL, "curve alignment test: dimension %zu: need 2 or more", dim);
+    if (n < 8) return SPALL_ERROR(SPALL_EINVAL, "curve alignment test: %zu points: need at least 8", n);
+    if (!median_cos) return SPALL_ERROR(SPALL_EINVAL, "curve alignment test: median_cos is NULL");
+    double cx = 0.0, cy = 0.0, sx = 0.0, sy = 0.0;
+    for (size_t k = 0; k < n; k++) {
+        cx += p[k * dim];
+        cy += p[k * dim + 1];
+    }
+    cx /= (double)n;
+    cy /= (double)n;
+    for (size_t k = 0; k < n; k++) {
+        sx += (p[k * dim] - cx) * (p[k * dim] - cx);
+        sy += (p[k * dim + 1] - cy) * (p[k * dim + 1] - cy);
+    }
+    sx = sqrt(sx / (double)n);
+    sy = sqrt(sy / (double)n);
+    if (!(sx > 0.0) || !(sy > 0.0)) {
+        *median_cos = NAN; /* the points lie on a line or coincide: no 2-D shape */
+        return SPALL_OK;
+    }
+    double *cs = malloc(n * sizeof *cs);
+    if (!cs) return SPALL_ERROR(SPALL_ENOMEM, "curve alignment test: %zu points", n);
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++) {
+        const double xi = (p[i * dim] - cx) / sx, yi = (p[i * dim + 1] - cy) / sy;
+        double d1 = INFINITY, d2 = INFINITY;
+        double v1x = 0, v1y = 0, v2x = 0, v2y = 0;
+        for (size_t j = 0; j < n; j++) {
+            if (j == i) continue;
+            const double dx = (p[j * dim] - cx) / sx - xi, dy = (p[j * dim + 1] - cy) / sy - yi;
+            const double d = dx * dx + dy * dy;
+            if (!(d > 0.0)) continue; /* a repeated point */
+            if (d < d1) {
+                d2 = d1;
+                v2x = v1x;
+                v2y = v1y;
+                d1 = d;
+                v1x = dx;
+                v1y = dy;
+            } else if (d < d2) {
+                d2 = d;
+                v2x = dx;
+                v2y = dy;
+            }
+        }
+        if (isfinite(d2)) cs[m++] = (v1x * v2x + v1y * v2y) / sqrt(d1 * d2);
+    }
+    if (m < 8) {
+        free(cs);
+        *median_cos = NAN;
+        return SPALL_OK;
+    }
+    qsort(cs, m, sizeof *cs, cmp_dbl);
+    *median_cos = m % 2 ? cs[m / 2] : 0.5 * (cs[m / 2 - 1] + cs[m / 2]);
+    free(cs);
+    return SPALL_OK;
+}
+
 const char *spall_motion_str(spall_motion m)
 {
     switch (m) {
@@ -269,6 +339,7 @@ spall_motion_opts spall_motion_opts_default(void)
     o.lyapunov = NAN;
     o.chaos_threshold = 0.05;
     o.curve_threshold = 0.05;
+    o.align_threshold = -0.9;
     o.f_forcing1 = 0.0;
     o.f_forcing2 = 0.0;
     o.max_ratio_q = 64;
@@ -308,6 +379,7 @@ spall_status spall_motion_classify(const double *p, size_t n, size_t dim, const 
     memset(out, 0, sizeof *out);
     out->lyapunov = NAN;
     out->roughness = NAN;
+    out->alignment = NAN;
 
     size_t np = 0;
     s = spall_period_detect(p, n, dim, o.max_period, o.period_rtol, &np);
@@ -380,10 +452,22 @@ spall_status spall_motion_classify(const double *p, size_t n, size_t dim, const 
                      o.chaos_threshold, out->roughness);
             return SPALL_OK;
         }
+        /* a torus whose section is k loops visited in turn is no single closed curve
+         * about the centroid, but its points still lie on curves */
+        s = spall_poincare_curve_alignment(p, n, dim, &out->alignment);
+        if (s) return s;
+        if (out->alignment < o.align_threshold) {
+            out->type = SPALL_MOTION_QUASIPERIODIC;
+            snprintf(out->reason, sizeof out->reason,
+                     "Lyapunov %.3g per period (%s) <= %g and the section lies on curves (nearest neighbours "
+                     "opposite: median cos %.3f)", lt, lsrc, o.chaos_threshold, out->alignment);
+            return SPALL_OK;
+        }
         out->type = SPALL_MOTION_UNRESOLVED;
         snprintf(out->reason, sizeof out->reason,
                  "not periodic, Lyapunov %.3g per period (%s) <= %g, but the section is no closed curve "
-                 "(roughness %.3g)", lt, lsrc, o.chaos_threshold, out->roughness);
+                 "(roughness %.3g, nearest-neighbour cos %.2f)", lt, lsrc, o.chaos_threshold, out->roughness,
+                 out->alignment);
         return SPALL_OK;
     }
     out->type = SPALL_MOTION_QUASIPERIODIC;
