@@ -24,9 +24,6 @@
 #include "spall/setup.h"
 #include "spall/signal.h"
 
-#include <gsl/gsl_complex_math.h>
-#include <gsl/gsl_eigen.h>
-#include <gsl/gsl_matrix.h>
 
 #define PI 3.14159265358979323846
 
@@ -291,77 +288,16 @@ static void study_spectra(const char *dir)
     }
 }
 
-/* Resonances from the linearised model: central-difference Jacobian of the right-hand side
- * at the starting equilibrium of the healthy bearing (which includes the traction and
- * centrifugal terms at speed), eigenvalues by GSL (gsl_eigen_nonsymmv). Position-type
- * components of each eigenvector (every other state of the ring blocks and of each ball)
- * measure where a mode lives: f_el = the mode below 3 kHz whose largest displacement is the
- * pedestal's x; f_eh = the mode whose largest displacement is the inner ring's x relative to
- * the pedestal, above 2 kHz. */
-static void modes(run *r, double *fel, double *feh)
-{
-    size_t n = r->m.n_state;
-    gsl_matrix *J = gsl_matrix_alloc(n, n);
-    double *y = calloc(n, sizeof *y), *f1 = calloc(n, sizeof *f1), *f2 = calloc(n, sizeof *f2);
-    r->m.type->initial_state(&r->m, y);
-    for (size_t j = 0; j < n; j++) {
-        double h = (strchr("md", r->m.state_units[j][0]) && strcmp(r->m.state_units[j], "m/s") != 0)
-                       ? 1e-10
-                       : 1e-7; /* m, rad: 1e-10; speeds 1e-7 */
-        if (!strcmp(r->m.state_units[j], "rad")) h = 1e-10;
-        double y0 = y[j];
-        y[j] = y0 + h;
-        r->m.ode.rhs(0.0, y, f1, r->m.ode.ctx);
-        y[j] = y0 - h;
-        r->m.ode.rhs(0.0, y, f2, r->m.ode.ctx);
-        y[j] = y0;
-        for (size_t i = 0; i < n; i++)
-            gsl_matrix_set(J, i, j, (f1[i] - f2[i]) / (2 * h));
-    }
-    gsl_vector_complex *ev = gsl_vector_complex_alloc(n);
-    gsl_matrix_complex *V = gsl_matrix_complex_alloc(n, n);
-    gsl_eigen_nonsymmv_workspace *w = gsl_eigen_nonsymmv_alloc(n);
-    gsl_eigen_nonsymmv(J, ev, V, w);
-    /* position-type states: units m or rad, except the ball orbital angle (free rotation) */
-    double best_el = 0, best_eh = 0;
-    *fel = *feh = NAN;
-    for (size_t k = 0; k < n; k++) {
-        gsl_complex lam = gsl_vector_complex_get(ev, k);
-        double f = fabs(GSL_IMAG(lam)) / (2 * PI);
-        if (f < 50.0) continue;
-        double vmax = 0, vxp = 0, vxi = 0;
-        for (size_t i = 0; i < n; i++) {
-            const char *u = r->m.state_units[i];
-            if (strcmp(u, "m") != 0) continue;
-            double a = gsl_complex_abs(gsl_matrix_complex_get(V, i, k));
-            if (a > vmax) vmax = a;
-        }
-        vxp = gsl_complex_abs(gsl_matrix_complex_get(V, 10, k));
-        vxi = gsl_complex_abs(
-            gsl_complex_sub(gsl_matrix_complex_get(V, 0, k), gsl_matrix_complex_get(V, 10, k)));
-        if (vmax <= 0) continue;
-        if (f < 3000.0 && vxp / vmax > best_el) {
-            best_el = vxp / vmax;
-            *fel = f;
-        }
-        if (f > 2000.0 && vxi / vmax > best_eh) {
-            best_eh = vxi / vmax;
-            *feh = f;
-        }
-    }
-    gsl_eigen_nonsymmv_free(w);
-    gsl_matrix_complex_free(V);
-    gsl_vector_complex_free(ev);
-    gsl_matrix_free(J);
-    free(y);
-    free(f1);
-    free(f2);
-}
-
+/* f_el, f_eh (seed 003 Tables 2, 3) from spall_ballbearing_resonances: the peaks of the
+ * pedestal-acceleration response of the linearised healthy bearing at its operating point
+ * (as a spectrum of the simulated acceleration shows them), with the modal (damped natural)
+ * frequencies beside them. */
 static void study_fel(const char *dir)
 {
-    printf("# f_el, f_eh from the linearised model at the operating point (seed 003 Tables 2, 3)\n"
-           "# F_a_N  k_p_N/m  f_el_Hz  f_eh_Hz  seed_f_el  seed_f_eh\n");
+    printf("# f_el, f_eh: peaks of the pedestal-acceleration FRF of the linearised model "
+           "(seed 003 Tables 2, 3)\n"
+           "# F_a_N  k_p_N/m  f_el_Hz  seed_f_el  f_el_modal_Hz  zeta_el  f_eh_Hz  seed_f_eh  "
+           "f_eh_modal_Hz\n");
     const double fa[5] = {3000, 4000, 5000, 5000, 5000}, kp[5] = {15e6, 15e6, 15e6, 5e6, 5e7};
     const double sel[5] = {594.5, 593.7, 593.1, 380.4, 1038},
                  seh[5] = {5328, 5488, 5636, 5619, 5698};
@@ -378,11 +314,26 @@ static void study_fel(const char *dir)
         spall_status st;
         if ((st = spall_setup_bearing(&r.c, &r.b))) die("bearing", st);
         if ((st = spall_setup_model(&r.c, &r.b, &r.m))) die("model", st);
-        double fel, feh;
-        modes(&r, &fel, &feh);
-        printf("%6.0f  %8.3g  %8.1f  %8.1f  %8.1f  %8.0f\n", fa[k], kp[k], fel, feh, sel[k],
-               seh[k]);
+        /* the parameters the case built (the model keeps a copy first in its state) */
         spall_model_destroy(&r.m);
+        spall_ballbearing_params p;
+        spall_ballbearing_params_default(&p);
+        p.bearing = r.b;
+        p.omega_s = spall_case_shaft_speed(&r.c);
+        p.fr = r.c.operating.radial_load;
+        p.fa = r.c.operating.axial_load;
+        p.inner_mass = r.c.ballbearing.inner_mass;
+        p.ped_mass = r.c.ballbearing.pedestal_mass;
+        p.ped_kx = r.c.ballbearing.pedestal_stiffness_x;
+        p.ped_ky = r.c.ballbearing.pedestal_stiffness_y;
+        p.ped_cx = r.c.ballbearing.pedestal_damping_x;
+        p.ped_cy = r.c.ballbearing.pedestal_damping_y;
+        p.contact_damping = r.c.ballbearing.contact_damping;
+        p.cage = r.c.ballbearing.cage;
+        spall_bb_resonances res;
+        if ((st = spall_ballbearing_resonances(&p, &res))) die("resonances", st);
+        printf("%6.0f  %8.3g  %8.1f  %8.1f  %8.1f  %6.3f  %8.0f  %8.0f  %8.0f\n", fa[k], kp[k],
+               res.f_el, sel[k], res.f_el_modal, res.zeta_el, res.f_eh, seh[k], res.f_eh_modal);
     }
 }
 

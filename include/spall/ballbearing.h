@@ -61,9 +61,9 @@ typedef struct spall_ballbearing_params {
     double inner_mass;             /* inner ring (+ shaft share) mass, kg        (0.5, chosen) */
     double inner_inertia;          /* inner ring transverse moment of inertia, kg m^2
                                       0 = m r^2 / 2 with r = inner groove radius     (0)      */
-    double ped_mass;               /* outer ring + pedestal mass, kg             (0.6, chosen) */
+    double ped_mass;               /* outer ring + pedestal mass, kg (0.605, fitted to S3 Table 3) */
     double ped_kx, ped_ky;         /* pedestal stiffness, N/m             (15e6: seed S3)       */
-    double ped_cx, ped_cy;         /* pedestal damping, N s/m          (1000, chosen: not in S3) */
+    double ped_cx, ped_cy;         /* pedestal damping, N s/m (1750, fitted to S3 Table 3)      */
     double contact_damping;        /* viscous damping along each loaded contact, N s/m
                                                                                  (800, chosen)  */
     spall_traction_curve traction; /* traction curve ("illustrative-a", constructed)       */
@@ -104,6 +104,22 @@ typedef struct spall_bb_ball_state {
 } spall_bb_ball_state;
 SPALL_API spall_status spall_ballbearing_ball_state(spall_model *m, double t, const double *y,
                                                     int j, spall_bb_ball_state *out);
+
+/* Resonances of the linearised healthy bearing at its operating point (seed S3 section 3.5,
+ * Tables 2 and 3: f_el dominated by the pedestal, f_eh by the contacts). f_el and f_eh are
+ * the peaks of the pedestal-acceleration response to a force on the pedestal, as a
+ * spectrum of the simulated acceleration shows them; the modal values are Im(lambda)/2 pi. */
+typedef struct spall_bb_resonances {
+    double f_el;       /* peak of the pedestal-acceleration FRF on [20, 3000] Hz, Hz      */
+    double f_eh;       /* peak of the same FRF on [2000, 30000] Hz, Hz                     */
+    double f_el_modal; /* damped natural frequency of the pedestal-dominated mode, Hz      */
+    double f_eh_modal; /* damped natural frequency of the contact-dominated mode, Hz       */
+    double zeta_el;    /* damping ratio of the pedestal-dominated mode, -                  */
+} spall_bb_resonances;
+
+/* f_el and f_eh of the bearing described by p (its defects are ignored); about 0.3 s for 27 balls. */
+SPALL_API spall_status spall_ballbearing_resonances(const spall_ballbearing_params *p,
+                                                    spall_bb_resonances *out);
 
 #ifdef __cplusplus
 }

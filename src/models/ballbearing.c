@@ -672,9 +672,12 @@ void spall_ballbearing_params_default(spall_ballbearing_params *p)
     p->omega_s = 6000.0 * 2.0 * PI / 60.0;
     p->inner_mass = 0.5; /* chosen (S3 Table 1 not in the seed) */
     p->inner_inertia = 0.0;
-    p->ped_mass = 0.6; /* chosen: with inner_mass, m_p + m_i ~ 1.1 kg ~ S3 f_el (ref 5.4) */
+    /* pedestal (outer ring included) mass and damping: not in S3; fitted to S3 Table 3 f_el at
+     * k_p = 5e6 and 5e7 N/m (380.4, 1038 Hz), f_el = peak of the pedestal-acceleration
+     * response (spall_ballbearing_resonances), with inner_mass = 0.5 kg and the H7018C */
+    p->ped_mass = 0.605;            /* fitted (see above) */
     p->ped_kx = p->ped_ky = 15e6;   /* seed S3 */
-    p->ped_cx = p->ped_cy = 1000.0; /* chosen: not in S3 */
+    p->ped_cx = p->ped_cy = 1750.0; /* fitted (see above) */
     p->contact_damping =
         800.0; /* chosen: ~5e-6 s x the contact stiffness at the H7018C test load */
     const spall_traction_curve *tc = NULL;
