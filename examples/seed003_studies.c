@@ -179,12 +179,14 @@ static double impact_force(run *r, double theta_d, double width)
     return qmax;
 }
 
-static void study_width(const char *dir)
+static void study_width(const char *dir, const char *only_depth)
 {
-    const double widths[] = {0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0};
+    const double widths[] = {0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0,
+                             4.5,  5.0, 5.5,  6.0, 6.5, 7.0, 8.0};
     const char *depths[2] = {"0.2 mm",
                              "0.05 mm"}; /* the case's (0.2 mm, section 3.4's) and a shallow one */
-    for (int dk = 0; dk < 2; dk++) {
+    if (only_depth) depths[0] = only_depth;
+    for (int dk = 0; dk < (only_depth ? 1 : 2); dk++) {
         printf(
             "# defect width vs impact force, 9000 rpm, F_a = 3000 N (seed 003 Fig. 14), depth %s\n",
             depths[dk]);
@@ -388,7 +390,7 @@ int main(int argc, char **argv)
     }
     const char *dir = argv[2];
     if (!strcmp(argv[1], "width"))
-        study_width(dir);
+        study_width(dir, argc > 3 ? argv[3] : NULL);
     else if (!strcmp(argv[1], "radial"))
         study_radial(dir);
     else if (!strcmp(argv[1], "spectra"))

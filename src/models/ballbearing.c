@@ -189,8 +189,16 @@ static int rhs(double t, const double *y, double *dy, void *ctx)
          */
         double vti = -eiz * (vr - vric) + eir * (vz - vzic);
         double vto = -eoz * (vr - vroc) + eor * vz;
-        /* defects: drop and edge normal tilt */
+        /* defects: drop and edge contact. While the ball rides an edge at distance e (along
+         * the race) from its centre, the contact is at the edge point E: its normal runs
+         * from E through the ball centre, and the penetration along it is exactly
+         * r - |c - E| = r - sqrt(e^2 + h^2), with h = r - delta0 the height of the centre
+         * above the race surface (delta0 = the deflection without the defect) and
+         * sin psi = e / |c - E| (reference.md 4.2, contact normal through the edge). The
+         * drop form delta0 - Delta(e), Delta = r - sqrt(r^2 - e^2), agrees with it only to
+         * first order: it overstates the penetration by 1/cos psi. */
         double sin_i = 0.0, sin_o = 0.0; /* signed sin psi of the force on the ball along t_hat */
+        double e_edge[2] = {-1.0, -1.0}, sg_edge[2] = {0.0, 0.0}; /* inner, outer */
         for (size_t k = 0; k < p->n_defects; k++) {
             /* inside the window: the mode set by the state events, except farther than
              * 1e-7 rad from an edge, where the geometry decides (so a fixed-step run that
@@ -205,22 +213,31 @@ static int rhs(double t, const double *y, double *dy, void *ctx)
             if (sc < 0.0) sc = 0.0;
             if (sc > L) sc = L;
             double drop = spall_defect_drop(&m->geom[k], sc);
-            double sp = 0.0;
-            double edge = fmin(sc, L - sc);
+            int race = p->defects[k].race == 0 ? 0 : 1;
             if (drop < m->geom[k].depth * (1.0 - 1e-12)) {
-                sp = edge / hD;
-                if (sp > 1.0) sp = 1.0;
-                /* leading half: the edge is behind -> pushed forward in the travel direction */
-                if (sc > 0.5 * L) sp = -sp;
-                sp *= m->dir[k];
-            }
-            if (p->defects[k].race == 0) {
-                di -= drop;
-                sin_i += sp;
+                /* riding an edge: leading half, the edge is behind -> pushed forward in the
+                 * travel direction; trailing half -> pushed back */
+                double edge = fmin(sc, L - sc);
+                e_edge[race] = fmin(edge, hD);
+                sg_edge[race] = (sc > 0.5 * L ? -1.0 : 1.0) * m->dir[k];
             } else {
-                dop -= drop;
-                sin_o += sp;
+                /* on the bottom: the deflection loses the full depth */
+                if (race == 0)
+                    di -= drop;
+                else
+                    dop -= drop;
             }
+        }
+        for (int rc = 0; rc < 2; rc++) {
+            if (e_edge[rc] < 0.0) continue;
+            double *dl = rc == 0 ? &di : &dop, *ddl = rc == 0 ? &ddi : &ddo;
+            double e = e_edge[rc], hc = hD - *dl, Lc = hypot(e, hc);
+            *dl = hD - Lc;
+            *ddl *= hc / Lc; /* the rate along the tilted normal (first order) */
+            if (rc == 0)
+                sin_i += sg_edge[rc] * e / Lc;
+            else
+                sin_o += sg_edge[rc] * e / Lc;
         }
         double qi = 0.0, qo = 0.0;
         if (di > 0.0) {
