@@ -11,7 +11,8 @@
  *   fel       f_el, f_eh vs axial load and pedestal stiffness (Tables 2, 3)
  *   h7018c    the H7018C test: envelope spectrum of the pedestal acceleration (Fig. 27)
  *   orbit     orbital speed of ball 1 through the load zone, combined loads (Fig. 22)
- * Usage: seed003_studies <study> <examples dir> */
+ * Usage: seed003_studies <study> <examples dir> [width: depth, e.g. "0.2 mm";
+ *        h7018c: contact damping, e.g. "1500 N*s/m"] */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -367,10 +368,14 @@ static void study_orbit(const char *dir)
     done(&r);
 }
 
-static void study_h7018c(const char *dir)
+static void study_h7018c(const char *dir, const char *contact_damping)
 {
     run r;
     load(&r, dir, "seed003_h7018c.ini");
+    if (contact_damping) {
+        set(&r, "ballbearing.contact_damping", contact_damping);
+        printf("# contact damping %s\n", contact_damping);
+    }
     double cpu = go(&r, r.c.solver.duration, r.c.solver.sample_rate, r.c.solver.transient);
     double fc = r.wsum / r.wn / (2 * PI), fs_ = r.m.freqs.shaft;
     double dyn = r.b.z * (fs_ - fc);
@@ -398,7 +403,7 @@ int main(int argc, char **argv)
     else if (!strcmp(argv[1], "fel"))
         study_fel(dir);
     else if (!strcmp(argv[1], "h7018c"))
-        study_h7018c(dir);
+        study_h7018c(dir, argc > 3 ? argv[3] : NULL);
     else if (!strcmp(argv[1], "orbit"))
         study_orbit(dir);
     else {
