@@ -25,9 +25,9 @@
  *    impact on a 0.1 mm grid is checked against W* to 10 %: the simulated turnover comes
  *    5-6 % earlier, because the closed form leaves out the elastic release of the inner
  *    contact at entry, which launches the ball outward a little, and its axial motion; the
- *    ratio of the two turnover widths, where that shift largely cancels, to 5 %. For the H7018C at 9000 rpm: W* = 3.2 mm for
- *    H = 0.05 mm and 6.8 mm for H = 0.2 mm (seed 003's Fig. 14 bearing and depth are not
- *    in the seed; its turnover is near 2 mm). */
+ *    ratio of the two turnover widths, where that shift largely cancels, to 5 %. For the H7018C at
+ * 9000 rpm: W* = 3.2 mm for H = 0.05 mm and 6.8 mm for H = 0.2 mm (seed 003's Fig. 14 bearing and
+ * depth are not in the seed; its turnover is near 2 mm). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -46,7 +46,7 @@ static void test_edge_contact(void)
     spall_ballbearing_params_default(&p);
     p.omega_s = 60.0 * 2.0 * PI / 60.0;
     p.fa = 3000.0;
-    p.contact_damping = 0.0; /* loads from the deflection alone */
+    p.contact_damping = 0.0;    /* loads from the deflection alone */
     spall_contact_stiffness ks; /* the constants the model would take (contact.h) */
     CHECK_INT("contact constants", SPALL_OK,
               spall_contact_stiffness_compute(&p.bearing, "hertz", p.bearing.alpha, &ks));
@@ -78,8 +78,9 @@ static void test_edge_contact(void)
     double h = r - d0, dn = r - sqrt(e * e + h * h);
     double q_exact = ko * pow(dn, 1.5);
     double q_drop = ko * pow(d0 - (r - sqrt(r * r - e * e)), 1.5);
-    printf("  delta0 %.4f mm, K_o %.4g N/m^1.5: edge load exact %.1f N, drop form %.1f N (%+.2f %%)\n",
-           d0 * 1e3, ko, q_exact, q_drop, 100.0 * (q_drop / q_exact - 1.0));
+    printf(
+        "  delta0 %.4f mm, K_o %.4g N/m^1.5: edge load exact %.1f N, drop form %.1f N (%+.2f %%)\n",
+        d0 * 1e3, ko, q_exact, q_drop, 100.0 * (q_drop / q_exact - 1.0));
     CHECK_CLOSE("edge contact load = K_o (r - sqrt(e^2 + (r - delta0)^2))^1.5", q_exact, s1.qo,
                 2e-3);
     free(y);
@@ -160,8 +161,8 @@ static void test_width_turnover(double H, double w0, double w1, double *wb, doub
     }
     printf("\n");
     char what[96];
-    snprintf(what, sizeof what, "width of the largest impact, depth %.2f mm, vs free-flight W* (mm)",
-             H * 1e3);
+    snprintf(what, sizeof what,
+             "width of the largest impact, depth %.2f mm, vs free-flight W* (mm)", H * 1e3);
     CHECK_CLOSE(what, wstar * 1e3, wbest * 1e3, 0.10);
     *wb = wbest;
     *ws = wstar;

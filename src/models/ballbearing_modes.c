@@ -35,7 +35,8 @@ static double frf(const gsl_matrix_complex *V, const gsl_vector_complex *ev,
     const double om = 2.0 * PI * f;
     gsl_complex s = gsl_complex_rect(0.0, 0.0);
     for (size_t k = 0; k < ev->size; k++) {
-        gsl_complex t = gsl_complex_mul(gsl_matrix_complex_get(V, iv, k), gsl_vector_complex_get(w, k));
+        gsl_complex t =
+            gsl_complex_mul(gsl_matrix_complex_get(V, iv, k), gsl_vector_complex_get(w, k));
         gsl_complex d = gsl_complex_sub(gsl_complex_rect(0.0, om), gsl_vector_complex_get(ev, k));
         s = gsl_complex_add(s, gsl_complex_div(t, d));
     }
@@ -95,7 +96,8 @@ static size_t state_index(const spall_model *m, const char *name)
  *  4. the pedestal-acceleration response to a force on the pedestal along x, from the modal
  *     sum; f_el = its largest peak on [20, 3000] Hz, f_eh = its largest peak on
  *     [2000, 30000] Hz. */
-spall_status spall_ballbearing_resonances(const spall_ballbearing_params *p, spall_bb_resonances *out)
+spall_status spall_ballbearing_resonances(const spall_ballbearing_params *p,
+                                          spall_bb_resonances *out)
 {
     if (!p || !out) return SPALL_ERROR(SPALL_EINVAL, "ballbearing resonances: NULL argument");
     spall_ballbearing_params q = *p;
@@ -104,7 +106,8 @@ spall_status spall_ballbearing_resonances(const spall_ballbearing_params *p, spa
     spall_status st = spall_ballbearing_create(&q, &m);
     if (st) return st;
     const size_t n = m.n_state;
-    const size_t ixp = state_index(&m, "xp"), ivxp = state_index(&m, "vxp"), ixi = state_index(&m, "x");
+    const size_t ixp = state_index(&m, "xp"), ivxp = state_index(&m, "vxp"),
+                 ixi = state_index(&m, "x");
     gsl_matrix *J = gsl_matrix_alloc(n, n);
     gsl_vector_complex *ev = gsl_vector_complex_alloc(n), *b = gsl_vector_complex_calloc(n),
                        *w = gsl_vector_complex_alloc(n);
