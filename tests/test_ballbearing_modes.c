@@ -82,5 +82,7 @@ int main(void)
                r2[0].f_eh < r2[1].f_eh && r2[1].f_eh < r2[2].f_eh, NULL);
     printf("info: Table 2 f_eh rise 3 -> 5 kN: seed %+.1f %%, ours %+.1f %%\n",
            100.0 * (5636.0 / 5328.0 - 1.0), 100.0 * (r2[2].f_eh / r2[0].f_eh - 1.0));
+    spall_bb_resonances dummy;
+    CHECK_INT("NULL parameters refused", SPALL_EINVAL, spall_ballbearing_resonances(NULL, &dummy));
     return check_summary();
 }
