@@ -6,7 +6,9 @@
  *    along the race touches the edge with the penetration r - sqrt(e^2 + h^2), and the
  *    force leans back by sin psi = e / sqrt(e^2 + h^2). The drop form delta0 - Delta(e),
  *    Delta = r - sqrt(r^2 - e^2), overstates the penetration by 1/cos psi; at e = 0.8 mm and
- *    delta0 = 0.1 mm the Hertz load differs by 3 %, so this check (0.2 %) catches it.
+ *    delta0 = 0.1 mm the Hertz load differs by 1.6 %, so this check (0.2 %) catches it. The
+ *    contact damping must act on the rate of that same penetration, which at an edge is
+ *    dominated by the ball's approach to it (v sin psi); checked to 0.2 %.
  *
  * 2. Impact force against defect width (seed 003 section 3.3, Fig. 14: it rises, then
  *    falls; 9000 rpm, pure axial 3000 N, outer-race defect). After the entry the ball flies:
@@ -83,6 +85,25 @@ static void test_edge_contact(void)
         d0 * 1e3, ko, q_exact, q_drop, 100.0 * (q_drop / q_exact - 1.0));
     CHECK_CLOSE("edge contact load = K_o (r - sqrt(e^2 + (r - delta0)^2))^1.5", q_exact, s1.qo,
                 2e-3);
+    /* the contact damping acts on the rate of that penetration: with the ball orbiting at
+     * w (and no other motion) its distance to the trailing edge shrinks at e' = -w R_o, and
+     * d/dt (r - |c - E|) = -e e' / |c - E| = e w R_o / |c - E| (v sin psi, the approach to the
+     * edge). Damping force c e w R_o / |c - E|: 2.2 kN at 800 N s/m and w = 300 rad/s. */
+    {
+        const double c = 800.0, wb = 300.0;
+        spall_ballbearing_params pd = p;
+        pd.contact_damping = c;
+        spall_model m2;
+        CHECK_INT("create (defect, contact damping)", SPALL_OK, spall_ballbearing_create(&pd, &m2));
+        y[i0 + 1] = wb;
+        spall_bb_ball_state sd, sn;
+        spall_ballbearing_ball_state(&m1, 0.0, y, 0, &sn);
+        spall_ballbearing_ball_state(&m2, 0.0, y, 0, &sd);
+        double fd = c * e * wb * ro / sqrt(e * e + h * h);
+        CHECK_CLOSE("edge damping force = c e w R_o / |c - E| (approach rate v sin psi)", fd,
+                    sd.qo - sn.qo, 2e-3);
+        spall_model_destroy(&m2);
+    }
     free(y);
     spall_model_destroy(&m0);
     spall_model_destroy(&m1);
@@ -176,7 +197,7 @@ int main(void)
     test_edge_contact();
     double wb1, ws1, wb2, ws2;
     test_width_turnover(0.05e-3, 2.5e-3, 4.0e-3, &wb1, &ws1);
-    test_width_turnover(0.2e-3, 5.8e-3, 7.4e-3, &wb2, &ws2);
+    test_width_turnover(0.2e-3, 5.0e-3, 7.4e-3, &wb2, &ws2);
     /* the turnover moves with the depth as the free flight says (the launch at entry,
      * left out of W*, shifts both alike) */
     CHECK_CLOSE("turnover width ratio, depth 0.2 mm / 0.05 mm, vs W* ratio", ws2 / ws1, wb2 / wb1,

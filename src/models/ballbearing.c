@@ -199,6 +199,7 @@ static int rhs(double t, const double *y, double *dy, void *ctx)
          * first order: it overstates the penetration by 1/cos psi. */
         double sin_i = 0.0, sin_o = 0.0; /* signed sin psi of the force on the ball along t_hat */
         double e_edge[2] = {-1.0, -1.0}, sg_edge[2] = {0.0, 0.0}; /* inner, outer */
+        double edot[2] = {0.0, 0.0}; /* rate of the edge distance, m/s */
         for (size_t k = 0; k < p->n_defects; k++) {
             /* inside the window: the mode set by the state events, except farther than
              * 1e-7 rad from an edge, where the geometry decides (so a fixed-step run that
@@ -218,8 +219,10 @@ static int rhs(double t, const double *y, double *dy, void *ctx)
                 /* riding an edge: leading half, the edge is behind -> pushed forward in the
                  * travel direction; trailing half -> pushed back */
                 double edge = fmin(sc, L - sc);
+                double scdot = m->dir[k] * (w - (race == 0 ? p->omega_s : 0.0)) * m->rrace[k];
                 e_edge[race] = fmin(edge, hD);
                 sg_edge[race] = (sc > 0.5 * L ? -1.0 : 1.0) * m->dir[k];
+                edot[race] = sc > 0.5 * L ? -scdot : scdot;
             } else {
                 /* on the bottom: the deflection loses the full depth */
                 if (race == 0)
@@ -233,7 +236,9 @@ static int rhs(double t, const double *y, double *dy, void *ctx)
             double *dl = rc == 0 ? &di : &dop, *ddl = rc == 0 ? &ddi : &ddo;
             double e = e_edge[rc], hc = hD - *dl, Lc = hypot(e, hc);
             *dl = hD - Lc;
-            *ddl *= hc / Lc; /* the rate along the tilted normal (first order) */
+            /* its rate: d/dt (r - sqrt(e^2 + h^2)) = (h delta0' - e e') / |c - E|; the
+             * e e' term is the ball's approach to (or retreat from) the edge, v sin psi */
+            *ddl = (hc * *ddl - e * edot[rc]) / Lc;
             if (rc == 0)
                 sin_i += sg_edge[rc] * e / Lc;
             else
