@@ -114,9 +114,12 @@ SPALL_ALWAYS_INLINE void spall_erk_hermite_prepare_n(spall_integrator *w, const 
 /* The generic engine's attempt (see spall_erk_attempt). A stepper passes its own static
  * const tableau and n = 4 to get a copy in which the compiler folds the coefficients and
  * unrolls the loops: the same operations in the same order, so the same bits.
- * Steps: for i = 1..s-1, Y_i = y + h sum_j a_ij k_j, k_i = f(t + c_i h, Y_i) (time clamped
- * to t_clamp, the left limit of a discontinuity the step lands on); y_new = the last
- * stage argument for FSAL tableaux, else y + h sum b_i k_i; err = h sum e_i k_i. */
+ * Steps: for i = 1..s-1, Y_i = y + sum_j (h a_ij) k_j, k_i = f(t + c_i h, Y_i) (time
+ * clamped to t_clamp, the left limit of a discontinuity the step lands on); y_new = the
+ * last stage argument for FSAL tableaux, else y + sum (h b_i) k_i; err = sum (h e_i) k_i.
+ * Each sum starts from its first non-zero term and runs in the order of j; the step
+ * h a_ij is folded into each coefficient, so that a stage argument is one multiply and
+ * one add away from its derivative (the latency of a stage chain). */
 SPALL_ALWAYS_INLINE int spall_erk_attempt_body(spall_integrator *w, const spall_ode *sys, double t,
                                                const double *y, double h, double t_clamp,
                                                double *t_fail, const spall_erk_tableau *tb,
@@ -130,10 +133,15 @@ SPALL_ALWAYS_INLINE int spall_erk_attempt_body(spall_integrator *w, const spall_
         SPALL_UNROLL
         for (size_t m = 0; m < n; m++) {
             double acc = 0.0;
+            int first = 1;
             SPALL_UNROLL
             for (int j = 0; j < i; j++)
-                if (ai[j] != 0.0) acc += ai[j] * w->k[j][m];
-            arg[m] = y[m] + h * acc;
+                if (ai[j] != 0.0) {
+                    const double term = (h * ai[j]) * w->k[j][m];
+                    acc = first ? term : acc + term;
+                    first = 0;
+                }
+            arg[m] = y[m] + acc;
         }
         double ti = t + tb->c[i] * h;
         if (ti >= t_clamp) ti = t_clamp;
@@ -147,20 +155,30 @@ SPALL_ALWAYS_INLINE int spall_erk_attempt_body(spall_integrator *w, const spall_
         SPALL_UNROLL
         for (size_t m = 0; m < n; m++) {
             double acc = 0.0;
+            int first = 1;
             SPALL_UNROLL
             for (int j = 0; j < s; j++)
-                if (tb->b[j] != 0.0) acc += tb->b[j] * w->k[j][m];
-            w->ynew[m] = y[m] + h * acc;
+                if (tb->b[j] != 0.0) {
+                    const double term = (h * tb->b[j]) * w->k[j][m];
+                    acc = first ? term : acc + term;
+                    first = 0;
+                }
+            w->ynew[m] = y[m] + acc;
         }
     }
     if (adaptive) {
         SPALL_UNROLL
         for (size_t m = 0; m < n; m++) {
             double acc = 0.0;
+            int first = 1;
             SPALL_UNROLL
             for (int j = 0; j < s; j++)
-                if (tb->e[j] != 0.0) acc += tb->e[j] * w->k[j][m];
-            w->yerr[m] = h * acc;
+                if (tb->e[j] != 0.0) {
+                    const double term = (h * tb->e[j]) * w->k[j][m];
+                    acc = first ? term : acc + term;
+                    first = 0;
+                }
+            w->yerr[m] = acc;
         }
     }
     return 0;

@@ -148,7 +148,7 @@ static void kernel_scalar(const spall_ring *r, double x, double y, double c1, do
             const int j = j0 + l;
             const double c = c1 * r->cj[j] - s1 * r->sj[j];
             const double s = s1 * r->cj[j] + c1 * r->sj[j];
-            double d = (x * c + y * s) - r->off[j] - drop[j];
+            double d = (x * c + y * s) - (r->off[j] + drop[j]);
             nl += d > 0.0;
             d = d > 0.0 ? d : 0.0;
             const double q = K * d * sqrt(d);
@@ -173,7 +173,7 @@ void spall_ring_kernel_pow(const spall_ring *r, double x, double y, double c1, d
             const int j = j0 + l;
             const double c = c1 * r->cj[j] - s1 * r->sj[j];
             const double s = s1 * r->cj[j] + c1 * r->sj[j];
-            double d = (x * c + y * s) - r->off[j] - drop[j];
+            double d = (x * c + y * s) - (r->off[j] + drop[j]);
             double q = 0.0;
             if (d > 0.0) {
                 nl++;
@@ -202,7 +202,7 @@ static int always(void)
         __m128d c = _mm_sub_pd(_mm_mul_pd(vc1, cj), _mm_mul_pd(vs1, sj));                          \
         __m128d s = _mm_add_pd(_mm_mul_pd(vs1, cj), _mm_mul_pd(vc1, sj));                          \
         __m128d d = _mm_add_pd(_mm_mul_pd(vx, c), _mm_mul_pd(vy, s));                              \
-        d = _mm_sub_pd(_mm_sub_pd(d, _mm_loadu_pd(r->off + (J))), _mm_loadu_pd(drop + (J)));       \
+        d = _mm_sub_pd(d, _mm_add_pd(_mm_loadu_pd(r->off + (J)), _mm_loadu_pd(drop + (J))));     \
         int mk = _mm_movemask_pd(_mm_cmpgt_pd(d, zero));                                           \
         nl += (mk & 1) + (mk >> 1);                                                                \
         d = _mm_max_pd(d, zero);                                                                   \

@@ -24,7 +24,8 @@ spall_ring_avx_body(const spall_ring *r, double x, double y, double c1, double s
         __m256d c = _mm256_sub_pd(_mm256_mul_pd(vc1, cj), _mm256_mul_pd(vs1, sj));
         __m256d s = _mm256_add_pd(_mm256_mul_pd(vs1, cj), _mm256_mul_pd(vc1, sj));
         __m256d d = _mm256_add_pd(_mm256_mul_pd(vx, c), _mm256_mul_pd(vy, s));
-        d = _mm256_sub_pd(_mm256_sub_pd(d, _mm256_loadu_pd(r->off + j)), _mm256_loadu_pd(drop + j));
+        /* the gap u + drop does not depend on the state: off the critical path */
+        d = _mm256_sub_pd(d, _mm256_add_pd(_mm256_loadu_pd(r->off + j), _mm256_loadu_pd(drop + j)));
         int mk = _mm256_movemask_pd(_mm256_cmp_pd(d, zero, _CMP_GT_OQ));
         if (!mk) {
             /* no element of these four is loaded: Q = 0, and adding the zero products

@@ -4,7 +4,7 @@
  * displaced by (x, y) (seed 000 eqs. 9-13; reference.md 1.7 and 5.1):
  *
  *   cos phi_j = c1 cj[j] - s1 sj[j],  sin phi_j = s1 cj[j] + c1 sj[j]
- *   delta_j   = (x cos phi_j + y sin phi_j) - off[j] - drop[j]
+ *   delta_j   = (x cos phi_j + y sin phi_j) - (off[j] + drop[j])
  *   Q_j       = (K max(delta_j, 0)) sqrt(max(delta_j, 0))         (n = 1.5)
  *   Q_x = sum_j Q_j cos phi_j,  Q_y = sum_j Q_j sin phi_j,  n_loaded = #{delta_j > 0}
  *

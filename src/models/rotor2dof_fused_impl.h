@@ -39,8 +39,8 @@ R2_ATTR static inline void R2_NAME(deriv)(const rotor2dof *m, const tslot *sl, c
 
 /* The fused RK4 kernel (spall_rk4_fused_fn, include/spall/integrator.h): classic RK4 with
  * the operations of the generic engine in its order (spall_erk_attempt_body on the rk4
- * tableau: Y_i = y + h (a_i k), y_new = y + h (((b0 k0 + b1 k1) + b2 k2) + b3 k3), each
- * sum started from 0.0), the end derivative at t + h as the next step's k0, and one slot
+ * tableau: Y_i = y + (h a_i) k, y_new = y + ((((h b0) k0 + (h b1) k1) + (h b2) k2) +
+ * (h b3) k3)), the end derivative at t + h as the next step's k0, and one slot
  * fill per new time (t + h/2 and t + h). tests/test_rotor2dof.c checks it against the
  * generic stepper bit for bit. It applies to every configuration: the slot data are pure
  * functions of (t, td), and td = t when the steps do not stop at discontinuities (the
@@ -63,34 +63,21 @@ R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double 
         if (!(tn < t_before)) break;
         const double tdh = m->p.n_defects ? spall_dwin_decision_time(&m->dw, th) : th;
         if (th != sh->t || tdh != sh->td) slot_fill(m, sh, th, tdh);
-        for (int i = 0; i < NSTATE; i++) {
-            double acc = 0.0;
-            acc += 0.5 * K0[i];
-            a[i] = Y[i] + h * acc;
-        }
+        for (int i = 0; i < NSTATE; i++) a[i] = Y[i] + (h * 0.5) * K0[i];
         R2_NAME(deriv)(m, sh, a, k1, Qs, &nl);
-        for (int i = 0; i < NSTATE; i++) {
-            double acc = 0.0;
-            acc += 0.5 * k1[i];
-            a[i] = Y[i] + h * acc;
-        }
+        for (int i = 0; i < NSTATE; i++) a[i] = Y[i] + (h * 0.5) * k1[i];
         R2_NAME(deriv)(m, sh, a, k2, Qs, &nl);
         const double tdn = m->p.n_defects ? spall_dwin_decision_time(&m->dw, tn) : tn;
         if (tn != se->t || tdn != se->td) slot_fill(m, se, tn, tdn);
-        for (int i = 0; i < NSTATE; i++) {
-            double acc = 0.0;
-            acc += 1.0 * k2[i];
-            a[i] = Y[i] + h * acc;
-        }
+        for (int i = 0; i < NSTATE; i++) a[i] = Y[i] + (h * 1.0) * k2[i];
         R2_NAME(deriv)(m, se, a, k3, Qs, &nl);
         int ok = 1;
         for (int i = 0; i < NSTATE; i++) {
-            double acc = 0.0;
-            acc += b0 * K0[i];
-            acc += b1 * k1[i];
-            acc += b2 * k2[i];
-            acc += b3 * k3[i];
-            yn[i] = Y[i] + h * acc;
+            double acc = (h * b0) * K0[i];
+            acc = acc + (h * b1) * k1[i];
+            acc = acc + (h * b2) * k2[i];
+            acc = acc + (h * b3) * k3[i];
+            yn[i] = Y[i] + acc;
             ok &= isfinite(yn[i]) && !(fabs(yn[i]) > m->bound[i]);
         }
         if (!ok) break; /* the stepper redoes this step and reports it */
