@@ -501,9 +501,11 @@ static void w3_plot(const w3_pt *pts, int n, int use_wall, const char *base)
     /* one x axis for all methods: the union of log10(x), NaN where a method has no point */
     static double x[256], ys[4][256];
     static const char *const names[4] = {"rk4", "rk4-generic", "dopri5", "rkf45"};
-    int idx[256];
-    for (int i = 0; i < n; i++)
-        idx[i] = i;
+    int idx[256], all = n;
+    n = 0;
+    for (int i = 0; i < all; i++)
+        /* rk4-generic has rk4's calls and errors: only on the wall-time plot */
+        if (use_wall || strcmp(pts[i].method, "rk4-generic") != 0) idx[n++] = i;
     for (int i = 1; i < n; i++)
         for (int j = i; j > 0; j--) {
             double a = use_wall ? pts[idx[j - 1]].wall : pts[idx[j - 1]].calls;
