@@ -201,6 +201,29 @@ static int cmp_ang(const void *x, const void *y)
     return (a > b) - (a < b);
 }
 
+/* Centroid and RMS spread of components 0 and 1; 0 when either spread is zero (the points
+ * lie on a line or coincide: no 2-D shape). */
+static int centre_scale(const double *p, size_t n, size_t dim, double *cx, double *cy, double *sx,
+                        double *sy)
+{
+    double mx = 0.0, my = 0.0, vx = 0.0, vy = 0.0;
+    for (size_t k = 0; k < n; k++) {
+        mx += p[k * dim];
+        my += p[k * dim + 1];
+    }
+    mx /= (double)n;
+    my /= (double)n;
+    for (size_t k = 0; k < n; k++) {
+        vx += (p[k * dim] - mx) * (p[k * dim] - mx);
+        vy += (p[k * dim + 1] - my) * (p[k * dim + 1] - my);
+    }
+    *cx = mx;
+    *cy = my;
+    *sx = sqrt(vx / (double)n);
+    *sy = sqrt(vy / (double)n);
+    return *sx > 0.0 && *sy > 0.0;
+}
+
 spall_status spall_poincare_closed_curve(const double *p, size_t n, size_t dim, double *roughness)
 {
     spall_status s = check_points(p, n, dim, "closed-curve test");
@@ -208,20 +231,8 @@ spall_status spall_poincare_closed_curve(const double *p, size_t n, size_t dim, 
     if (dim < 2) return SPALL_ERROR(SPALL_EINVAL, "closed-curve test: dimension %zu: need 2 or more", dim);
     if (n < 8) return SPALL_ERROR(SPALL_EINVAL, "closed-curve test: %zu points: need at least 8", n);
     if (!roughness) return SPALL_ERROR(SPALL_EINVAL, "closed-curve test: roughness is NULL");
-    double cx = 0.0, cy = 0.0, sx = 0.0, sy = 0.0;
-    for (size_t k = 0; k < n; k++) {
-        cx += p[k * dim];
-        cy += p[k * dim + 1];
-    }
-    cx /= (double)n;
-    cy /= (double)n;
-    for (size_t k = 0; k < n; k++) {
-        sx += (p[k * dim] - cx) * (p[k * dim] - cx);
-        sy += (p[k * dim + 1] - cy) * (p[k * dim + 1] - cy);
-    }
-    sx = sqrt(sx / (double)n);
-    sy = sqrt(sy / (double)n);
-    if (!(sx > 0.0) || !(sy > 0.0)) {
+    double cx, cy, sx, sy;
+    if (!centre_scale(p, n, dim, &cx, &cy, &sx, &sy)) {
         *roughness = INFINITY;
         return SPALL_OK;
     }
@@ -262,20 +273,8 @@ spall_status spall_poincare_curve_alignment(const double *p, size_t n, size_t di
     if (dim < 2) return SPALL_ERROR(SPALL_EINVAL, "curve alignment test: dimension %zu: need 2 or more", dim);
     if (n < 8) return SPALL_ERROR(SPALL_EINVAL, "curve alignment test: %zu points: need at least 8", n);
     if (!median_cos) return SPALL_ERROR(SPALL_EINVAL, "curve alignment test: median_cos is NULL");
-    double cx = 0.0, cy = 0.0, sx = 0.0, sy = 0.0;
-    for (size_t k = 0; k < n; k++) {
-        cx += p[k * dim];
-        cy += p[k * dim + 1];
-    }
-    cx /= (double)n;
-    cy /= (double)n;
-    for (size_t k = 0; k < n; k++) {
-        sx += (p[k * dim] - cx) * (p[k * dim] - cx);
-        sy += (p[k * dim + 1] - cy) * (p[k * dim + 1] - cy);
-    }
-    sx = sqrt(sx / (double)n);
-    sy = sqrt(sy / (double)n);
-    if (!(sx > 0.0) || !(sy > 0.0)) {
+    double cx, cy, sx, sy;
+    if (!centre_scale(p, n, dim, &cx, &cy, &sx, &sy)) {
         *median_cos = NAN; /* the points lie on a line or coincide: no 2-D shape */
         return SPALL_OK;
     }
