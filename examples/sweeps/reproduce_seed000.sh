@@ -67,6 +67,9 @@ last_p5 = max([s for s, k in pts if k == "period-5" and s < 11350] or [0])
 c2 = first(lambda k: k not in ("period-1", "period-5", "period-10"), last_p5 + 1)
 verdict("chaos again after the period-5 window", c2 is not None and m.get(c2) == "chaotic",
         "first point after period-5 (%s rpm): %s" % (c2, m.get(c2)))
+if c2 is not None and m.get(c2) != "chaotic":
+    print("         (known: spall finds a torus there, born from the period-5 orbit at about "
+          "10975 rpm, Lyapunov exponent ~0; docs/validation.md, seed 000 Fig. 7(a))")
 # period-1 onset: first speed from which every point up to 16000 rpm is period-1
 onset = None
 for s, k in reversed(pts):
