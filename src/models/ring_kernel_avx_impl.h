@@ -47,5 +47,59 @@ spall_ring_avx_body(const spall_ring *r, double x, double y, double c1, double s
     o->nloaded = nl;
 }
 
+/* Two states (xa, ya) and (xb, yb) on the same ring at the same time, interleaved: for
+ * each, the operations of spall_ring_avx_body in its order, so the same bits as two calls;
+ * the two dependency chains overlap in the core. */
+static inline __attribute__((always_inline, target("avx,popcnt"))) void
+spall_ring_avx_body2(const spall_ring *r, double xa, double ya, double xb, double yb, double c1,
+                     double s1, const double *drop, double *Qa, double *Qb, spall_ring_sums *oa,
+                     spall_ring_sums *ob)
+{
+    const __m256d vc1 = _mm256_set1_pd(c1), vs1 = _mm256_set1_pd(s1), vxa = _mm256_set1_pd(xa),
+                  vya = _mm256_set1_pd(ya), vxb = _mm256_set1_pd(xb), vyb = _mm256_set1_pd(yb),
+                  vK = _mm256_set1_pd(r->K), zero = _mm256_setzero_pd();
+    __m256d axa = zero, aya = zero, axb = zero, ayb = zero;
+    int nla = 0, nlb = 0;
+    for (int j = 0; j < r->zpad; j += SPALL_RING_LANES) {
+        __m256d cj = _mm256_loadu_pd(r->cj + j), sj = _mm256_loadu_pd(r->sj + j);
+        __m256d c = _mm256_sub_pd(_mm256_mul_pd(vc1, cj), _mm256_mul_pd(vs1, sj));
+        __m256d s = _mm256_add_pd(_mm256_mul_pd(vs1, cj), _mm256_mul_pd(vc1, sj));
+        __m256d gap = _mm256_add_pd(_mm256_loadu_pd(r->off + j), _mm256_loadu_pd(drop + j));
+        __m256d da = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(vxa, c), _mm256_mul_pd(vya, s)), gap);
+        __m256d db = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(vxb, c), _mm256_mul_pd(vyb, s)), gap);
+        int mka = _mm256_movemask_pd(_mm256_cmp_pd(da, zero, _CMP_GT_OQ));
+        int mkb = _mm256_movemask_pd(_mm256_cmp_pd(db, zero, _CMP_GT_OQ));
+        if (!(mka | mkb)) {
+            _mm256_storeu_pd(Qa + j, zero);
+            _mm256_storeu_pd(Qb + j, zero);
+            continue;
+        }
+        /* a state with no loaded element here adds zero products: its sums keep their
+         * bits (x + 0 = x, +0 + -0 = +0), as the skip of the one-state body */
+        nla += __builtin_popcount((unsigned)mka);
+        nlb += __builtin_popcount((unsigned)mkb);
+        da = _mm256_max_pd(da, zero);
+        db = _mm256_max_pd(db, zero);
+        __m256d qa = _mm256_mul_pd(_mm256_mul_pd(vK, da), _mm256_sqrt_pd(da));
+        __m256d qb = _mm256_mul_pd(_mm256_mul_pd(vK, db), _mm256_sqrt_pd(db));
+        _mm256_storeu_pd(Qa + j, qa);
+        _mm256_storeu_pd(Qb + j, qb);
+        axa = _mm256_add_pd(axa, _mm256_mul_pd(qa, c));
+        aya = _mm256_add_pd(aya, _mm256_mul_pd(qa, s));
+        axb = _mm256_add_pd(axb, _mm256_mul_pd(qb, c));
+        ayb = _mm256_add_pd(ayb, _mm256_mul_pd(qb, s));
+    }
+    __m128d sxa = _mm_add_pd(_mm256_castpd256_pd128(axa), _mm256_extractf128_pd(axa, 1));
+    __m128d sya = _mm_add_pd(_mm256_castpd256_pd128(aya), _mm256_extractf128_pd(aya, 1));
+    __m128d sxb = _mm_add_pd(_mm256_castpd256_pd128(axb), _mm256_extractf128_pd(axb, 1));
+    __m128d syb = _mm_add_pd(_mm256_castpd256_pd128(ayb), _mm256_extractf128_pd(ayb, 1));
+    oa->qx = _mm_cvtsd_f64(sxa) + _mm_cvtsd_f64(_mm_unpackhi_pd(sxa, sxa));
+    oa->qy = _mm_cvtsd_f64(sya) + _mm_cvtsd_f64(_mm_unpackhi_pd(sya, sya));
+    ob->qx = _mm_cvtsd_f64(sxb) + _mm_cvtsd_f64(_mm_unpackhi_pd(sxb, sxb));
+    ob->qy = _mm_cvtsd_f64(syb) + _mm_cvtsd_f64(_mm_unpackhi_pd(syb, syb));
+    oa->nloaded = nla;
+    ob->nloaded = nlb;
+}
+
 #endif
 #endif

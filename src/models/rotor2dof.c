@@ -138,18 +138,26 @@ static void slot_fill(rotor2dof *m, tslot *sl, double t, double td)
 #define R2_NAME(x) x##_generic
 #define R2_ATTR
 #define R2_KERNEL m->kernel
+#define R2_KERNEL2(r, xa, ya, xb, yb, c, s, drop, Qa, Qb, ra, rb)                                  \
+    do {                                                                                           \
+        m->kernel(r, xa, ya, c, s, drop, Qa, ra);                                                  \
+        m->kernel(r, xb, yb, c, s, drop, Qb, rb);                                                  \
+    } while (0)
 #include "models/rotor2dof_fused_impl.h"
 #undef R2_NAME
 #undef R2_ATTR
 #undef R2_KERNEL
+#undef R2_KERNEL2
 #ifdef SPALL_RING_AVX
 #define R2_NAME(x) x##_avx
 #define R2_ATTR __attribute__((target("avx,popcnt")))
 #define R2_KERNEL spall_ring_avx_body
+#define R2_KERNEL2 spall_ring_avx_body2
 #include "models/rotor2dof_fused_impl.h"
 #undef R2_NAME
 #undef R2_ATTR
 #undef R2_KERNEL
+#undef R2_KERNEL2
 #endif
 
 /* Right-hand side: contact, defects, friction, unbalance, support. The in/out decision of

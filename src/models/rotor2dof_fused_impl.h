@@ -3,18 +3,14 @@
  * compiled for AVX), R2_KERNEL the ring-kernel call (a function pointer, or the inline
  * AVX body). The copies give the same bits: the same operations in the same order. */
 
-/* The derivative from a filled slot: contact (ring kernel), friction, unbalance, support,
- * damping; seed 000 eq. 14. Shared by rhs() and the fused kernel, so both give the same
- * bits. Q receives the element loads. */
-R2_ATTR static inline void R2_NAME(deriv)(const rotor2dof *m, const tslot *sl, const double *y, double *dy,
-                         double *Q, int *nloaded)
+/* The derivative from a filled slot and the contact sums rs of the state y (ring
+ * kernel): friction, unbalance, support, damping; seed 000 eq. 14. */
+R2_ATTR static inline void R2_NAME(finish)(const rotor2dof *m, const tslot *sl, const double *y,
+                                           const spall_ring_sums *rs, double *dy)
 {
     const spall_rotor2dof_params *p = &m->p;
     const double x = y[IX], yy = y[IY];
-    spall_ring_sums rs;
-    R2_KERNEL(&m->ring, x, yy, sl->c, sl->s, sl->drop, Q, &rs);
-    const double qx = rs.qx, qy = rs.qy;
-    *nloaded = rs.nloaded;
+    const double qx = rs->qx, qy = rs->qy;
     double fx = m->fx0 - qx, fy = m->fy0 - qy;
     if (p->mu != 0.0) {
         /* tangential friction: fx_t = sum_j Q_j (-sin phi_j), fy_t = sum_j Q_j cos phi_j */
@@ -37,6 +33,18 @@ R2_ATTR static inline void R2_NAME(deriv)(const rotor2dof *m, const tslot *sl, c
     dy[IVY] = fy * m->inv_mass;
 }
 
+/* The derivative from a filled slot: the contact sums (ring kernel), then finish().
+ * Shared by rhs() and the fused kernel, so both give the same bits. Q receives the
+ * element loads. */
+R2_ATTR static inline void R2_NAME(deriv)(const rotor2dof *m, const tslot *sl, const double *y,
+                                          double *dy, double *Q, int *nloaded)
+{
+    spall_ring_sums rs;
+    R2_KERNEL(&m->ring, y[IX], y[IY], sl->c, sl->s, sl->drop, Q, &rs);
+    *nloaded = rs.nloaded;
+    R2_NAME(finish)(m, sl, y, &rs, dy);
+}
+
 /* The fused RK4 kernel (spall_rk4_fused_fn, include/spall/integrator.h): classic RK4 with
  * the operations of the generic engine in its order (spall_erk_attempt_body on the rk4
  * tableau: Y_i = y + (h a_i) k, y_new = y + ((((h b0) k0 + (h b1) k1) + (h b2) k2) +
@@ -51,8 +59,7 @@ R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double 
     rotor2dof *m = (rotor2dof *)ctx;
     static const double b0 = 1.0 / 6.0, b1 = 1.0 / 3.0, b2 = 1.0 / 3.0, b3 = 1.0 / 6.0;
     double t = *tp, Y[NSTATE], K0[NSTATE], k1[NSTATE], k2[NSTATE], k3[NSTATE], ke[NSTATE];
-    double a[NSTATE], yn[NSTATE], Qs[SPALL_RING_MAX];
-    int nl;
+    double yn[NSTATE], Qs[SPALL_RING_MAX], Qs2[SPALL_RING_MAX];
     tslot *sh = &m->fslot[m->fs_half], *se = &m->fslot[1 - m->fs_half];
     memcpy(Y, y, sizeof Y);
     memcpy(K0, k0, sizeof K0);
@@ -63,25 +70,49 @@ R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double 
         if (!(tn < t_before)) break;
         const double tdh = m->p.n_defects ? spall_dwin_decision_time(&m->dw, th) : th;
         if (th != sh->t || tdh != sh->td) slot_fill(m, sh, th, tdh);
-        for (int i = 0; i < NSTATE; i++) a[i] = Y[i] + (h * 0.5) * K0[i];
-        R2_NAME(deriv)(m, sh, a, k1, Qs, &nl);
-        for (int i = 0; i < NSTATE; i++) a[i] = Y[i] + (h * 0.5) * k1[i];
-        R2_NAME(deriv)(m, sh, a, k2, Qs, &nl);
+        /* The stages' positions need only the velocities of the stage before, so the
+         * contact sums of stages 1 and 2 (both at t + h/2) depend on the step's start
+         * alone, and those of stage 3 and of the end (both at t + h) on stages 1 and 2:
+         * each pair goes to the kernel together (R2_KERNEL2: two independent chains
+         * for the out-of-order core). Every value is computed by the operations of the
+         * stage-by-stage order (the position of stage i + 1 is y + (h c) k_i with
+         * k_i's position part the stage's velocity, exactly as deriv() copies it). */
+        double a1[NSTATE], a2[NSTATE], a3[NSTATE];
+        spall_ring_sums r1, r2, r3, r4;
+        for (int i = 0; i < NSTATE; i++) a1[i] = Y[i] + (h * 0.5) * K0[i];
+        a2[IX] = Y[IX] + (h * 0.5) * a1[IVX]; /* k1[IX] = a1[IVX] */
+        a2[IY] = Y[IY] + (h * 0.5) * a1[IVY];
+        R2_KERNEL2(&m->ring, a1[IX], a1[IY], a2[IX], a2[IY], sh->c, sh->s, sh->drop, Qs, Qs2, &r1, &r2);
+        R2_NAME(finish)(m, sh, a1, &r1, k1);
+        a2[IVX] = Y[IVX] + (h * 0.5) * k1[IVX];
+        a2[IVY] = Y[IVY] + (h * 0.5) * k1[IVY];
+        R2_NAME(finish)(m, sh, a2, &r2, k2);
         const double tdn = m->p.n_defects ? spall_dwin_decision_time(&m->dw, tn) : tn;
         if (tn != se->t || tdn != se->td) slot_fill(m, se, tn, tdn);
-        for (int i = 0; i < NSTATE; i++) a[i] = Y[i] + (h * 1.0) * k2[i];
-        R2_NAME(deriv)(m, se, a, k3, Qs, &nl);
-        int ok = 1;
-        for (int i = 0; i < NSTATE; i++) {
+        for (int i = 0; i < NSTATE; i++) a3[i] = Y[i] + (h * 1.0) * k2[i];
+        /* the end state's position (k3's position part is a3's velocity) */
+        for (int i = IX; i <= IY; i++) {
             double acc = (h * b0) * K0[i];
             acc = acc + (h * b1) * k1[i];
             acc = acc + (h * b2) * k2[i];
-            acc = acc + (h * b3) * k3[i];
+            acc = acc + (h * b3) * a3[i + 2];
             yn[i] = Y[i] + acc;
+        }
+        R2_KERNEL2(&m->ring, a3[IX], a3[IY], yn[IX], yn[IY], se->c, se->s, se->drop, Qs, Qs2, &r3, &r4);
+        R2_NAME(finish)(m, se, a3, &r3, k3);
+        int ok = 1;
+        for (int i = 0; i < NSTATE; i++) {
+            if (i >= IVX) {
+                double acc = (h * b0) * K0[i];
+                acc = acc + (h * b1) * k1[i];
+                acc = acc + (h * b2) * k2[i];
+                acc = acc + (h * b3) * k3[i];
+                yn[i] = Y[i] + acc;
+            }
             ok &= isfinite(yn[i]) && !(fabs(yn[i]) > m->bound[i]);
         }
         if (!ok) break; /* the stepper redoes this step and reports it */
-        R2_NAME(deriv)(m, se, yn, ke, Qs, &nl);
+        R2_NAME(finish)(m, se, yn, &r4, ke);
         memcpy(Y, yn, sizeof Y);
         memcpy(K0, ke, sizeof K0);
         t = tn;
