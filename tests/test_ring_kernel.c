@@ -106,26 +106,44 @@ static double window_ref(double in1, int j, int z, double half, double drop)
     return fabs(ad) <= half ? drop : 0.0;
 }
 
+/* spall_ring_window_fill, portable and AVX (r.avx), with one window and with two
+ * (the second at a1 + 2.1 rad, drop 31.7 um), against window_ref per window summed in
+ * order from 0.0. */
 static void test_window(void)
 {
     spall_ring r;
     spall_ring_init(&r, 9, 7.055e9, 1.5, 20e-6);
-    int diff = 0, inside = 0;
+    const int have_avx = r.avx;
     const double half = 1e-3 / 14.131e-3, drop = 52.3e-6;
-    for (int it = 0; it < 20000; it++) {
-        double a1 = -M_PI + 2.0 * M_PI * urand();
-        if (it % 7 == 0) a1 = half * (it % 2 ? 1.0 : -1.0); /* exactly on an edge */
-        double out[SPALL_RING_MAX] = {0};
-        spall_ring_window_add(&r, a1, half, drop, out);
-        for (int j = 0; j < 9; j++) {
-            double ref = window_ref(a1, j, 9, half, drop);
-            diff += memcmp(&ref, &out[j], sizeof ref) != 0;
-            inside += ref > 0.0;
+    for (int path = 0; path <= have_avx; path++) {
+        r.avx = path;
+        for (size_t nw = 1; nw <= 2; nw++) {
+            int diff = 0, inside = 0;
+            for (int it = 0; it < 20000; it++) {
+                double a1[2] = {-M_PI + 2.0 * M_PI * urand(), 0.0};
+                if (it % 7 == 0) a1[0] = half * (it % 2 ? 1.0 : -1.0); /* exactly on an edge */
+                a1[1] = a1[0] + 2.1 > M_PI ? a1[0] + 2.1 - 2.0 * M_PI : a1[0] + 2.1;
+                const double hw[2] = {half, half}, dw[2] = {drop, 31.7e-6};
+                double out[SPALL_RING_MAX];
+                spall_ring_window_fill(&r, nw, a1, hw, dw, out);
+                for (int j = 0; j < 9; j++) {
+                    double ref = 0.0;
+                    for (size_t k = 0; k < nw; k++) ref += window_ref(a1[k], j, 9, hw[k], dw[k]);
+                    diff += memcmp(&ref, &out[j], sizeof ref) != 0;
+                    inside += ref > 0.0;
+                }
+            }
+            char nm[120];
+            printf("  %s, %zu window(s): %d element positions inside\n", path ? "avx" : "portable", nw, inside);
+            snprintf(nm, sizeof nm, "window fill (%s, %zu window(s)) sees elements inside",
+                     path ? "avx" : "portable", nw);
+            CHECK_TRUE(nm, inside > 100, NULL);
+            snprintf(nm, sizeof nm, "window fill (%s, %zu window(s)): drops that differ from element_drop's test (bits)",
+                     path ? "avx" : "portable", nw);
+            CHECK_INT(nm, 0, diff);
         }
     }
-    printf("  %d element positions inside the window\n", inside);
-    CHECK_TRUE("window test sees elements inside", inside > 100, NULL);
-    CHECK_INT("vectorised window drops that differ from element_drop's test (bits)", 0, diff);
+    r.avx = have_avx;
 }
 
 /* Seed 000 healthy rotor at 12000 rpm, RK4 T/1000, 200 periods from rest. */

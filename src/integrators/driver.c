@@ -82,6 +82,17 @@ static spall_status emit_samples(spall_integrator *w, double t0, double dt_out, 
     return SPALL_OK;
 }
 
+/* Account for n steps taken by a fused kernel: work, counters (4 rhs calls each), and no
+ * discontinuity landed on. */
+static void count_fused(spall_integrator *w, long n, long *work)
+{
+    *work += n;
+    w->c.steps += n;
+    w->c.fused_steps += n;
+    w->c.rhs_calls += 4 * n;
+    if (n > 0) w->landed_disc = 0;
+}
+
 /* The plain steps of a fused run (spall_rk4_fused_fn): as many as fit before the step
  * that holds the next output sample, then that step alone with its dense output (cubic
  * Hermite from y0, y1, f0, f1: the rk4 stepper's), and its samples; again, until the
@@ -99,31 +110,21 @@ static spall_status fused_steps(spall_integrator *w, const spall_ode *sys, doubl
         if (room <= 0) return SPALL_OK;
         double t_before = dt_out > 0.0 ? t0 + (double)*k_out * dt_out : INFINITY;
         long nf = sys->rk4_fused(sys->ctx, t, y, w->k[0], h, t1, t_before, room);
-        *work += nf;
-        w->c.steps += nf;
-        w->c.fused_steps += nf;
-        w->c.rhs_calls += 4 * nf;
-        if (nf > 0) {
-            w->have_step = 0; /* the dense output of these steps is not kept */
-            w->landed_disc = 0;
-        }
+        count_fused(w, nf, work);
+        if (nf > 0) w->have_step = 0; /* the dense output of these steps is not kept */
         room -= nf;
-        if (dt_out <= 0.0 || room <= 0 || nf < 0) break;
+        if (dt_out <= 0.0 || room <= 0) break;
         /* the step that holds the sample, with its dense output */
         const double ta = *t;
         memcpy(w->yerr, y, n * sizeof *y);       /* y0 (yerr is free: rk4 has no estimate) */
         memcpy(w->kend, w->k[0], n * sizeof *y); /* f0 */
         long n1 = sys->rk4_fused(sys->ctx, t, y, w->k[0], h, t1, INFINITY, 1);
         if (n1 != 1) break;
-        (*work)++;
-        w->c.steps++;
-        w->c.fused_steps++;
-        w->c.rhs_calls += 4;
+        count_fused(w, 1, work);
         spall_erk_hermite_set_n(w, w->yerr, y, w->kend, w->k[0], h, n);
         w->t_prev = ta;
         w->h_last = *t - ta;
         w->have_step = 1;
-        w->landed_disc = 0;
         w->t_cur = *t;
         memcpy(w->ycur, y, n * sizeof *y);
         spall_status s = emit_samples(w, t0, dt_out, k_out, *t, 0, t1, y, sample, user);

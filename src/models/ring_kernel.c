@@ -55,47 +55,18 @@ spall_status spall_ring_init(spall_ring *r, int z, double K, double n, double u)
     return SPALL_OK;
 }
 
-/* SSE2: the corrections and the drop are masked constants; a - 0 = a, a + 0 = a for the
- * test (|a| is unchanged), and out + 0 = out (out >= 0), so the result is the same as the
- * scalar loop's. */
-void spall_ring_window_add(const spall_ring *r, double a1, double half, double drop, double *out)
-{
-#ifdef SPALL_RING_SSE2
-    const __m128d va1 = _mm_set1_pd(a1), pi = _mm_set1_pd(M_PI), mpi = _mm_set1_pd(-M_PI),
-                  twopi = _mm_set1_pd(2.0 * M_PI), vh = _mm_set1_pd(half), vd = _mm_set1_pd(drop),
-                  absmask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
-    for (int j = 0; j < r->zpad; j += 2) {
-        __m128d a = _mm_add_pd(va1, _mm_loadu_pd(r->stepj + j));
-        a = _mm_sub_pd(a, _mm_and_pd(_mm_cmpgt_pd(a, pi), twopi));
-        a = _mm_add_pd(a, _mm_and_pd(_mm_cmplt_pd(a, mpi), twopi));
-        __m128d in = _mm_cmple_pd(_mm_and_pd(a, absmask), vh);
-        _mm_storeu_pd(out + j, _mm_add_pd(_mm_loadu_pd(out + j), _mm_and_pd(in, vd)));
-    }
-#else
-    for (int j = 0; j < r->zpad; j++) {
-        double a = a1 + r->stepj[j];
-        a = a > M_PI ? a - 2.0 * M_PI : a;
-        a = a < -M_PI ? a + 2.0 * M_PI : a;
-        out[j] += fabs(a) <= half ? drop : 0.0;
-    }
-#endif
-}
-
 /* All the constant-drop windows at once: out[j] = sum_k (|wrap(a1[k] + stepj[j])| <=
- * half[k] ? drop[k] : 0), the sum started from 0.0 and taken in the order of k: the
- * result of zeroing out[] and calling spall_ring_window_add for k = 0, 1, ... (the same
- * operations; 0.0 + d = d). Portable loop, and an AVX one chosen at run time. */
+ * half[k] ? drop[k] : 0), the sum started from 0.0 and taken in the order of k (the
+ * per-element window test of spall_dwin_drop, bit for bit). Portable loop, and an AVX one
+ * chosen at run time whose masked corrections (a - 0 = a, acc + 0 = acc) give the same
+ * bits. */
 static void window_fill_c(const spall_ring *r, size_t n, const double *a1, const double *half,
                           const double *drop, double *out)
 {
     for (int j = 0; j < r->zpad; j++) {
         double acc = 0.0;
-        for (size_t k = 0; k < n; k++) {
-            double a = a1[k] + r->stepj[j];
-            a = a > M_PI ? a - 2.0 * M_PI : a;
-            a = a < -M_PI ? a + 2.0 * M_PI : a;
-            acc += fabs(a) <= half[k] ? drop[k] : 0.0;
-        }
+        for (size_t k = 0; k < n; k++)
+            acc += fabs(spall_ring_element_angle(r, a1[k], j)) <= half[k] ? drop[k] : 0.0;
         out[j] = acc;
     }
 }

@@ -29,6 +29,7 @@
 #ifndef SPALL_RING_KERNEL_IMPL_H
 #define SPALL_RING_KERNEL_IMPL_H
 
+#include <math.h>
 #include <stddef.h>
 
 #include "spall/status.h"
@@ -80,16 +81,21 @@ const spall_ring_kernel *spall_ring_kernel_find(const char *name);
  * kernel. */
 spall_ring_kernel_fn spall_ring_kernel_choose(const spall_ring *r);
 
-/* Defect windows with a constant drop (rectangular profile, a window drop model): adds
- * drop to out[j] (j < zpad) for every element j whose relative angle a1 + stepj[j],
- * wrapped once into [-pi, pi], lies within +-half. a1 is element 1's wrapped relative
- * angle. The same arithmetic, in the same order, as the per-element window test of
- * rotor2dof.c, so the result is bit-identical to it; branch-free and vectorisable. */
-void spall_ring_window_add(const spall_ring *r, double a1, double half, double drop, double *out);
+/* Angle of element j relative to a window when element 1's is a1 (wrapped to
+ * [-pi, pi]): a1 + stepj[j], wrapped once each way, the arithmetic of every window test. */
+static inline double spall_ring_element_angle(const spall_ring *r, double a1, int j)
+{
+    double a = a1 + r->stepj[j];
+    a = a > M_PI ? a - 2.0 * M_PI : a;
+    return a < -M_PI ? a + 2.0 * M_PI : a;
+}
 
-/* All n constant-drop windows at once into out[0..zpad-1] (overwritten): the result of
- * zeroing out and calling spall_ring_window_add for each window in order, bit for bit
- * (a1, half, drop: per window). */
+/* Defect windows with a constant drop (rectangular profile, a window drop model): all n
+ * windows at once into out[0..zpad-1] (overwritten): out[j] is the sum, in the order of
+ * the windows, of drop[k] over the windows k with |spall_ring_element_angle(a1[k], j)| <=
+ * half[k] (a1, half, drop: per window; a1 is element 1's wrapped relative angle). The
+ * arithmetic of the per-element window test, so the result is bit-identical to it;
+ * branch-free and vectorised (AVX where the CPU has it). */
 void spall_ring_window_fill(const spall_ring *r, size_t n, const double *a1, const double *half,
                             const double *drop, double *out);
 

@@ -85,13 +85,8 @@ static void window_ref(rotor2dof *m, const double *a1, const double *drop)
 {
     for (size_t k = 0; k < m->p.n_defects; k++) {
         double dmin = INFINITY;
-        for (int j = 0; j < m->p.z; j++) {
-            /* the arithmetic of the window test (spall_ring_window_add) */
-            double a = a1[k] + m->ring.stepj[j];
-            a = a > M_PI ? a - 2.0 * M_PI : a;
-            a = a < -M_PI ? a + 2.0 * M_PI : a;
-            dmin = fmin(dmin, fabs(fabs(a) - m->dw.half[k]));
-        }
+        for (int j = 0; j < m->p.z; j++)
+            dmin = fmin(dmin, fabs(fabs(spall_ring_element_angle(&m->ring, a1[k], j)) - m->dw.half[k]));
         m->wref_a1[k] = a1[k];
         m->wref_margin[k] = dmin - 1e-12;
     }
