@@ -132,7 +132,6 @@ static void slot_fill(rotor2dof *m, tslot *sl, double t, double td)
  * through its pointer (every CPU), once compiled for AVX with the AVX kernel inlined */
 #define R2_NAME(x) x##_generic
 #define R2_ATTR
-#define R2_KERNEL m->kernel
 #define R2_KERNEL2(r, xa, ya, xb, yb, c, s, drop, Qa, Qb, ra, rb)                                  \
     do {                                                                                           \
         m->kernel(r, xa, ya, c, s, drop, Qa, ra);                                                  \
@@ -141,19 +140,28 @@ static void slot_fill(rotor2dof *m, tslot *sl, double t, double td)
 #include "models/rotor2dof_fused_impl.h"
 #undef R2_NAME
 #undef R2_ATTR
-#undef R2_KERNEL
 #undef R2_KERNEL2
 #ifdef SPALL_RING_AVX
 #define R2_NAME(x) x##_avx
 #define R2_ATTR __attribute__((target("avx,popcnt")))
-#define R2_KERNEL spall_ring_avx_body
 #define R2_KERNEL2 spall_ring_avx_body2
 #include "models/rotor2dof_fused_impl.h"
 #undef R2_NAME
 #undef R2_ATTR
-#undef R2_KERNEL
 #undef R2_KERNEL2
 #endif
+
+/* The derivative from a filled slot: the contact sums (the chosen ring kernel), then
+ * finish() (shared with the fused kernel, so both give the same bits). Q receives the
+ * element loads. */
+static void deriv(const rotor2dof *m, const tslot *sl, const double *y, double *dy, double *Q,
+                  int *nloaded)
+{
+    spall_ring_sums rs;
+    m->kernel(&m->ring, y[IX], y[IY], sl->c, sl->s, sl->drop, Q, &rs);
+    *nloaded = rs.nloaded;
+    finish_generic(m, sl, y, &rs, dy);
+}
 
 /* Right-hand side: contact, defects, friction, unbalance, support. The in/out decision of
  * each element is taken once per edge-free interval (decision time td); the slot is
@@ -175,7 +183,7 @@ static int rhs(double t, const double *y, double *dy, void *ctx)
         }
         m->cur = sl;
     }
-    deriv_generic(m, sl, y, dy, m->Q, &m->nloaded);
+    deriv(m, sl, y, dy, m->Q, &m->nloaded);
     return 0;
 }
 

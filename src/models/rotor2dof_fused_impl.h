@@ -1,7 +1,7 @@
 /* spall internal: a template (GSL's "templates_on" habit) included by rotor2dof.c once
  * per kernel: R2_NAME(x) names the copy, R2_ATTR its function attribute (the AVX copy is
- * compiled for AVX), R2_KERNEL the ring-kernel call (a function pointer, or the inline
- * AVX body). The copies give the same bits: the same operations in the same order. */
+ * compiled for AVX), R2_KERNEL2 the ring-kernel call for two states (twice the kernel
+ * through its function pointer, or the inline two-state AVX body). The copies give the same bits: the same operations in the same order. */
 
 /* The derivative from a filled slot and the contact sums rs of the state y (ring
  * kernel): friction, unbalance, support, damping; seed 000 eq. 14. */
@@ -31,18 +31,6 @@ R2_ATTR static inline void R2_NAME(finish)(const rotor2dof *m, const tslot *sl, 
      * rounding, far below any integrator error) */
     dy[IVX] = fx * m->inv_mass;
     dy[IVY] = fy * m->inv_mass;
-}
-
-/* The derivative from a filled slot: the contact sums (ring kernel), then finish().
- * Shared by rhs() and the fused kernel, so both give the same bits. Q receives the
- * element loads. */
-R2_ATTR static inline void R2_NAME(deriv)(const rotor2dof *m, const tslot *sl, const double *y,
-                                          double *dy, double *Q, int *nloaded)
-{
-    spall_ring_sums rs;
-    R2_KERNEL(&m->ring, y[IX], y[IY], sl->c, sl->s, sl->drop, Q, &rs);
-    *nloaded = rs.nloaded;
-    R2_NAME(finish)(m, sl, y, &rs, dy);
 }
 
 /* The fused RK4 kernel (spall_rk4_fused_fn, include/spall/integrator.h): classic RK4 with
