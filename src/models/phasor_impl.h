@@ -6,7 +6,7 @@
  * cos/sin of the anchor phase phase0 + w t_k is computed once per anchor (and kept while
  * evaluations stay near it), and the rest theta = w (t - t_k), |theta| <= 0.005 rad, is
  * added by the angle-addition formula with cos/sin theta from their Taylor series to
- * theta^10 (truncation below 1e-26, far under one rounding). The result is a pure
+ * theta^6 (truncation below 2e-20, far under one rounding). The result is a pure
  * function of t (the anchor depends on t only, never on the order of the calls), so runs
  * are reproducible whatever the history of the queries, and it agrees with
  * cos/sin(phase0 + w t) to a few roundings (tests/test_phasor.c). */
@@ -46,8 +46,9 @@ static inline void spall_phasor_eval(spall_phasor *p, double t, double *c, doubl
         *s = sin(p->phase0 + p->w * t);
         return;
     }
-    /* round to the nearest anchor by an integer conversion (SSE2, no libm call) */
-    const double k = (double)(long long)(x >= 0.0 ? x + 0.5 : x - 0.5);
+    /* the nearest anchor (ties to even): llrint is one SSE2 conversion with
+     * -fno-math-errno (the build's flag), no libm call */
+    const double k = (double)llrint(x);
     if (k != p->k) {
         p->k = k;
         p->ta = k != 0.0 ? k * p->da : 0.0;
@@ -56,12 +57,11 @@ static inline void spall_phasor_eval(spall_phasor *p, double t, double *c, doubl
         p->sa = sin(a);
     }
     const double th = p->w * (t - p->ta), t2 = th * th;
-    /* Taylor series of sin (to theta^9) and cos (to theta^10) in Horner form */
-    const double sn =
-        th + th * t2 * (-1.0 / 6.0 + t2 * (1.0 / 120.0 + t2 * (-1.0 / 5040.0 + t2 * (1.0 / 362880.0))));
-    const double cs =
-        1.0 + t2 * (-0.5 + t2 * (1.0 / 24.0 + t2 * (-1.0 / 720.0 + t2 * (1.0 / 40320.0 +
-                                                                        t2 * (-1.0 / 3628800.0)))));
+    /* Taylor series of sin (to theta^5) and cos (to theta^6) in Horner form: the first
+     * terms left out, theta^7/7! <= 1.6e-20 and theta^8/8! <= 1e-23 at |theta| <= 0.005,
+     * lie 7000 times below half a rounding of 1 */
+    const double sn = th + th * t2 * (-1.0 / 6.0 + t2 * (1.0 / 120.0));
+    const double cs = 1.0 + t2 * (-0.5 + t2 * (1.0 / 24.0 + t2 * (-1.0 / 720.0)));
     *c = p->ca * cs - p->sa * sn;
     *s = p->sa * cs + p->ca * sn;
 }

@@ -49,7 +49,8 @@ spall_ring_avx_body(const spall_ring *r, double x, double y, double c1, double s
 
 /* Two states (xa, ya) and (xb, yb) on the same ring at the same time, interleaved: for
  * each, the operations of spall_ring_avx_body in its order, so the same bits as two calls;
- * the two dependency chains overlap in the core. */
+ * the two dependency chains overlap in the core. Qa or Qb NULL: those loads are not
+ * stored (a constant NULL folds the stores away when inlined). */
 static inline __attribute__((always_inline, target("avx,popcnt"))) void
 spall_ring_avx_body2(const spall_ring *r, double xa, double ya, double xb, double yb, double c1,
                      double s1, const double *drop, double *Qa, double *Qb, spall_ring_sums *oa,
@@ -70,8 +71,8 @@ spall_ring_avx_body2(const spall_ring *r, double xa, double ya, double xb, doubl
         int mka = _mm256_movemask_pd(_mm256_cmp_pd(da, zero, _CMP_GT_OQ));
         int mkb = _mm256_movemask_pd(_mm256_cmp_pd(db, zero, _CMP_GT_OQ));
         if (!(mka | mkb)) {
-            _mm256_storeu_pd(Qa + j, zero);
-            _mm256_storeu_pd(Qb + j, zero);
+            if (Qa) _mm256_storeu_pd(Qa + j, zero);
+            if (Qb) _mm256_storeu_pd(Qb + j, zero);
             continue;
         }
         /* a state with no loaded element here adds zero products: its sums keep their
@@ -82,8 +83,8 @@ spall_ring_avx_body2(const spall_ring *r, double xa, double ya, double xb, doubl
         db = _mm256_max_pd(db, zero);
         __m256d qa = _mm256_mul_pd(_mm256_mul_pd(vK, da), _mm256_sqrt_pd(da));
         __m256d qb = _mm256_mul_pd(_mm256_mul_pd(vK, db), _mm256_sqrt_pd(db));
-        _mm256_storeu_pd(Qa + j, qa);
-        _mm256_storeu_pd(Qb + j, qb);
+        if (Qa) _mm256_storeu_pd(Qa + j, qa);
+        if (Qb) _mm256_storeu_pd(Qb + j, qb);
         axa = _mm256_add_pd(axa, _mm256_mul_pd(qa, c));
         aya = _mm256_add_pd(aya, _mm256_mul_pd(qa, s));
         axb = _mm256_add_pd(axb, _mm256_mul_pd(qb, c));

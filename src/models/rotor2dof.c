@@ -8,6 +8,7 @@
  * K d^1.5 is computed as K d sqrt(d). Defect windows are tested on a wrapped angle
  * computed once per defect; windows of constant drop by a vectorised test; the drops are
  * reused by stages at the same time. */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -47,6 +48,10 @@ typedef struct rotor2dof {
     spall_phasor az;               /* element 1's azimuth phase0 + w_c t               */
     spall_phasor unb;              /* the unbalance direction w_i t                    */
     double inv_mass;               /* 1 / M, 1/kg                                     */
+    int plain;                     /* no friction, unbalance nor support: finish() drops
+                                      those terms (both paths alike, so the same bits)   */
+    double bfin[NSTATE];           /* bound, at most DBL_MAX: |y| <= bfin is finite and
+                                      within the bound in one compare                     */
     tslot slot;                    /* the time-dependent data of the last evaluation  */
     int wref_valid;                /* the last full window test (window_ref)          */
     int wref_off;                  /* SPALL_WINDOW_REUSE=0: always the full test      */
@@ -128,6 +133,22 @@ static void slot_fill(rotor2dof *m, tslot *sl, double t, double td)
     sl->td = td;
 }
 
+/* slot_fill() for the fused kernels: without defects a slot is two phasor evaluations,
+ * inlined (no call per stage time); with defects the window logic of slot_fill(). The
+ * same operations, so the same bits. */
+static inline __attribute__((always_inline)) void slot_fill_inl(rotor2dof *m, tslot *sl, double t,
+                                                                double td)
+{
+    if (m->p.n_defects) {
+        slot_fill(m, sl, t, td);
+        return;
+    }
+    spall_phasor_eval(&m->az, t, &sl->c, &sl->s);
+    if (m->p.ecc != 0.0) spall_phasor_eval(&m->unb, t, &sl->cu, &sl->su);
+    sl->t = t;
+    sl->td = td;
+}
+
 /* deriv() and rk4_fused(): src/models/rotor2dof_fused_impl.h, once with the kernel
  * through its pointer (every CPU), once compiled for AVX with the AVX kernel inlined */
 #define R2_NAME(x) x##_generic
@@ -144,7 +165,13 @@ static void slot_fill(rotor2dof *m, tslot *sl, double t, double td)
 #ifdef SPALL_RING_AVX
 #define R2_NAME(x) x##_avx
 #define R2_ATTR __attribute__((target("avx,popcnt")))
-#define R2_KERNEL2 spall_ring_avx_body2
+/* the fused kernel does not keep the element loads: no Q stores */
+#define R2_KERNEL2(r, xa, ya, xb, yb, c, s, drop, Qa, Qb, ra, rb)                                  \
+    do {                                                                                           \
+        (void)(Qa);                                                                                \
+        (void)(Qb);                                                                                \
+        spall_ring_avx_body2(r, xa, ya, xb, yb, c, s, drop, NULL, NULL, ra, rb);                   \
+    } while (0)
 #include "models/rotor2dof_fused_impl.h"
 #undef R2_NAME
 #undef R2_ATTR
@@ -160,7 +187,10 @@ static void deriv(const rotor2dof *m, const tslot *sl, const double *y, double *
     spall_ring_sums rs;
     m->kernel(&m->ring, y[IX], y[IY], sl->c, sl->s, sl->drop, Q, &rs);
     *nloaded = rs.nloaded;
-    finish_generic(m, sl, y, &rs, dy);
+    if (m->plain)
+        finish_generic(m, sl, y, &rs, dy, 1);
+    else
+        finish_generic(m, sl, y, &rs, dy, 0);
 }
 
 /* Right-hand side: contact, defects, friction, unbalance, support. The in/out decision of
@@ -314,6 +344,9 @@ spall_status spall_rotor2dof_create(const spall_rotor2dof_params *p, spall_model
      * beyond it the model is meaningless and the run is declared diverged. */
     m->bound[IX] = m->bound[IY] = p->d;
     m->bound[IVX] = m->bound[IVY] = INFINITY;
+    for (int i = 0; i < NSTATE; i++) m->bfin[i] = fmin(m->bound[i], DBL_MAX);
+    m->plain = p->mu == 0.0 && p->ecc == 0.0 && p->kx == 0.0 && p->ky == 0.0 && p->cx == 0.0 &&
+               p->cy == 0.0;
     m->n_out = 9 + (p->element_forces ? (size_t)p->z : 0);
     m->out = calloc(m->n_out, sizeof *m->out);
     if (!m->out) {

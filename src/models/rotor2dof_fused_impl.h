@@ -5,13 +5,24 @@
 
 /* The derivative from a filled slot and the contact sums rs of the state y (ring
  * kernel): friction, unbalance, support, damping; seed 000 eq. 14. */
-R2_ATTR static inline void R2_NAME(finish)(const rotor2dof *m, const tslot *sl, const double *y,
-                                           const spall_ring_sums *rs, double *dy)
+R2_ATTR static inline __attribute__((always_inline)) void
+R2_NAME(finish)(const rotor2dof *m, const tslot *sl, const double *y, const spall_ring_sums *rs,
+                double *dy, const int plain)
 {
     const spall_rotor2dof_params *p = &m->p;
     const double x = y[IX], yy = y[IY];
     const double qx = rs->qx, qy = rs->qy;
     double fx = m->fx0 - qx, fy = m->fy0 - qy;
+    if (plain) {
+        /* m->plain: no friction, unbalance nor support (a constant when inlined) */
+        fx -= p->damping * y[IVX];
+        fy -= p->damping * y[IVY];
+        dy[IX] = y[IVX];
+        dy[IY] = y[IVY];
+        dy[IVX] = fx * m->inv_mass;
+        dy[IVY] = fy * m->inv_mass;
+        return;
+    }
     if (p->mu != 0.0) {
         /* tangential friction: fx_t = sum_j Q_j (-sin phi_j), fy_t = sum_j Q_j cos phi_j */
         const double ft = -p->mu * ((p->omega_i - p->omega_c) >= 0.0 ? 1.0 : -1.0);
@@ -41,8 +52,9 @@ R2_ATTR static inline void R2_NAME(finish)(const rotor2dof *m, const tslot *sl, 
  * generic stepper bit for bit. It applies to every configuration: the slot data are pure
  * functions of (t, td), and td = t when the steps do not stop at discontinuities (the
  * only case in which the driver calls it). */
-R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double *k0, double h, double t_target,
-                      double t_before, long max_steps)
+R2_ATTR static inline __attribute__((always_inline)) long
+R2_NAME(rk4_fused_body)(void *ctx, double *tp, double *y, double *k0, double h, double t_target,
+                        double t_before, long max_steps, const int plain)
 {
     rotor2dof *m = (rotor2dof *)ctx;
     static const double b0 = 1.0 / 6.0, b1 = 1.0 / 3.0, b2 = 1.0 / 3.0, b3 = 1.0 / 6.0;
@@ -57,7 +69,7 @@ R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double 
         const double tn = t + h, th = t + 0.5 * h;
         if (!(tn < t_before)) break;
         const double tdh = m->p.n_defects ? spall_dwin_decision_time(&m->dw, th) : th;
-        if (th != sh->t || tdh != sh->td) slot_fill(m, sh, th, tdh);
+        if (th != sh->t || tdh != sh->td) slot_fill_inl(m, sh, th, tdh);
         /* The stages' positions need only the velocities of the stage before, so the
          * contact sums of stages 1 and 2 (both at t + h/2) depend on the step's start
          * alone, and those of stage 3 and of the end (both at t + h) on stages 1 and 2:
@@ -71,12 +83,12 @@ R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double 
         a2[IX] = Y[IX] + (h * 0.5) * a1[IVX]; /* k1[IX] = a1[IVX] */
         a2[IY] = Y[IY] + (h * 0.5) * a1[IVY];
         R2_KERNEL2(&m->ring, a1[IX], a1[IY], a2[IX], a2[IY], sh->c, sh->s, sh->drop, Qs, Qs2, &r1, &r2);
-        R2_NAME(finish)(m, sh, a1, &r1, k1);
+        R2_NAME(finish)(m, sh, a1, &r1, k1, plain);
         a2[IVX] = Y[IVX] + (h * 0.5) * k1[IVX];
         a2[IVY] = Y[IVY] + (h * 0.5) * k1[IVY];
-        R2_NAME(finish)(m, sh, a2, &r2, k2);
+        R2_NAME(finish)(m, sh, a2, &r2, k2, plain);
         const double tdn = m->p.n_defects ? spall_dwin_decision_time(&m->dw, tn) : tn;
-        if (tn != se->t || tdn != se->td) slot_fill(m, se, tn, tdn);
+        if (tn != se->t || tdn != se->td) slot_fill_inl(m, se, tn, tdn);
         for (int i = 0; i < NSTATE; i++) a3[i] = Y[i] + (h * 1.0) * k2[i];
         /* the end state's position (k3's position part is a3's velocity) */
         for (int i = IX; i <= IY; i++) {
@@ -87,7 +99,7 @@ R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double 
             yn[i] = Y[i] + acc;
         }
         R2_KERNEL2(&m->ring, a3[IX], a3[IY], yn[IX], yn[IY], se->c, se->s, se->drop, Qs, Qs2, &r3, &r4);
-        R2_NAME(finish)(m, se, a3, &r3, k3);
+        R2_NAME(finish)(m, se, a3, &r3, k3, plain);
         int ok = 1;
         for (int i = 0; i < NSTATE; i++) {
             if (i >= IVX) {
@@ -97,10 +109,10 @@ R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double 
                 acc = acc + (h * b3) * k3[i];
                 yn[i] = Y[i] + acc;
             }
-            ok &= isfinite(yn[i]) && !(fabs(yn[i]) > m->bound[i]);
+            ok &= fabs(yn[i]) <= m->bfin[i]; /* finite and within the bound */
         }
         if (!ok) break; /* the stepper redoes this step and reports it */
-        R2_NAME(finish)(m, se, yn, &r4, ke);
+        R2_NAME(finish)(m, se, yn, &r4, ke, plain);
         memcpy(Y, yn, sizeof Y);
         memcpy(K0, ke, sizeof K0);
         t = tn;
@@ -118,3 +130,12 @@ R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double 
     return n;
 }
 
+
+/* The kernel, in two copies: the plain model (m->plain) and every other. */
+R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double *k0, double h,
+                                       double t_target, double t_before, long max_steps)
+{
+    if (((const rotor2dof *)ctx)->plain)
+        return R2_NAME(rk4_fused_body)(ctx, tp, y, k0, h, t_target, t_before, max_steps, 1);
+    return R2_NAME(rk4_fused_body)(ctx, tp, y, k0, h, t_target, t_before, max_steps, 0);
+}
