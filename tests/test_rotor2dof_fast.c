@@ -229,6 +229,26 @@ int main(void)
                    worst <= 8.0 * 2.220446049250313e-16, "");
         printf("  phasor worst scaled error: %.3g eps (bound 8)\n", worst / 2.220446049250313e-16);
         CHECK_TRUE("phasor: the value at a time does not depend on the queries before it", order_same, "");
+        /* the two-lane evaluation (fused kernels: t + h/2 and t + h) against two single
+         * ones, bit for bit, over steps that cross anchors; and it took its packed path */
+        spall_phasor p1, p2;
+        spall_phasor_init(&p1, w, ph0);
+        spall_phasor_init(&p2, w, ph0);
+        int pair_same = 1, packed = 0;
+        const double hstep = 0.0007 / w; /* 7e-4 rad a step: an anchor every ~14 steps */
+        for (int i = 0; i < 20000; i++) {
+            double t0 = 1.0 + i * hstep, th = t0 + 0.5 * hstep, tn = t0 + hstep;
+            double k0 = p1.k;
+            double c1, s1, c2, s2, d1, e1, d2, e2;
+            spall_phasor_eval2(&p1, th, tn, &c1, &s1, &c2, &s2);
+            packed += p1.k == k0 && (double)llrint(th * p1.inv_da) == k0;
+            spall_phasor_eval(&p2, th, &d1, &e1);
+            spall_phasor_eval(&p2, tn, &d2, &e2);
+            pair_same &= c1 == d1 && s1 == e1 && c2 == d2 && s2 == e2;
+        }
+        char pdet[96];
+        snprintf(pdet, sizeof pdet, "%d of 20000 pairs on the packed path", packed);
+        CHECK_TRUE("phasor: two-lane evaluation = two single ones, bit for bit", pair_same && packed > 15000, pdet);
         spall_phasor z;
         spall_phasor_init(&z, 0.0, 0.7);
         double cz, sz;

@@ -66,4 +66,36 @@ static inline void spall_phasor_eval(spall_phasor *p, double t, double *c, doubl
     *s = p->sa * cs + p->ca * sn;
 }
 
+/* Two lanes of doubles (GCC/Clang vector extension: SSE2 on x86-64, scalar elsewhere). */
+typedef double spall_phasor_v2d __attribute__((vector_size(16)));
+
+/* cos and sin at two times t1 and t2 (the fused kernels' t + h/2 and t + h). When both
+ * round to the current anchor: one two-lane evaluation of the operations of
+ * spall_phasor_eval, lane by lane the same IEEE operations, so the same bits; otherwise
+ * two calls of it. */
+static inline void spall_phasor_eval2(spall_phasor *p, double t1, double t2, double *c1, double *s1,
+                                      double *c2, double *s2)
+{
+    const double x1 = t1 * p->inv_da, x2 = t2 * p->inv_da;
+    if (fabs(x1) < 1e15 && fabs(x2) < 1e15 && (double)llrint(x1) == p->k &&
+        (double)llrint(x2) == p->k) {
+        const spall_phasor_v2d t = {t1, t2}, w = {p->w, p->w}, ta = {p->ta, p->ta};
+        const spall_phasor_v2d ca = {p->ca, p->ca}, sa = {p->sa, p->sa};
+        const spall_phasor_v2d one = {1.0, 1.0}, m6 = {-1.0 / 6.0, -1.0 / 6.0},
+                               i120 = {1.0 / 120.0, 1.0 / 120.0}, mh = {-0.5, -0.5},
+                               i24 = {1.0 / 24.0, 1.0 / 24.0}, m720 = {-1.0 / 720.0, -1.0 / 720.0};
+        const spall_phasor_v2d th = w * (t - ta), tt = th * th;
+        const spall_phasor_v2d sn = th + th * tt * (m6 + tt * i120);
+        const spall_phasor_v2d cs = one + tt * (mh + tt * (i24 + tt * m720));
+        const spall_phasor_v2d c = ca * cs - sa * sn, s = sa * cs + ca * sn;
+        *c1 = c[0];
+        *s1 = s[0];
+        *c2 = c[1];
+        *s2 = s[1];
+        return;
+    }
+    spall_phasor_eval(p, t1, c1, s1);
+    spall_phasor_eval(p, t2, c2, s2);
+}
+
 #endif

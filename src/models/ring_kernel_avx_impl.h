@@ -50,9 +50,10 @@ spall_ring_avx_body(const spall_ring *r, double x, double y, double c1, double s
 /* Two states (xa, ya) and (xb, yb) on the same ring at the same time, interleaved: for
  * each, the operations of spall_ring_avx_body in its order, so the same bits as two calls;
  * the two dependency chains overlap in the core. Qa or Qb NULL: those loads are not
- * stored (a constant NULL folds the stores away when inlined). */
+ * stored (a constant NULL folds the stores away when inlined). zpad is r->zpad, passed
+ * so that a caller with a constant unrolls the loop. */
 static inline __attribute__((always_inline, target("avx,popcnt"))) void
-spall_ring_avx_body2(const spall_ring *r, double xa, double ya, double xb, double yb, double c1,
+spall_ring_avx_body2(const spall_ring *r, const int zpad, double xa, double ya, double xb, double yb, double c1,
                      double s1, const double *drop, double *Qa, double *Qb, spall_ring_sums *oa,
                      spall_ring_sums *ob)
 {
@@ -61,7 +62,7 @@ spall_ring_avx_body2(const spall_ring *r, double xa, double ya, double xb, doubl
                   vK = _mm256_set1_pd(r->K), zero = _mm256_setzero_pd();
     __m256d axa = zero, aya = zero, axb = zero, ayb = zero;
     int nla = 0, nlb = 0;
-    for (int j = 0; j < r->zpad; j += SPALL_RING_LANES) {
+    for (int j = 0; j < zpad; j += SPALL_RING_LANES) {
         __m256d cj = _mm256_loadu_pd(r->cj + j), sj = _mm256_loadu_pd(r->sj + j);
         __m256d c = _mm256_sub_pd(_mm256_mul_pd(vc1, cj), _mm256_mul_pd(vs1, sj));
         __m256d s = _mm256_add_pd(_mm256_mul_pd(vs1, cj), _mm256_mul_pd(vc1, sj));

@@ -137,24 +137,45 @@ static void slot_fill(rotor2dof *m, tslot *sl, double t, double td)
  * inlined (no call per stage time); with defects the window logic of slot_fill(). The
  * same operations, so the same bits. */
 static inline __attribute__((always_inline)) void slot_fill_inl(rotor2dof *m, tslot *sl, double t,
-                                                                double td)
+                                                                double td, const int plain)
 {
     if (m->p.n_defects) {
         slot_fill(m, sl, t, td);
         return;
     }
     spall_phasor_eval(&m->az, t, &sl->c, &sl->s);
-    if (m->p.ecc != 0.0) spall_phasor_eval(&m->unb, t, &sl->cu, &sl->su);
+    if (!plain && m->p.ecc != 0.0) spall_phasor_eval(&m->unb, t, &sl->cu, &sl->su);
     sl->t = t;
     sl->td = td;
+}
+
+/* Both slots of a fused step (t + h/2 and t + h) at once: without defects, the two
+ * phasor evaluations in two lanes (spall_phasor_eval2, the same bits). */
+static inline __attribute__((always_inline)) void slot_fill_pair(rotor2dof *m, tslot *sh, double th,
+                                                                 double tdh, tslot *se, double tn,
+                                                                 double tdn, const int plain)
+{
+    const int new_h = th != sh->t || tdh != sh->td, new_n = tn != se->t || tdn != se->td;
+    if (m->p.n_defects || !new_h || !new_n) {
+        if (new_h) slot_fill_inl(m, sh, th, tdh, plain);
+        if (new_n) slot_fill_inl(m, se, tn, tdn, plain);
+        return;
+    }
+    spall_phasor_eval2(&m->az, th, tn, &sh->c, &sh->s, &se->c, &se->s);
+    if (!plain && m->p.ecc != 0.0) spall_phasor_eval2(&m->unb, th, tn, &sh->cu, &sh->su, &se->cu, &se->su);
+    sh->t = th;
+    sh->td = tdh;
+    se->t = tn;
+    se->td = tdn;
 }
 
 /* deriv() and rk4_fused(): src/models/rotor2dof_fused_impl.h, once with the kernel
  * through its pointer (every CPU), once compiled for AVX with the AVX kernel inlined */
 #define R2_NAME(x) x##_generic
 #define R2_ATTR
-#define R2_KERNEL2(r, xa, ya, xb, yb, c, s, drop, Qa, Qb, ra, rb)                                  \
+#define R2_KERNEL2(r, zpad, xa, ya, xb, yb, c, s, drop, Qa, Qb, ra, rb)                            \
     do {                                                                                           \
+        (void)(zpad);                                                                              \
         m->kernel(r, xa, ya, c, s, drop, Qa, ra);                                                  \
         m->kernel(r, xb, yb, c, s, drop, Qb, rb);                                                  \
     } while (0)
@@ -166,11 +187,11 @@ static inline __attribute__((always_inline)) void slot_fill_inl(rotor2dof *m, ts
 #define R2_NAME(x) x##_avx
 #define R2_ATTR __attribute__((target("avx,popcnt")))
 /* the fused kernel does not keep the element loads: no Q stores */
-#define R2_KERNEL2(r, xa, ya, xb, yb, c, s, drop, Qa, Qb, ra, rb)                                  \
+#define R2_KERNEL2(r, zpad, xa, ya, xb, yb, c, s, drop, Qa, Qb, ra, rb)                            \
     do {                                                                                           \
         (void)(Qa);                                                                                \
         (void)(Qb);                                                                                \
-        spall_ring_avx_body2(r, xa, ya, xb, yb, c, s, drop, NULL, NULL, ra, rb);                   \
+        spall_ring_avx_body2(r, zpad, xa, ya, xb, yb, c, s, drop, NULL, NULL, ra, rb);             \
     } while (0)
 #include "models/rotor2dof_fused_impl.h"
 #undef R2_NAME

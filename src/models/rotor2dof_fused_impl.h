@@ -54,7 +54,7 @@ R2_NAME(finish)(const rotor2dof *m, const tslot *sl, const double *y, const spal
  * only case in which the driver calls it). */
 R2_ATTR static inline __attribute__((always_inline)) long
 R2_NAME(rk4_fused_body)(void *ctx, double *tp, double *y, double *k0, double h, double t_target,
-                        double t_before, long max_steps, const int plain)
+                        double t_before, long max_steps, const int plain, const int zpad)
 {
     rotor2dof *m = (rotor2dof *)ctx;
     static const double b0 = 1.0 / 6.0, b1 = 1.0 / 3.0, b2 = 1.0 / 3.0, b3 = 1.0 / 6.0;
@@ -69,7 +69,8 @@ R2_NAME(rk4_fused_body)(void *ctx, double *tp, double *y, double *k0, double h, 
         const double tn = t + h, th = t + 0.5 * h;
         if (!(tn < t_before)) break;
         const double tdh = m->p.n_defects ? spall_dwin_decision_time(&m->dw, th) : th;
-        if (th != sh->t || tdh != sh->td) slot_fill_inl(m, sh, th, tdh);
+        const double tdn = m->p.n_defects ? spall_dwin_decision_time(&m->dw, tn) : tn;
+        slot_fill_pair(m, sh, th, tdh, se, tn, tdn, plain);
         /* The stages' positions need only the velocities of the stage before, so the
          * contact sums of stages 1 and 2 (both at t + h/2) depend on the step's start
          * alone, and those of stage 3 and of the end (both at t + h) on stages 1 and 2:
@@ -82,13 +83,11 @@ R2_NAME(rk4_fused_body)(void *ctx, double *tp, double *y, double *k0, double h, 
         for (int i = 0; i < NSTATE; i++) a1[i] = Y[i] + (h * 0.5) * K0[i];
         a2[IX] = Y[IX] + (h * 0.5) * a1[IVX]; /* k1[IX] = a1[IVX] */
         a2[IY] = Y[IY] + (h * 0.5) * a1[IVY];
-        R2_KERNEL2(&m->ring, a1[IX], a1[IY], a2[IX], a2[IY], sh->c, sh->s, sh->drop, Qs, Qs2, &r1, &r2);
+        R2_KERNEL2(&m->ring, zpad, a1[IX], a1[IY], a2[IX], a2[IY], sh->c, sh->s, sh->drop, Qs, Qs2, &r1, &r2);
         R2_NAME(finish)(m, sh, a1, &r1, k1, plain);
         a2[IVX] = Y[IVX] + (h * 0.5) * k1[IVX];
         a2[IVY] = Y[IVY] + (h * 0.5) * k1[IVY];
         R2_NAME(finish)(m, sh, a2, &r2, k2, plain);
-        const double tdn = m->p.n_defects ? spall_dwin_decision_time(&m->dw, tn) : tn;
-        if (tn != se->t || tdn != se->td) slot_fill_inl(m, se, tn, tdn);
         for (int i = 0; i < NSTATE; i++) a3[i] = Y[i] + (h * 1.0) * k2[i];
         /* the end state's position (k3's position part is a3's velocity) */
         for (int i = IX; i <= IY; i++) {
@@ -98,7 +97,7 @@ R2_NAME(rk4_fused_body)(void *ctx, double *tp, double *y, double *k0, double h, 
             acc = acc + (h * b3) * a3[i + 2];
             yn[i] = Y[i] + acc;
         }
-        R2_KERNEL2(&m->ring, a3[IX], a3[IY], yn[IX], yn[IY], se->c, se->s, se->drop, Qs, Qs2, &r3, &r4);
+        R2_KERNEL2(&m->ring, zpad, a3[IX], a3[IY], yn[IX], yn[IY], se->c, se->s, se->drop, Qs, Qs2, &r3, &r4);
         R2_NAME(finish)(m, se, a3, &r3, k3, plain);
         int ok = 1;
         for (int i = 0; i < NSTATE; i++) {
@@ -131,11 +130,16 @@ R2_NAME(rk4_fused_body)(void *ctx, double *tp, double *y, double *k0, double h, 
 }
 
 
-/* The kernel, in two copies: the plain model (m->plain) and every other. */
+/* The kernel, in copies: the plain model (m->plain) with 9-12 elements, the plain model,
+ * and every other. */
 R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double *k0, double h,
                                        double t_target, double t_before, long max_steps)
 {
-    if (((const rotor2dof *)ctx)->plain)
-        return R2_NAME(rk4_fused_body)(ctx, tp, y, k0, h, t_target, t_before, max_steps, 1);
-    return R2_NAME(rk4_fused_body)(ctx, tp, y, k0, h, t_target, t_before, max_steps, 0);
+    const rotor2dof *m = (const rotor2dof *)ctx;
+    const int zpad = m->ring.zpad;
+    if (m->plain && zpad == 12) /* 9 to 12 elements (seed 000: 9), the loop unrolled */
+        return R2_NAME(rk4_fused_body)(ctx, tp, y, k0, h, t_target, t_before, max_steps, 1, 12);
+    if (m->plain)
+        return R2_NAME(rk4_fused_body)(ctx, tp, y, k0, h, t_target, t_before, max_steps, 1, zpad);
+    return R2_NAME(rk4_fused_body)(ctx, tp, y, k0, h, t_target, t_before, max_steps, 0, zpad);
 }
