@@ -458,7 +458,7 @@ static void w3_run(spall_model *m, const char *method, double knob, double t1, c
 {
     spall_integrator_opts io = spall_integrator_opts_default();
     static double atol[4];
-    if (strncmp(method, "rk4", 3) == 0) {
+    if (strcmp(method, "rk4") == 0 || strcmp(method, "rk4-generic") == 0) {
         io.h = period_of(12000.0) / knob;
     } else {
         /* chosen scales: 10 um for displacements, 10 mm/s for velocities */
