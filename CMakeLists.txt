@@ -30,6 +30,9 @@ endmacro()
 spall_require_pc(FFTW3 fftw3 libfftw3-dev)
 spall_require_pc(GSL gsl libgsl-dev)
 spall_require_pc(MATIO matio libmatio-dev)
+# long records are written as MAT 7.3 straight through HDF5 (src/io/writer.c); the serial
+# library, the one matio links
+spall_require_pc(HDF5 hdf5-serial libhdf5-dev)
 spall_require_pc(ZLIB zlib zlib1g-dev)  # the .mat pre-check inflates compressed variables
 spall_require_pc(SNDFILE sndfile libsndfile1-dev)
 spall_require_pc(INIH inih libinih-dev)
@@ -78,7 +81,7 @@ list(FILTER SPALL_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
 list(FILTER SPALL_LIB_SOURCES EXCLUDE REGEX "/src/mpi/")
 file(GLOB_RECURSE SPALL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.c)
 
-set(SPALL_DEP_TARGETS PkgConfig::FFTW3 PkgConfig::GSL PkgConfig::MATIO PkgConfig::ZLIB PkgConfig::SNDFILE
+set(SPALL_DEP_TARGETS PkgConfig::FFTW3 PkgConfig::GSL PkgConfig::MATIO PkgConfig::HDF5 PkgConfig::ZLIB PkgConfig::SNDFILE
     PkgConfig::INIH PkgConfig::CJSON PkgConfig::PLPLOT OpenMP::OpenMP_C m)
 
 add_library(spall_obj OBJECT ${SPALL_LIB_SOURCES})

@@ -4,7 +4,7 @@
 set -euo pipefail
 PKGS=(
   build-essential cmake ninja-build pkg-config git
-  libfftw3-dev libgsl-dev libmatio-dev zlib1g-dev libsndfile1-dev libinih-dev libcjson-dev
+  libfftw3-dev libgsl-dev libmatio-dev libhdf5-dev zlib1g-dev libsndfile1-dev libinih-dev libcjson-dev
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
   libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev valgrind clang-format

@@ -326,6 +326,54 @@ static void test_table(void)
     spall_outdir_close(d);
 }
 
+/* A column longer than one block (2^20 rows) goes to MAT 7.3 straight through HDF5
+ * (contiguous datasets, matio adds the units): read back whole by spall's reader (matio),
+ * values bit for bit, length and unit. */
+static void test_long_mat73(void)
+{
+    char dir[1200], p[1400];
+    snprintf(dir, sizeof dir, "%s/long", io_scratch_);
+    spall_outdir *d;
+    spall_outdir_create(dir, 0, &d);
+    enum { NR = (1 << 20) + 12345 };
+    double *t = malloc(NR * sizeof *t), *x = malloc(NR * sizeof *x);
+    if (!t || !x) {
+        CHECK_TRUE("long MAT 7.3: memory", 0, "");
+        free(t);
+        free(x);
+        spall_outdir_abort(d);
+        return;
+    }
+    for (size_t i = 0; i < NR; i++) {
+        t[i] = (double)i / 50000.0;
+        x[i] = sin(0.001 * (double)i) * 1e-5 + (double)i * 1e-12;
+    }
+    spall_column cols[2] = {{"t", "s"}, {"x", "m"}};
+    const double *data[2] = {t, x};
+    CHECK_INT("table_write, 2^20 + 12345 rows (v5 asked: written as 7.3)", SPALL_OK,
+              spall_table_write(d, "long", SPALL_OUT_MAT, 2, cols, NR, data));
+    spall_record *r = NULL;
+    snprintf(p, sizeof p, "%s/long.mat", dir);
+    CHECK_INT("long.mat read x", SPALL_OK, spall_mat_read(p, "x", &r));
+    if (!r) printf("   error: %s\n", spall_last_error());
+    CHECK_INT("long.mat: rows", NR, r ? (long)r->n : -1);
+    int same = r && r->n == NR;
+    for (size_t i = 0; same && i < NR; i++) same = r->x[i] == x[i];
+    CHECK_TRUE("long.mat: every sample read back bit for bit", same, "");
+    CHECK_CONTAINS("long.mat: unit of x", r ? r->unit : "", "m");
+    spall_record_free(r);
+    FILE *f = fopen(p, "rb");
+    char hdr[20] = {0};
+    if (f) {
+        if (fread(hdr, 1, 19, f) != 19) hdr[0] = 0;
+        fclose(f);
+    }
+    CHECK_CONTAINS("long.mat: MAT 7.3 header text", hdr, "MATLAB 7.3 MAT-file");
+    free(t);
+    free(x);
+    spall_outdir_close(d);
+}
+
 /* Memory stays bounded: 12 channels x 400k samples to .mat would hold 38 MB if buffered;
  * the spooled writer's peak is one column (3.2 MB) plus stdio buffers. */
 static void test_bounded_memory(void)
@@ -376,6 +424,7 @@ int main(void)
     test_abort_and_partial();
     test_errors();
     test_table();
+    test_long_mat73();
     test_bounded_memory();
     io_rm_rf(io_scratch_);
     return check_summary();

@@ -6,11 +6,13 @@
  * only, i.e. HDF5 files that scipy.io.loadmat cannot read), every column spools to a
  * hidden binary temporary while streaming; at commit the .mat is written one variable
  * at a time, so the peak memory is one column (24 MB for 3e6 samples), whatever the
- * number of channels. The same path writes MAT 7.3 when asked. */
+ * number of channels. The same path writes MAT 7.3 when asked. Columns too long for one
+ * block are written as MAT 7.3 straight through HDF5 (write_mat73_columns). */
 #include "io/io_impl.h"
 
 #include <errno.h>
 #include <math.h>
+#include <hdf5.h>
 #include <matio.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -333,10 +335,106 @@ static matvar_t *char_var(const char *name, const char *s)
 /* Steps: create the .mat under its temporary name with matio; for each column read its
  * spool back into one reused buffer and write it as a column vector; write a struct
  * "units" with one char field per column; close; the caller commits the afile. */
-/* Columns longer than this are written as MAT 7.3 in blocks of this many rows
- * (Mat_VarWriteAppend), so that the memory of the commit does not grow with the record:
- * MAT v5 needs each variable whole in memory. Chosen: 2^20 rows = 8 MB per block. */
+/* Columns longer than this are written as MAT 7.3 in blocks of this many rows, so that
+ * the memory of the commit does not grow with the record: MAT v5 needs each variable
+ * whole in memory. Chosen: 2^20 rows = 8 MB per block. */
 #define SPALL_MAT_BLOCK_ROWS ((size_t)1 << 20)
+
+/* The MAT 7.3 header in the file's 512-byte HDF5 user block (MATLAB's layout, as matio
+ * writes it): 116 bytes of text, 8 bytes of subsystem offset, version 0x0200 and the
+ * endian indicator "IM", both written as native 16-bit integers. */
+static int write_mat73_header(const char *path)
+{
+    unsigned char hdr[128];
+    memset(hdr, ' ', 116);
+    const char *text = "MATLAB 7.3 MAT-file, written by spall, HDF5 schema 1.00 .";
+    memcpy(hdr, text, strlen(text));
+    memset(hdr + 116, 0, 8);
+    const uint16_t version = 0x0200, endian = ('M' << 8) | 'I';
+    memcpy(hdr + 124, &version, 2);
+    memcpy(hdr + 126, &endian, 2);
+    FILE *f = fopen(path, "r+b");
+    if (!f) return -1;
+    int ok = fwrite(hdr, 1, sizeof hdr, f) == sizeof hdr;
+    ok &= fclose(f) == 0;
+    return ok ? 0 : -1;
+}
+
+/* The long columns of a MAT 7.3 file straight through HDF5, each a contiguous double
+ * dataset of HDF5 shape [1][rows] (MATLAB's rows x 1, column-major) with the attribute
+ * MATLAB_class = "double", filled block by block from its spool through buf (cap rows).
+ * Contiguous storage has no chunk index, so HDF5's memory stays the same whatever the
+ * length (matio's appends write 4096-row chunks, whose index grew with the record).
+ * matio then opens the file to add the small variables. */
+static spall_status write_mat73_columns(spall_table_writer *w, const char *tmp, double *buf,
+                                        size_t cap)
+{
+    H5E_auto2_t efunc;
+    void *edata;
+    H5Eget_auto2(H5E_DEFAULT, &efunc, &edata);
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* errors are reported as spall statuses */
+    spall_status s = SPALL_OK;
+    hid_t fcpl = H5Pcreate(H5P_FILE_CREATE), fid = -1, strt = -1, ascal = -1;
+    if (fcpl >= 0 && H5Pset_userblock(fcpl, 512) >= 0)
+        fid = H5Fcreate(tmp, H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+    if (fid < 0) {
+        s = SPALL_ERROR(SPALL_EIO, "cannot create %s/%s.mat (HDF5)", spall_outdir_path(w->d), w->base);
+        goto done;
+    }
+    strt = H5Tcopy(H5T_C_S1);
+    ascal = H5Screate(H5S_SCALAR);
+    if (strt < 0 || ascal < 0 || H5Tset_size(strt, 6) < 0) {
+        s = SPALL_ERROR(SPALL_EIO, "%s.mat: HDF5 type set-up failed", w->base);
+        goto done;
+    }
+    for (size_t j = 0; j < w->ncols && s == SPALL_OK; j++) {
+        FILE *sp = w->spool[j];
+        if (fflush(sp) != 0 || fseek(sp, 0, SEEK_SET) != 0) {
+            s = SPALL_ERROR(SPALL_EIO, "reading back the spool of %s.%s failed: %s", w->base,
+                            w->names[j], strerror(errno));
+            break;
+        }
+        const hsize_t dims[2] = {1, (hsize_t)w->rows};
+        hid_t fsp = H5Screate_simple(2, dims, NULL), dset = -1, attr = -1;
+        if (fsp >= 0)
+            dset = H5Dcreate2(fid, w->names[j], H5T_IEEE_F64LE, fsp, H5P_DEFAULT, H5P_DEFAULT,
+                              H5P_DEFAULT);
+        if (dset >= 0) attr = H5Acreate2(dset, "MATLAB_class", strt, ascal, H5P_DEFAULT, H5P_DEFAULT);
+        if (attr < 0 || H5Awrite(attr, strt, "double") < 0)
+            s = SPALL_ERROR(SPALL_EIO, "creating variable %s of %s/%s.mat failed (HDF5)",
+                            w->names[j], spall_outdir_path(w->d), w->base);
+        for (size_t done_rows = 0; done_rows < w->rows && s == SPALL_OK;) {
+            size_t k = w->rows - done_rows < cap ? w->rows - done_rows : cap;
+            if (fread(buf, sizeof(double), k, sp) != k) {
+                s = SPALL_ERROR(SPALL_EIO, "reading back the spool of %s.%s failed: %s", w->base,
+                                w->names[j], strerror(errno));
+                break;
+            }
+            const hsize_t start[2] = {0, (hsize_t)done_rows}, count[2] = {1, (hsize_t)k};
+            hid_t msp = H5Screate_simple(2, count, NULL);
+            if (msp < 0 || H5Sselect_hyperslab(fsp, H5S_SELECT_SET, start, NULL, count, NULL) < 0 ||
+                H5Dwrite(dset, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, buf) < 0)
+                s = SPALL_ERROR(SPALL_EIO, "writing variable %s of %s/%s.mat failed (HDF5; disk full?)",
+                                w->names[j], spall_outdir_path(w->d), w->base);
+            if (msp >= 0) H5Sclose(msp);
+            done_rows += k;
+        }
+        if (attr >= 0) H5Aclose(attr);
+        if (dset >= 0) H5Dclose(dset);
+        if (fsp >= 0) H5Sclose(fsp);
+    }
+done:
+    if (strt >= 0) H5Tclose(strt);
+    if (ascal >= 0) H5Sclose(ascal);
+    if (fid >= 0 && H5Fclose(fid) < 0 && s == SPALL_OK)
+        s = SPALL_ERROR(SPALL_EIO, "closing %s/%s.mat failed (HDF5)", spall_outdir_path(w->d), w->base);
+    if (fcpl >= 0) H5Pclose(fcpl);
+    H5Eset_auto2(H5E_DEFAULT, efunc, edata);
+    if (s == SPALL_OK && write_mat73_header(tmp) != 0)
+        s = SPALL_ERROR(SPALL_EIO, "writing the MAT 7.3 header of %s/%s.mat failed: %s",
+                        spall_outdir_path(w->d), w->base, strerror(errno));
+    return s;
+}
 
 static spall_status write_mat(spall_table_writer *w, spall_afile *af)
 {
@@ -350,43 +448,28 @@ static spall_status write_mat(spall_table_writer *w, spall_afile *af)
                            w->base, w->rows, SPALL_MAT5_MAX_ROWS);
     spall_matio_quiet();
     spall_matio_reset();
-    mat_t *mat = Mat_CreateVer(tmp, "MATLAB 5.0 MAT-file, written by spall",
-                               v73 ? MAT_FT_MAT73 : MAT_FT_MAT5);
-    if (!mat)
-        return SPALL_ERROR(SPALL_EIO, "cannot create %s/%s.mat%s: %s", spall_outdir_path(w->d),
-                           w->base, v73 ? " (MAT 7.3 needs matio built with HDF5)" : "",
-                           spall_matio_last());
-    spall_status s = SPALL_OK;
     size_t cap = blocks ? SPALL_MAT_BLOCK_ROWS : (w->rows ? w->rows : 1);
     double *buf = malloc(cap * sizeof *buf);
-    if (!buf) {
-        Mat_Close(mat);
-        return SPALL_ERROR(SPALL_ENOMEM, "out of memory: %zu rows of %s.mat", w->rows, w->base);
+    if (!buf) return SPALL_ERROR(SPALL_ENOMEM, "out of memory: %zu rows of %s.mat", w->rows, w->base);
+    spall_status s = SPALL_OK;
+    mat_t *mat = NULL;
+    if (blocks) {
+        /* the long columns through HDF5, then matio opens the file for the rest */
+        s = write_mat73_columns(w, tmp, buf, cap);
+        if (s != SPALL_OK) {
+            free(buf);
+            return s;
+        }
+        mat = Mat_Open(tmp, MAT_ACC_RDWR);
+    } else {
+        mat = Mat_CreateVer(tmp, "MATLAB 5.0 MAT-file, written by spall",
+                            v73 ? MAT_FT_MAT73 : MAT_FT_MAT5);
     }
-    for (size_t j = 0; j < w->ncols && s == SPALL_OK && blocks; j++) {
-        /* MAT 7.3, appended block by block along the rows */
-        FILE *sp = w->spool[j];
-        if (fflush(sp) != 0 || fseek(sp, 0, SEEK_SET) != 0) {
-            s = SPALL_ERROR(SPALL_EIO, "reading back the spool of %s.%s failed: %s", w->base,
-                            w->names[j], strerror(errno));
-            break;
-        }
-        for (size_t done = 0; done < w->rows && s == SPALL_OK;) {
-            size_t k = w->rows - done < cap ? w->rows - done : cap;
-            if (fread(buf, sizeof(double), k, sp) != k) {
-                s = SPALL_ERROR(SPALL_EIO, "reading back the spool of %s.%s failed: %s", w->base,
-                                w->names[j], strerror(errno));
-                break;
-            }
-            size_t dims[2] = {k, 1};
-            matvar_t *v = Mat_VarCreate(w->names[j], MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, buf,
-                                        MAT_F_DONT_COPY_DATA);
-            if (!v || Mat_VarWriteAppend(mat, v, MAT_COMPRESSION_NONE, 1) != 0)
-                s = SPALL_ERROR(SPALL_EIO, "appending to variable %s of %s/%s.mat failed: %s",
-                                w->names[j], spall_outdir_path(w->d), w->base, spall_matio_last());
-            Mat_VarFree(v);
-            done += k;
-        }
+    if (!mat) {
+        free(buf);
+        return SPALL_ERROR(SPALL_EIO, "cannot %s %s/%s.mat%s: %s", blocks ? "reopen" : "create",
+                           spall_outdir_path(w->d), w->base,
+                           v73 ? " (MAT 7.3 needs matio built with HDF5)" : "", spall_matio_last());
     }
     for (size_t j = 0; j < w->ncols && s == SPALL_OK && !blocks; j++) {
         FILE *sp = w->spool[j];
