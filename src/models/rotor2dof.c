@@ -169,7 +169,7 @@ static inline __attribute__((always_inline)) void slot_fill_pair(rotor2dof *m, t
     se->td = tdn;
 }
 
-/* deriv() and rk4_fused(): src/models/rotor2dof_fused_impl.h, once with the kernel
+/* rhs() and rk4_fused(): src/models/rotor2dof_fused_impl.h, once with the kernel
  * through its pointer (every CPU), once compiled for AVX with the AVX kernel inlined */
 #define R2_NAME(x) x##_generic
 #define R2_ATTR
@@ -179,10 +179,12 @@ static inline __attribute__((always_inline)) void slot_fill_pair(rotor2dof *m, t
         m->kernel(r, xa, ya, c, s, drop, Qa, ra);                                                  \
         m->kernel(r, xb, yb, c, s, drop, Qb, rb);                                                  \
     } while (0)
+#define R2_KERNEL1(r, x, y, c, s, drop, Q, rs) m->kernel(r, x, y, c, s, drop, Q, rs)
 #include "models/rotor2dof_fused_impl.h"
 #undef R2_NAME
 #undef R2_ATTR
 #undef R2_KERNEL2
+#undef R2_KERNEL1
 #ifdef SPALL_RING_AVX
 #define R2_NAME(x) x##_avx
 #define R2_ATTR __attribute__((target("avx,popcnt")))
@@ -193,50 +195,13 @@ static inline __attribute__((always_inline)) void slot_fill_pair(rotor2dof *m, t
         (void)(Qb);                                                                                \
         spall_ring_avx_body2(r, zpad, xa, ya, xb, yb, c, s, drop, NULL, NULL, ra, rb);             \
     } while (0)
+#define R2_KERNEL1 spall_ring_avx_body
 #include "models/rotor2dof_fused_impl.h"
 #undef R2_NAME
 #undef R2_ATTR
 #undef R2_KERNEL2
+#undef R2_KERNEL1
 #endif
-
-/* The derivative from a filled slot: the contact sums (the chosen ring kernel), then
- * finish() (shared with the fused kernel, so both give the same bits). Q receives the
- * element loads. */
-static void deriv(const rotor2dof *m, const tslot *sl, const double *y, double *dy, double *Q,
-                  int *nloaded)
-{
-    spall_ring_sums rs;
-    m->kernel(&m->ring, y[IX], y[IY], sl->c, sl->s, sl->drop, Q, &rs);
-    *nloaded = rs.nloaded;
-    if (m->plain)
-        finish_generic(m, sl, y, &rs, dy, 1);
-    else
-        finish_generic(m, sl, y, &rs, dy, 0);
-}
-
-/* Right-hand side: contact, defects, friction, unbalance, support. The in/out decision of
- * each element is taken once per edge-free interval (decision time td); the slot is
- * refilled when (t, td) changes. */
-static int rhs(double t, const double *y, double *dy, void *ctx)
-{
-    rotor2dof *m = (rotor2dof *)ctx;
-    const double td = m->p.n_defects ? spall_dwin_decision_time(&m->dw, t) : t;
-    const tslot *sl = m->cur;
-    if (t != sl->t || td != sl->td) {
-        /* the fused kernel's slots hold the last step's times (an output sample at a step
-         * end finds its data there), else a fill */
-        sl = NULL;
-        for (int k = 0; k < 2 && !sl; k++)
-            if (t == m->fslot[k].t && td == m->fslot[k].td) sl = &m->fslot[k];
-        if (!sl) {
-            slot_fill(m, &m->slot, t, td);
-            sl = &m->slot;
-        }
-        m->cur = sl;
-    }
-    deriv(m, sl, y, dy, m->Q, &m->nloaded);
-    return 0;
-}
 
 /* First defect-window edge strictly after t, over all elements and defects; the interval
  * up to it is edge-free, and the in/out decisions of its stages are taken at its middle. */
@@ -258,7 +223,7 @@ static int outputs(spall_model *mm, double t, const double *y, double *out)
 {
     rotor2dof *m = (rotor2dof *)mm->self;
     double dy[NSTATE];
-    int rc = rhs(t, y, dy, m);
+    int rc = mm->ode.rhs(t, y, dy, m);
     if (rc) return rc;
     out[0] = y[IX];
     out[1] = y[IY];
@@ -394,7 +359,7 @@ spall_status spall_rotor2dof_create(const spall_rotor2dof_params *p, spall_model
     mm->state_names = state_names;
     mm->state_units = state_units;
     mm->ode.n = NSTATE;
-    mm->ode.rhs = rhs;
+    mm->ode.rhs = rhs_generic;
     mm->ode.next_discontinuity = p->n_defects ? next_edge : NULL;
     mm->ode.bound = m->bound;
     mm->ode.names = state_names;
@@ -403,7 +368,10 @@ spall_status spall_rotor2dof_create(const spall_rotor2dof_params *p, spall_model
 #ifdef SPALL_RING_AVX
     /* the AVX copy exactly when the chosen kernel is the AVX one (same bits either way) */
     const spall_ring_kernel *kavx = spall_ring_kernel_find("avx");
-    if (kavx && m->kernel == kavx->fn) mm->ode.rk4_fused = rk4_fused_avx;
+    if (kavx && m->kernel == kavx->fn) {
+        mm->ode.rk4_fused = rk4_fused_avx;
+        mm->ode.rhs = rhs_avx;
+    }
 #endif
     mm->n_outputs = m->n_out;
     mm->outputs = m->out;

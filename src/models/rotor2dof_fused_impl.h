@@ -143,3 +143,34 @@ R2_ATTR static long R2_NAME(rk4_fused)(void *ctx, double *tp, double *y, double 
         return R2_NAME(rk4_fused_body)(ctx, tp, y, k0, h, t_target, t_before, max_steps, 1, zpad);
     return R2_NAME(rk4_fused_body)(ctx, tp, y, k0, h, t_target, t_before, max_steps, 0, zpad);
 }
+
+/* Right-hand side: contact, defects, friction, unbalance, support. The in/out decision of
+ * each element is taken once per edge-free interval (decision time td); the slot is
+ * refilled when (t, td) changes, and the fused kernel's slots (the last step's times: an
+ * output sample at a step end finds its data there) are looked up first. The contact
+ * sums by R2_KERNEL1 (the chosen ring kernel through its pointer, or the AVX body
+ * inlined: the same bits), then finish(); m->Q receives the element loads. */
+R2_ATTR static int R2_NAME(rhs)(double t, const double *y, double *dy, void *ctx)
+{
+    rotor2dof *m = (rotor2dof *)ctx;
+    const double td = m->p.n_defects ? spall_dwin_decision_time(&m->dw, t) : t;
+    const tslot *sl = m->cur;
+    if (t != sl->t || td != sl->td) {
+        sl = NULL;
+        for (int k = 0; k < 2 && !sl; k++)
+            if (t == m->fslot[k].t && td == m->fslot[k].td) sl = &m->fslot[k];
+        if (!sl) {
+            slot_fill_inl(m, &m->slot, t, td, 0);
+            sl = &m->slot;
+        }
+        m->cur = sl;
+    }
+    spall_ring_sums rs;
+    R2_KERNEL1(&m->ring, y[IX], y[IY], sl->c, sl->s, sl->drop, m->Q, &rs);
+    m->nloaded = rs.nloaded;
+    if (m->plain)
+        R2_NAME(finish)(m, sl, y, &rs, dy, 1);
+    else
+        R2_NAME(finish)(m, sl, y, &rs, dy, 0);
+    return 0;
+}
