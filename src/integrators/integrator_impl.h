@@ -7,6 +7,8 @@
 #ifndef SPALL_INTEGRATOR_IMPL_H
 #define SPALL_INTEGRATOR_IMPL_H
 
+#include <string.h>
+
 #include "spall/integrator.h"
 
 #define SPALL_ERK_MAX_STAGES 7
@@ -59,7 +61,7 @@ struct spall_integrator {
     int have_step;                           /* dense output holds a step                  */
     double t_cur, t_prev, h_last;            /* last accepted step [t_prev, t_cur]         */
     double h_next;                           /* proposed next step (adaptive), 0 = none    */
-    double facold;                           /* PI controller memory                       */
+    double log_facold;                       /* PI controller memory: ln max(err, 1e-4)    */
     int last_rejected;                       /* the previous attempt was rejected          */
     double fixed_pending;                    /* fixed step: rest of a step cut by rhs > 0  */
     int landed_disc;                         /* the last step landed on a discontinuity    */
@@ -111,6 +113,29 @@ SPALL_ALWAYS_INLINE void spall_erk_hermite_prepare_n(spall_integrator *w, const 
     spall_erk_hermite_set_n(w, y0, y1, w->k[0], fend, h, n);
 }
 
+/* out[m] = base[m] + sum_j (h coef_j) k_j[m] (no base term when base is NULL), the sum
+ * from its first non-zero term in the order of j. (Four components at a time in GCC
+ * vectors gave the same bits and no measurable gain: 2 % fewer instructions for dopri5,
+ * 1.5 % more for rk4.) */
+SPALL_ALWAYS_INLINE void spall_erk_combine(double *out, const double *base, double *const *k,
+                                           const double *coef, const int nj, const double h,
+                                           const size_t n)
+{
+    SPALL_UNROLL
+    for (size_t m = 0; m < n; m++) {
+        double acc = 0.0;
+        int first = 1;
+        SPALL_UNROLL
+        for (int j = 0; j < nj; j++)
+            if (coef[j] != 0.0) {
+                const double term = (h * coef[j]) * k[j][m];
+                acc = first ? term : acc + term;
+                first = 0;
+            }
+        out[m] = base ? base[m] + acc : acc;
+    }
+}
+
 /* The generic engine's attempt (see spall_erk_attempt). A stepper passes its own static
  * const tableau and n = 4 to get a copy in which the compiler folds the coefficients and
  * unrolls the loops: the same operations in the same order, so the same bits.
@@ -128,21 +153,8 @@ SPALL_ALWAYS_INLINE int spall_erk_attempt_body(spall_integrator *w, const spall_
     const int s = tb->s;
     SPALL_UNROLL
     for (int i = 1; i < s; i++) {
-        const double *ai = tb->a + i * SPALL_ERK_MAX_STAGES;
         double *arg = (tb->fsal && i == s - 1) ? w->ynew : w->yarg;
-        SPALL_UNROLL
-        for (size_t m = 0; m < n; m++) {
-            double acc = 0.0;
-            int first = 1;
-            SPALL_UNROLL
-            for (int j = 0; j < i; j++)
-                if (ai[j] != 0.0) {
-                    const double term = (h * ai[j]) * w->k[j][m];
-                    acc = first ? term : acc + term;
-                    first = 0;
-                }
-            arg[m] = y[m] + acc;
-        }
+        spall_erk_combine(arg, y, w->k, tb->a + i * SPALL_ERK_MAX_STAGES, i, h, n);
         double ti = t + tb->c[i] * h;
         if (ti >= t_clamp) ti = t_clamp;
         int rc = spall_erk_eval(w, sys, ti, arg, w->k[i]);
@@ -151,36 +163,8 @@ SPALL_ALWAYS_INLINE int spall_erk_attempt_body(spall_integrator *w, const spall_
             return rc;
         }
     }
-    if (!tb->fsal) {
-        SPALL_UNROLL
-        for (size_t m = 0; m < n; m++) {
-            double acc = 0.0;
-            int first = 1;
-            SPALL_UNROLL
-            for (int j = 0; j < s; j++)
-                if (tb->b[j] != 0.0) {
-                    const double term = (h * tb->b[j]) * w->k[j][m];
-                    acc = first ? term : acc + term;
-                    first = 0;
-                }
-            w->ynew[m] = y[m] + acc;
-        }
-    }
-    if (adaptive) {
-        SPALL_UNROLL
-        for (size_t m = 0; m < n; m++) {
-            double acc = 0.0;
-            int first = 1;
-            SPALL_UNROLL
-            for (int j = 0; j < s; j++)
-                if (tb->e[j] != 0.0) {
-                    const double term = (h * tb->e[j]) * w->k[j][m];
-                    acc = first ? term : acc + term;
-                    first = 0;
-                }
-            w->yerr[m] = acc;
-        }
-    }
+    if (!tb->fsal) spall_erk_combine(w->ynew, y, w->k, tb->b, s, h, n);
+    if (adaptive) spall_erk_combine(w->yerr, NULL, w->k, tb->e, s, h, n);
     return 0;
 }
 

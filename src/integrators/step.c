@@ -27,6 +27,17 @@
 #define FACC2 0.1   /* 1/fac2: step may grow at most 10x per attempt        */
 #define FIXED_MAX_HALVINGS 30
 
+/* ln 1e-4: the PI controller's memory facold = max(err, 1e-4) is kept as its log */
+#define LOG_FACOLD_MIN (-9.210340371976184)
+
+/* fmax(lo, fmin(hi, x)) inlined (libm's fmax/fmin are calls): the step-factor clamp;
+ * NaN gives hi, as fmin/fmax do. */
+static inline double clamp_fac(double x, double lo, double hi)
+{
+    if (!(x < hi)) return hi;
+    return x > lo ? x : lo;
+}
+
 static double atol_i(const spall_integrator *w, size_t i)
 {
     return w->opts.atol_vec ? w->opts.atol_vec[i] : w->opts.atol;
@@ -38,7 +49,8 @@ SPALL_ALWAYS_INLINE double wnorm_n(const spall_integrator *w, const double *v, c
 {
     double acc = 0.0;
     for (size_t i = 0; i < n; i++) {
-        double sc = atol_i(w, i) + w->opts.rtol * fmax(fabs(ya[i]), fabs(yb[i]));
+        const double a = fabs(ya[i]), b = fabs(yb[i]);
+        double sc = atol_i(w, i) + w->opts.rtol * (b > a ? b : a); /* fmax: both finite */
         double r = sc > 0.0 ? v[i] / sc : (v[i] != 0.0 ? INFINITY : 0.0);
         acc += r * r;
     }
@@ -172,6 +184,7 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
     const double expo1 = 1.0 / (double)(st->err_order > 0 ? st->err_order : 1) - 0.75 * st->pi_beta;
 
     int halvings = 0;
+    double lerr_last = LOG_FACOLD_MIN; /* ln err of the accepted attempt (adaptive) */
     for (;;) {
         const double span = t_target - t0;
         int landing = 0;
@@ -196,15 +209,19 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
                 }
             if (adaptive) {
                 err = wnorm_n(w, w->yerr, y, w->ynew, n);
-                double fac11 = pow(err, expo1);
-                double fac = fac11 / pow(w->facold, st->pi_beta);
-                fac = fmax(FACC2, fmin(FACC1, fac / SAFE));
+                /* fac = err^expo1 / facold^beta, as exp(expo1 ln err - beta ln facold):
+                 * one log and one exp a step (ln facold is kept), not two pow */
+                const double lerr = log(err);
+                lerr_last = lerr;
+                double fac = exp(expo1 * lerr - st->pi_beta * w->log_facold);
+                fac = clamp_fac(fac / SAFE, FACC2, FACC1);
                 if (err <= 1.0) {
                     hnew = h / fac;
-                    if (w->last_rejected) hnew = fmin(hnew, h);
+                    if (w->last_rejected && hnew > h) hnew = h;
                 } else {
                     accept = 0;
-                    hnew = h / fmin(FACC1, fac11 / SAFE);
+                    const double f11 = exp(expo1 * lerr) / SAFE; /* err^expo1 / SAFE */
+                    hnew = h / (f11 < FACC1 ? f11 : FACC1);
                 }
             }
             if (accept && !st->tab->fsal) {
@@ -271,7 +288,8 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
         w->have_step = 1;
         w->c.steps++;
         if (adaptive) {
-            w->facold = fmax(err, 1e-4);
+            /* ln max(err, 1e-4): ln is monotone, so max(ln err, ln 1e-4), the same value */
+            w->log_facold = lerr_last > LOG_FACOLD_MIN ? lerr_last : LOG_FACOLD_MIN;
             w->last_rejected = 0;
             w->h_next = hnew;
         } else {
