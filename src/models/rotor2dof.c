@@ -133,6 +133,17 @@ static void slot_fill(rotor2dof *m, tslot *sl, double t, double td)
     sl->td = td;
 }
 
+/* The constants of the force balance, copied into locals of the kernels. */
+typedef struct r2_consts {
+    double fx0, fy0, damping, inv_mass;
+} r2_consts;
+
+static inline r2_consts r2_consts_of(const rotor2dof *m)
+{
+    r2_consts c = {m->fx0, m->fy0, m->p.damping, m->inv_mass};
+    return c;
+}
+
 /* slot_fill() for the fused kernels: without defects a slot is two phasor evaluations,
  * inlined (no call per stage time); with defects the window logic of slot_fill(). The
  * same operations, so the same bits. */

@@ -6,21 +6,21 @@
 /* The derivative from a filled slot and the contact sums rs of the state y (ring
  * kernel): friction, unbalance, support, damping; seed 000 eq. 14. */
 R2_ATTR static inline __attribute__((always_inline)) void
-R2_NAME(finish)(const rotor2dof *m, const tslot *sl, const double *y, const spall_ring_sums *rs,
-                double *dy, const int plain)
+R2_NAME(finish)(const rotor2dof *m, const r2_consts *cs, const tslot *sl, const double *y,
+                const spall_ring_sums *rs, double *dy, const int plain)
 {
     const spall_rotor2dof_params *p = &m->p;
     const double x = y[IX], yy = y[IY];
     const double qx = rs->qx, qy = rs->qy;
-    double fx = m->fx0 - qx, fy = m->fy0 - qy;
+    double fx = cs->fx0 - qx, fy = cs->fy0 - qy;
     if (plain) {
         /* m->plain: no friction, unbalance nor support (a constant when inlined) */
-        fx -= p->damping * y[IVX];
-        fy -= p->damping * y[IVY];
+        fx -= cs->damping * y[IVX];
+        fy -= cs->damping * y[IVY];
         dy[IX] = y[IVX];
         dy[IY] = y[IVY];
-        dy[IVX] = fx * m->inv_mass;
-        dy[IVY] = fy * m->inv_mass;
+        dy[IVX] = fx * cs->inv_mass;
+        dy[IVY] = fy * cs->inv_mass;
         return;
     }
     if (p->mu != 0.0) {
@@ -40,8 +40,8 @@ R2_NAME(finish)(const rotor2dof *m, const tslot *sl, const double *y, const spal
     dy[IY] = y[IVY];
     /* times 1/M: a division sits on the critical path of every RK stage (1 ulp more
      * rounding, far below any integrator error) */
-    dy[IVX] = fx * m->inv_mass;
-    dy[IVY] = fy * m->inv_mass;
+    dy[IVX] = fx * cs->inv_mass;
+    dy[IVY] = fy * cs->inv_mass;
 }
 
 /* The fused RK4 kernel (spall_rk4_fused_fn, include/spall/integrator.h): classic RK4 with
@@ -61,6 +61,11 @@ R2_NAME(rk4_fused_body)(void *ctx, double *tp, double *y, double *k0, double h, 
     double t = *tp, Y[NSTATE], K0[NSTATE], k1[NSTATE], k2[NSTATE], k3[NSTATE], ke[NSTATE];
     double yn[NSTATE], Qs[SPALL_RING_MAX], Qs2[SPALL_RING_MAX];
     tslot *sh = &m->fslot[m->fs_half], *se = &m->fslot[1 - m->fs_half];
+    /* the constants in locals: the slot stores could alias m, so that every use would
+     * reload them from m */
+    const r2_consts cs = r2_consts_of(m);
+    const double bf0 = m->bfin[0], bf1 = m->bfin[1], bf2 = m->bfin[2], bf3 = m->bfin[3];
+    const double bfv[NSTATE] = {bf0, bf1, bf2, bf3};
     memcpy(Y, y, sizeof Y);
     memcpy(K0, k0, sizeof K0);
     long n = 0;
@@ -84,10 +89,10 @@ R2_NAME(rk4_fused_body)(void *ctx, double *tp, double *y, double *k0, double h, 
         a2[IX] = Y[IX] + (h * 0.5) * a1[IVX]; /* k1[IX] = a1[IVX] */
         a2[IY] = Y[IY] + (h * 0.5) * a1[IVY];
         R2_KERNEL2(&m->ring, zpad, a1[IX], a1[IY], a2[IX], a2[IY], sh->c, sh->s, sh->drop, Qs, Qs2, &r1, &r2);
-        R2_NAME(finish)(m, sh, a1, &r1, k1, plain);
+        R2_NAME(finish)(m, &cs, sh, a1, &r1, k1, plain);
         a2[IVX] = Y[IVX] + (h * 0.5) * k1[IVX];
         a2[IVY] = Y[IVY] + (h * 0.5) * k1[IVY];
-        R2_NAME(finish)(m, sh, a2, &r2, k2, plain);
+        R2_NAME(finish)(m, &cs, sh, a2, &r2, k2, plain);
         for (int i = 0; i < NSTATE; i++) a3[i] = Y[i] + (h * 1.0) * k2[i];
         /* the end state's position (k3's position part is a3's velocity) */
         for (int i = IX; i <= IY; i++) {
@@ -98,7 +103,7 @@ R2_NAME(rk4_fused_body)(void *ctx, double *tp, double *y, double *k0, double h, 
             yn[i] = Y[i] + acc;
         }
         R2_KERNEL2(&m->ring, zpad, a3[IX], a3[IY], yn[IX], yn[IY], se->c, se->s, se->drop, Qs, Qs2, &r3, &r4);
-        R2_NAME(finish)(m, se, a3, &r3, k3, plain);
+        R2_NAME(finish)(m, &cs, se, a3, &r3, k3, plain);
         int ok = 1;
         for (int i = 0; i < NSTATE; i++) {
             if (i >= IVX) {
@@ -108,10 +113,10 @@ R2_NAME(rk4_fused_body)(void *ctx, double *tp, double *y, double *k0, double h, 
                 acc = acc + (h * b3) * k3[i];
                 yn[i] = Y[i] + acc;
             }
-            ok &= fabs(yn[i]) <= m->bfin[i]; /* finite and within the bound */
+            ok &= fabs(yn[i]) <= bfv[i]; /* finite and within the bound */
         }
         if (!ok) break; /* the stepper redoes this step and reports it */
-        R2_NAME(finish)(m, se, yn, &r4, ke, plain);
+        R2_NAME(finish)(m, &cs, se, yn, &r4, ke, plain);
         memcpy(Y, yn, sizeof Y);
         memcpy(K0, ke, sizeof K0);
         t = tn;
@@ -168,9 +173,10 @@ R2_ATTR static int R2_NAME(rhs)(double t, const double *y, double *dy, void *ctx
     spall_ring_sums rs;
     R2_KERNEL1(&m->ring, y[IX], y[IY], sl->c, sl->s, sl->drop, m->Q, &rs);
     m->nloaded = rs.nloaded;
+    const r2_consts cs = r2_consts_of(m);
     if (m->plain)
-        R2_NAME(finish)(m, sl, y, &rs, dy, 1);
+        R2_NAME(finish)(m, &cs, sl, y, &rs, dy, 1);
     else
-        R2_NAME(finish)(m, sl, y, &rs, dy, 0);
+        R2_NAME(finish)(m, &cs, sl, y, &rs, dy, 0);
     return 0;
 }
