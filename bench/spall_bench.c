@@ -128,7 +128,17 @@ static void base_params(double rpm, int defect, baseline_params *b)
 /* The library's model with the same numbers. Its defect window is the arc length L on
  * the race (half-angle L / (2 R_o)); W1 defines the half-angle as W / R_o, so the fast
  * path is given L = 2W and the seed 000 drop of width W. */
+static void fast_params(double rpm, int defect, spall_rotor2dof_params *out);
+
 static void fast_model(double rpm, int defect, spall_model *m)
+{
+    spall_rotor2dof_params p;
+    fast_params(rpm, defect, &p);
+    spall_status st = spall_rotor2dof_create(&p, m);
+    if (st) die(st, "rotor2dof_create");
+}
+
+static void fast_params(double rpm, int defect, spall_rotor2dof_params *out)
 {
     spall_rotor2dof_params p;
     spall_rotor2dof_params_seed000(&p);
@@ -150,8 +160,7 @@ static void fast_model(double rpm, int defect, spall_model *m)
         d->geom.drop_max = 0.5 * DBALL * (1.0 - cos(WDEF / DBALL));
         p.n_defects = 1;
     }
-    spall_status st = spall_rotor2dof_create(&p, m);
-    if (st) die(st, "rotor2dof_create");
+    *out = p;
 }
 
 /* Fixed-step (or adaptive) integration of the library model from rest over [0, t1]. */
@@ -317,6 +326,53 @@ static size_t sweep_point(double rpm, int periods, int transient, int per_shaft,
     return n;
 }
 
+/* Two healthy sweep points side by side (spall_rotor2dof_batch_create: time in ball-pass
+ * periods, h = 1/1000 of one, the same Poincare section for both), `periods` periods.
+ * Copies up to cap points of each into pa and pb (4 values a point); returns the count. */
+static size_t sweep_pair(double rpm_a, double rpm_b, int periods, int per_shaft, double *pa,
+                         double *pb, size_t cap)
+{
+    spall_rotor2dof_params p[2];
+    fast_params(rpm_a, 0, &p[0]);
+    fast_params(rpm_b, 0, &p[1]);
+    spall_model m;
+    spall_status st = spall_rotor2dof_batch_create(p, 2, &m);
+    if (st) die(st, "rotor2dof_batch_create");
+    spall_sim_opts o = spall_sim_opts_default();
+    o.integrator = "rk4";
+    o.iopts.h = 1.0 / 1000.0;
+    o.t_end = periods;
+    o.dt_out = 1.0;
+    o.n_sections = 1;
+    o.section_period[0] = per_shaft ? m.period_shaft : 1.0;
+    snprintf(o.section_name[0], sizeof o.section_name[0], "%s", per_shaft ? "shaft" : "ballpass");
+    spall_sim_result r;
+    st = spall_sim_run(&m, &o, NULL, &r);
+    if (st) die(st, "spall_sim_run (batch)");
+    size_t n = r.n_points[0];
+    for (size_t k = 0; k < n && k < cap; k++)
+        for (int c = 0; c < 4; c++) {
+            pa[4 * k + c] = r.points[0][8 * k + c];
+            pb[4 * k + c] = r.points[0][8 * k + 4 + c];
+        }
+    spall_sim_result_free(&r);
+    spall_model_destroy(&m);
+    return n;
+}
+
+static double sweep_run_pairs(int nthreads, const double *rpm, int npts, int periods, int per_shaft,
+                              double *pts, size_t cap, size_t *npoints)
+{
+    double t0 = now_s();
+#pragma omp parallel for num_threads(nthreads) schedule(dynamic, 1)
+    for (int i = 0; i < npts / 2; i++) {
+        size_t n = sweep_pair(rpm[2 * i], rpm[2 * i + 1], periods, per_shaft,
+                              pts + (size_t)(2 * i) * cap * 4, pts + (size_t)(2 * i + 1) * cap * 4, cap);
+        npoints[2 * i] = npoints[2 * i + 1] = n;
+    }
+    return now_s() - t0;
+}
+
 static double sweep_run(int nthreads, const double *rpm, int npts, int periods, int transient,
                         int per_shaft, double *pts, size_t cap, size_t *npoints)
 {
@@ -334,9 +390,9 @@ static void w2(void)
     double rpm[NS];
     for (int i = 0; i < NS; i++)
         rpm[i] = 1000.0 * (i + 1);
-    static double pts1[NS * CAP * 4], pts2[NS * CAP * 4];
-    size_t np1[NS], np2[NS];
-    double tb[64], t1[64], t2[64];
+    static double pts1[NS * CAP * 4], pts2[NS * CAP * 4], ptp1[NS * CAP * 4], ptp2[NS * CAP * 4];
+    size_t np1[NS], np2[NS], npp1[NS], npp2[NS];
+    double tb[64], t1[64], t2[64], tp1[64], tp2[64];
     printf("W2: healthy, 20 speeds 1000..20000 rpm, 300 periods each (6e6 steps), Poincare per "
            "shaft rev\n");
     for (int r = 0; r < g_reps; r++) {
@@ -352,14 +408,47 @@ static void w2(void)
         tb[r] = now_s() - t0;
         t1[r] = sweep_run(1, rpm, NS, 300, 0, 1, pts1, CAP, np1);
         t2[r] = sweep_run(2, rpm, NS, 300, 0, 1, pts2, CAP, np2);
+        tp1[r] = sweep_run_pairs(1, rpm, NS, 300, 1, ptp1, CAP, npp1);
+        tp2[r] = sweep_run_pairs(2, rpm, NS, 300, 1, ptp2, CAP, npp2);
     }
     int same = memcmp(pts1, pts2, sizeof pts1) == 0 && memcmp(np1, np2, sizeof np1) == 0;
+    int samep = memcmp(ptp1, ptp2, sizeof ptp1) == 0 && memcmp(npp1, npp2, sizeof npp1) == 0;
+    /* the pairs against the lone runs, speed by speed: the largest position difference
+     * over the Poincare points, relative to the largest position; where the motion is
+     * chaotic, rounding-level differences grow (as between any two correct codes) */
+    int agree = 0, counts = 1;
+    double worst_agree = 0.0;
+    char differ[96] = "";
+    for (int i = 0; i < NS; i++) {
+        counts &= npp1[i] == np1[i];
+        double dmax = 0.0, xmax = 0.0;
+        for (size_t k = 0; k < np1[i] && k < CAP; k++)
+            for (int c = 0; c < 2; c++) {
+                size_t j = ((size_t)i * CAP + k) * 4 + c;
+                dmax = fmax(dmax, fabs(ptp1[j] - pts1[j]));
+                xmax = fmax(xmax, fabs(pts1[j]));
+            }
+        if (dmax <= 1e-9 * xmax) {
+            agree++;
+            worst_agree = fmax(worst_agree, dmax / xmax);
+        } else {
+            size_t u = strlen(differ);
+            snprintf(differ + u, sizeof differ - u, "%s%.0f", u ? "," : "", rpm[i] / 1000.0);
+        }
+    }
     double mb = median(tb, g_reps), m1 = median(t1, g_reps), m2 = median(t2, g_reps);
+    double mp1 = median(tp1, g_reps), mp2 = median(tp2, g_reps);
     add_row("W2 baseline, 1 thread", mb, "s", "%.0f ns/step", 1e9 * mb / 6e6);
     add_row("W2 spall, 1 thread", m1, "s", "%.1fx baseline", mb / m1);
     add_row("W2 spall, 2 threads", m2, "s", "Poincare points identical to 1 thread: %s",
             same ? "yes" : "NO");
-    add_row("W2 speed-up (2 thr vs baseline 1)", mb / m2, "x", "target >= 20");
+    add_row("W2 speed-up (2 thr vs baseline 1)", mb / m2, "x", "target >= 20; one point per run");
+    add_row("W2 spall pairs, 1 thread", mp1, "s", "%.1fx baseline; rotor2dof batch of 2", mb / mp1);
+    add_row("W2 spall pairs, 2 threads", mp2, "s", "identical to 1 thread: %s; %s",
+            samep ? "yes" : "NO", counts ? "point counts as lone" : "POINT COUNTS DIFFER");
+    add_row("W2 pairs vs lone runs", (double)agree, "speeds", "of 20 agree to 1e-9 rel (worst %.1e); "
+            "differ: %s krpm", worst_agree, differ[0] ? differ : "none");
+    add_row("W2 speed-up, pairs (2 thr vs 1)", mb / mp2, "x", "target >= 20");
 }
 
 static void w5(void)

@@ -200,6 +200,88 @@ static void compare_sim(int cfg, double rpm, double out_per_step)
     spall_sim_result_free(&r[1]);
 }
 
+/* The batch (spall_rotor2dof_batch_create): k models from rest over n_steps of 1/1000
+ * ball-pass period in the scaled time; final states (4k) and counters. */
+static int integrate_batch(const double *rpm, size_t k, long n_steps, double *y, long *steps,
+                           long *fused)
+{
+    spall_rotor2dof_params p[SPALL_ROTOR2DOF_BATCH_MAX];
+    for (size_t i = 0; i < k; i++) params(CFG_HEALTHY, rpm[i], &p[i]);
+    spall_model m;
+    if (spall_rotor2dof_batch_create(p, k, &m)) {
+        printf("batch create failed: %s\n", spall_last_error());
+        return 1;
+    }
+    spall_integrator_opts o = spall_integrator_opts_default();
+    o.h = 1.0 / 1000.0;
+    spall_integrator *w = NULL;
+    if (spall_integrator_create("rk4", 4 * k, &o, &w)) return 1;
+    memset(y, 0, 4 * k * sizeof *y);
+    spall_status st = spall_integrate(w, &m.ode, 0.0, y, (double)n_steps * o.h, 0.0, NULL, NULL);
+    if (st) printf("integrate failed: %s\n", spall_last_error());
+    spall_counters c = spall_integrator_counters(w);
+    *steps = c.steps;
+    *fused = c.fused_steps;
+    spall_integrator_free(w);
+    spall_model_destroy(&m);
+    return st != SPALL_OK;
+}
+
+static void test_batch(void)
+{
+    /* 1. the batch's fused kernel against the rk4 stepper on the batch system, and the
+     * portable kernel against the AVX one: bit for bit (two and three models) */
+    const double rpm[3] = {5000.0, 12000.0, 7300.0};
+    for (size_t k = 2; k <= 3; k++) {
+        double ya[12], yb[12];
+        long sa, fa, sb, fb;
+        const char *env[2] = {"SPALL_FUSED", "SPALL_KERNEL"}, *val[2] = {"0", "scalar"};
+        for (int e = 0; e < 2; e++) {
+            unsetenv("SPALL_FUSED");
+            unsetenv("SPALL_KERNEL");
+            int ea = integrate_batch(rpm, k, 20000, ya, &sa, &fa);
+            setenv(env[e], val[e], 1);
+            int eb = integrate_batch(rpm, k, 20000, yb, &sb, &fb);
+            unsetenv(env[e]);
+            char nm[120], det[160];
+            snprintf(nm, sizeof nm, "batch of %zu, %s=%s: the same final state bits", k, env[e], val[e]);
+            snprintf(det, sizeof det, "x1 %.17g vs %.17g; fused %ld of %ld steps, other run %ld", ya[0],
+                     yb[0], fa, sa, fb);
+            CHECK_TRUE(nm, !ea && !eb && same_bits(ya, yb, 4 * k) && fa >= 0.85 * (double)sa &&
+                               (e == 1 || fb == 0), det);
+        }
+    }
+    /* 2. each model of a batch against the model alone: the same RK4 (h_i = T_i h), so
+     * the same states to rounding (periodic speeds: 5000 and 12000 rpm, period-1) */
+    {
+        double yb[8];
+        long sb, fb;
+        int eb = integrate_batch(rpm, 2, 20000, yb, &sb, &fb);
+        for (int i = 0; i < 2; i++) {
+            run_rec a;
+            unsetenv("SPALL_FUSED");
+            int ea = integrate(CFG_HEALTHY, rpm[i], 20000, 0, &a);
+            double d = hypot(yb[4 * i] - a.y[0], yb[4 * i + 1] - a.y[1]) / hypot(a.y[0], a.y[1]);
+            char nm[120], det[160];
+            snprintf(nm, sizeof nm, "batch model %d (%.0f rpm) = the model alone to 1e-10 after 20 periods",
+                     i + 1, rpm[i]);
+            snprintf(det, sizeof det, "relative position difference %.3g", d);
+            CHECK_TRUE(nm, !ea && !eb && d <= 1e-10, det);
+        }
+    }
+    /* 3. what the batch refuses */
+    {
+        spall_rotor2dof_params p[2];
+        params(CFG_HEALTHY, 5000.0, &p[0]);
+        params(CFG_OUTER, 5000.0, &p[1]);
+        spall_model m;
+        CHECK_INT("batch with a defect model: EINVAL", SPALL_EINVAL, spall_rotor2dof_batch_create(p, 2, &m));
+        CHECK_CONTAINS("its message names the model", spall_last_error(), "model 2 has defects");
+        CHECK_INT("batch of 0 models: ERANGE", SPALL_ERANGE, spall_rotor2dof_batch_create(p, 0, &m));
+        CHECK_INT("batch of 5 models: ERANGE", SPALL_ERANGE, spall_rotor2dof_batch_create(p, 5, &m));
+    }
+}
+
 int main(void)
 {
     /* 1. phasor against cos/sin(phase0 + w t): the direct evaluation rounds its argument
@@ -276,5 +358,7 @@ int main(void)
     /* 3. window-decision reuse = full test on every evaluation */
     compare_runs(CFG_OUTER, 12000.0, 30000, 7.3, "SPALL_WINDOW_REUSE", "0", "window reuse vs full test");
     compare_runs(CFG_INNER2, 7000.0, 30000, 0, "SPALL_WINDOW_REUSE", "0", "window reuse vs full test");
+    /* 4. the batch of models side by side */
+    test_batch();
     return check_summary();
 }

@@ -82,6 +82,24 @@ SPALL_API spall_status spall_rotor2dof_create(const spall_rotor2dof_params *p, s
 SPALL_API spall_status spall_rotor2dof_create_from_case(const struct spall_case *c,
                                                         const spall_bearing *b, spall_model *m);
 
+/* At most this many models in a batch. */
+#define SPALL_ROTOR2DOF_BATCH_MAX 4
+
+/* A batch of k healthy rotors (p[0..k-1]: no defects, friction, unbalance nor support;
+ * the same element count) integrated side by side, for speed sweeps: one model whose
+ * state is the k states (x_i, y_i, vx_i, vy_i) and whose time is tau, the time in
+ * ball-pass periods: model i lives at t_i = T_i tau with T_i = 1/BPFO_i, and
+ * dy_i/dtau = T_i f_i(T_i tau, y_i). Fixed-step RK4 with the same h in tau is h_i = T_i h
+ * for each, and its fused kernel takes the k trajectories' stages in turn, so that
+ * their independent dependency chains overlap (about 1.5x the throughput of one
+ * trajectory). A shaft revolution is the same number of ball-pass periods for every
+ * speed, Z R_i / (R_i + R_o), so Poincare sections in tau serve all k. Each result
+ * equals the lone model's to rounding (not bit for bit: t_i = T_i tau rounds unlike
+ * t + h). Outputs: the states. The batch's period_ballpass is 1, its period_shaft the
+ * shaft period in ball-pass periods. */
+SPALL_API spall_status spall_rotor2dof_batch_create(const spall_rotor2dof_params *p, size_t k,
+                                                    spall_model *m);
+
 /* The model type, for the registry. */
 SPALL_API const spall_model_type *spall_rotor2dof_type(void);
 

@@ -180,6 +180,20 @@ static inline __attribute__((always_inline)) void slot_fill_pair(rotor2dof *m, t
     se->td = tdn;
 }
 
+/* The batch of k rotor2dof models in one scaled time tau (spall_rotor2dof_batch_create):
+ * trajectory i lives in t_i = s_i tau. */
+typedef struct r2batch {
+    size_t k;
+    spall_model sub[SPALL_ROTOR2DOF_BATCH_MAX]; /* owned                                  */
+    rotor2dof *r[SPALL_ROTOR2DOF_BATCH_MAX];    /* their selves                            */
+    double s[SPALL_ROTOR2DOF_BATCH_MAX];        /* time scales, s                          */
+    double bound[NSTATE * SPALL_ROTOR2DOF_BATCH_MAX];
+    char names[NSTATE * SPALL_ROTOR2DOF_BATCH_MAX][8];
+    const char *name_ptr[NSTATE * SPALL_ROTOR2DOF_BATCH_MAX];
+    const char *unit_ptr[NSTATE * SPALL_ROTOR2DOF_BATCH_MAX];
+    spall_output_info out[NSTATE * SPALL_ROTOR2DOF_BATCH_MAX];
+} r2batch;
+
 /* rhs() and rk4_fused(): src/models/rotor2dof_fused_impl.h, once with the kernel
  * through its pointer (every CPU), once compiled for AVX with the AVX kernel inlined */
 #define R2_NAME(x) x##_generic
@@ -192,6 +206,7 @@ static inline __attribute__((always_inline)) void slot_fill_pair(rotor2dof *m, t
     } while (0)
 #define R2_KERNEL1(r, x, y, c, s, drop, Q, rs) m->kernel(r, x, y, c, s, drop, Q, rs)
 #include "models/rotor2dof_fused_impl.h"
+#include "models/rotor2dof_batch_impl.h"
 #undef R2_NAME
 #undef R2_ATTR
 #undef R2_KERNEL2
@@ -208,6 +223,7 @@ static inline __attribute__((always_inline)) void slot_fill_pair(rotor2dof *m, t
     } while (0)
 #define R2_KERNEL1 spall_ring_avx_body
 #include "models/rotor2dof_fused_impl.h"
+#include "models/rotor2dof_batch_impl.h"
 #undef R2_NAME
 #undef R2_ATTR
 #undef R2_KERNEL2
@@ -426,4 +442,116 @@ static const spall_model_type rotor2dof_type = {
 const spall_model_type *spall_rotor2dof_type(void)
 {
     return &rotor2dof_type;
+}
+
+/* ---------------------------------------------------------------- the batch */
+
+/* dy_i = s_i f_i(s_i tau, y_i), each trajectory through its own model's rhs. */
+static int batch_rhs(double tau, const double *y, double *dy, void *ctx)
+{
+    r2batch *b = (r2batch *)ctx;
+    for (size_t i = 0; i < b->k; i++) {
+        const double s = b->s[i];
+        int rc = b->sub[i].ode.rhs(s * tau, y + NSTATE * i, dy + NSTATE * i, b->sub[i].ode.ctx);
+        if (rc) return rc;
+        for (int c = 0; c < NSTATE; c++) dy[NSTATE * i + c] = s * dy[NSTATE * i + c];
+    }
+    return 0;
+}
+
+static void batch_init_state(const spall_model *mm, double *y)
+{
+    for (size_t i = 0; i < mm->n_state; i++) y[i] = 0.0; /* each from rest, as rotor2dof */
+}
+
+static int batch_outputs(spall_model *mm, double t, const double *y, double *out)
+{
+    (void)t;
+    memcpy(out, y, mm->n_state * sizeof *y); /* the states themselves */
+    return 0;
+}
+
+static void batch_destroy(spall_model *mm)
+{
+    if (!mm || !mm->self) return;
+    r2batch *b = (r2batch *)mm->self;
+    for (size_t i = 0; i < b->k; i++) spall_model_destroy(&b->sub[i]);
+    free(b);
+    mm->self = NULL;
+}
+
+static const spall_model_type rotor2dof_batch_type = {
+    "rotor2dof-batch",
+    "k healthy 2-DOF rotors side by side in ball-pass periods (sweeps: spall_rotor2dof_batch_create)",
+    NULL, batch_destroy, batch_init_state, batch_outputs};
+
+spall_status spall_rotor2dof_batch_create(const spall_rotor2dof_params *p, size_t k, spall_model *mm)
+{
+    if (!p || !mm) return SPALL_ERROR(SPALL_EINVAL, "rotor2dof batch: NULL argument");
+    memset(mm, 0, sizeof *mm);
+    if (k < 1 || k > SPALL_ROTOR2DOF_BATCH_MAX)
+        return SPALL_ERROR(SPALL_ERANGE, "rotor2dof batch: %zu models, must be 1 to %d", k,
+                           SPALL_ROTOR2DOF_BATCH_MAX);
+    r2batch *b = calloc(1, sizeof *b);
+    if (!b) return SPALL_ERROR(SPALL_ENOMEM, "rotor2dof batch: out of memory");
+    spall_status st = SPALL_OK;
+    for (size_t i = 0; i < k && st == SPALL_OK; i++) {
+        const spall_rotor2dof_params *q = &p[i];
+        if (q->n_defects || q->mu != 0.0 || q->ecc != 0.0 || q->kx != 0.0 || q->ky != 0.0 ||
+            q->cx != 0.0 || q->cy != 0.0) {
+            st = SPALL_ERROR(SPALL_EINVAL,
+                             "rotor2dof batch: model %zu has defects, friction, unbalance or support; "
+                             "the batch takes healthy plain rotors only (run it alone)", i + 1);
+            break;
+        }
+        st = spall_rotor2dof_create(q, &b->sub[i]);
+        if (st != SPALL_OK) break;
+        b->k = i + 1;
+        b->r[i] = (rotor2dof *)b->sub[i].self;
+        b->s[i] = b->sub[i].period_ballpass;
+        if (!isfinite(b->s[i]) || !(b->s[i] > 0.0))
+            st = SPALL_ERROR(SPALL_ERANGE, "rotor2dof batch: model %zu has no ball-pass period (shaft at rest?)",
+                             i + 1);
+        else if (b->r[i]->ring.zpad != b->r[0]->ring.zpad || b->sub[i].ode.rhs != b->sub[0].ode.rhs)
+            st = SPALL_ERROR(SPALL_EINVAL, "rotor2dof batch: model %zu has another element count or kernel",
+                             i + 1);
+    }
+    if (st != SPALL_OK) {
+        for (size_t i = 0; i < b->k; i++) spall_model_destroy(&b->sub[i]);
+        free(b);
+        return st;
+    }
+    for (size_t i = 0; i < k; i++)
+        for (int c = 0; c < NSTATE; c++) {
+            size_t j = NSTATE * i + c;
+            snprintf(b->names[j], sizeof b->names[j], "%s%zu", state_names[c], i + 1);
+            b->name_ptr[j] = b->names[j];
+            b->unit_ptr[j] = state_units[c];
+            b->bound[j] = b->r[i]->bound[c];
+            spall_model_set_output(&b->out[j], b->names[j], state_units[c], "state of the batch's model");
+        }
+    mm->type = &rotor2dof_batch_type;
+    mm->self = b;
+    mm->n_state = NSTATE * k;
+    mm->state_names = b->name_ptr;
+    mm->state_units = b->unit_ptr;
+    mm->ode.n = NSTATE * k;
+    mm->ode.rhs = batch_rhs;
+    mm->ode.bound = b->bound;
+    mm->ode.names = b->name_ptr;
+    mm->ode.ctx = b;
+    mm->ode.rk4_fused = batch_fused_generic;
+#ifdef SPALL_RING_AVX
+    if (b->sub[0].ode.rhs == rhs_avx) mm->ode.rk4_fused = batch_fused_avx;
+#endif
+    mm->n_outputs = NSTATE * k;
+    mm->outputs = b->out;
+    /* in units of tau: one ball-pass period, and the shaft period in ball-pass periods */
+    mm->freqs = b->sub[0].freqs;
+    mm->period_ballpass = 1.0;
+    mm->period_shaft = b->sub[0].period_shaft / b->s[0];
+    mm->period_cage = b->sub[0].period_cage / b->s[0];
+    mm->forcing_periods[0] = 1.0;
+    mm->n_forcings = 1;
+    return SPALL_OK;
 }
