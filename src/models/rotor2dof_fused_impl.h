@@ -82,7 +82,7 @@ R2_NAME(rk4_fused_body)(void *ctx, double *tp, double *y, double *k0, double h, 
          * each pair goes to the kernel together (R2_KERNEL2: two independent chains
          * for the out-of-order core). Every value is computed by the operations of the
          * stage-by-stage order (the position of stage i + 1 is y + (h c) k_i with
-         * k_i's position part the stage's velocity, exactly as deriv() copies it). */
+         * k_i's position part the stage's velocity, exactly as rhs() copies it). */
         double a1[NSTATE], a2[NSTATE], a3[NSTATE];
         spall_ring_sums r1, r2, r3, r4;
         for (int i = 0; i < NSTATE; i++) a1[i] = Y[i] + (h * 0.5) * K0[i];
