@@ -133,6 +133,18 @@ static void slot_fill(rotor2dof *m, tslot *sl, double t, double td)
     sl->td = td;
 }
 
+/* The end state of a classic RK4 step, one component, in the stepper's order:
+ * Y + ((((h b0) k0 + (h b1) k1) + (h b2) k2) + (h b3) k3), b = (1/6, 1/3, 1/3, 1/6). */
+static inline __attribute__((always_inline)) double r2_rk4_end(double Y, double k0, double k1,
+                                                                double k2, double k3, double h)
+{
+    double acc = (h * (1.0 / 6.0)) * k0;
+    acc = acc + (h * (1.0 / 3.0)) * k1;
+    acc = acc + (h * (1.0 / 3.0)) * k2;
+    acc = acc + (h * (1.0 / 6.0)) * k3;
+    return Y + acc;
+}
+
 /* The constants of the force balance, copied into locals of the kernels. */
 typedef struct r2_consts {
     double fx0, fy0, damping, inv_mass;

@@ -11,7 +11,6 @@ R2_NAME(batch_fused_body)(void *ctx, double *tp, double *y, double *k0, double h
                           double t_before, long max_steps, const int nb, const int zpad)
 {
     r2batch *b = (r2batch *)ctx;
-    static const double b0 = 1.0 / 6.0, b1 = 1.0 / 3.0, b2 = 1.0 / 3.0, b3 = 1.0 / 6.0;
     enum { KB = SPALL_ROTOR2DOF_BATCH_MAX };
     double t = *tp, Qs[SPALL_RING_MAX], Qs2[SPALL_RING_MAX];
     /* zeroed once per call: the unrolled loops may name entries past nb */
@@ -76,26 +75,16 @@ R2_NAME(batch_fused_body)(void *ctx, double *tp, double *y, double *k0, double h
             for (int c = 0; c < NSTATE; c++) a3[i][c] = Y[i][c] + (h * 1.0) * k2[i][c];
             k3[i][IX] = sc[i] * a3[i][IVX];
             k3[i][IY] = sc[i] * a3[i][IVY];
-            for (int c = IX; c <= IY; c++) {
-                double acc = (h * b0) * K0[i][c];
-                acc = acc + (h * b1) * k1[i][c];
-                acc = acc + (h * b2) * k2[i][c];
-                acc = acc + (h * b3) * k3[i][c];
-                yn[i][c] = Y[i][c] + acc;
-            }
+            for (int c = IX; c <= IY; c++)
+                yn[i][c] = r2_rk4_end(Y[i][c], K0[i][c], k1[i][c], k2[i][c], k3[i][c], h);
             R2_KERNEL2(&m->ring, zpad, a3[i][IX], a3[i][IY], yn[i][IX], yn[i][IY], se[i]->c,
                        se[i]->s, se[i]->drop, Qs, Qs2, &r3, &r4[i]);
             double d[NSTATE];
             R2_NAME(finish)(m, &cs[i], se[i], a3[i], &r3, d, 1);
             k3[i][IVX] = sc[i] * d[IVX];
             k3[i][IVY] = sc[i] * d[IVY];
-            for (int c = IVX; c <= IVY; c++) {
-                double acc = (h * b0) * K0[i][c];
-                acc = acc + (h * b1) * k1[i][c];
-                acc = acc + (h * b2) * k2[i][c];
-                acc = acc + (h * b3) * k3[i][c];
-                yn[i][c] = Y[i][c] + acc;
-            }
+            for (int c = IVX; c <= IVY; c++)
+                yn[i][c] = r2_rk4_end(Y[i][c], K0[i][c], k1[i][c], k2[i][c], k3[i][c], h);
             for (int c = 0; c < NSTATE; c++) ok &= fabs(yn[i][c]) <= bfv[i][c];
         }
         if (!ok) break; /* the stepper redoes this step and reports it */

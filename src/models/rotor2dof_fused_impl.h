@@ -57,7 +57,6 @@ R2_NAME(rk4_fused_body)(void *ctx, double *tp, double *y, double *k0, double h, 
                         double t_before, long max_steps, const int plain, const int zpad)
 {
     rotor2dof *m = (rotor2dof *)ctx;
-    static const double b0 = 1.0 / 6.0, b1 = 1.0 / 3.0, b2 = 1.0 / 3.0, b3 = 1.0 / 6.0;
     double t = *tp, Y[NSTATE], K0[NSTATE], k1[NSTATE], k2[NSTATE], k3[NSTATE], ke[NSTATE];
     double yn[NSTATE], Qs[SPALL_RING_MAX], Qs2[SPALL_RING_MAX];
     tslot *sh = &m->fslot[m->fs_half], *se = &m->fslot[1 - m->fs_half];
@@ -95,24 +94,12 @@ R2_NAME(rk4_fused_body)(void *ctx, double *tp, double *y, double *k0, double h, 
         R2_NAME(finish)(m, &cs, sh, a2, &r2, k2, plain);
         for (int i = 0; i < NSTATE; i++) a3[i] = Y[i] + (h * 1.0) * k2[i];
         /* the end state's position (k3's position part is a3's velocity) */
-        for (int i = IX; i <= IY; i++) {
-            double acc = (h * b0) * K0[i];
-            acc = acc + (h * b1) * k1[i];
-            acc = acc + (h * b2) * k2[i];
-            acc = acc + (h * b3) * a3[i + 2];
-            yn[i] = Y[i] + acc;
-        }
+        for (int i = IX; i <= IY; i++) yn[i] = r2_rk4_end(Y[i], K0[i], k1[i], k2[i], a3[i + 2], h);
         R2_KERNEL2(&m->ring, zpad, a3[IX], a3[IY], yn[IX], yn[IY], se->c, se->s, se->drop, Qs, Qs2, &r3, &r4);
         R2_NAME(finish)(m, &cs, se, a3, &r3, k3, plain);
         int ok = 1;
         for (int i = 0; i < NSTATE; i++) {
-            if (i >= IVX) {
-                double acc = (h * b0) * K0[i];
-                acc = acc + (h * b1) * k1[i];
-                acc = acc + (h * b2) * k2[i];
-                acc = acc + (h * b3) * k3[i];
-                yn[i] = Y[i] + acc;
-            }
+            if (i >= IVX) yn[i] = r2_rk4_end(Y[i], K0[i], k1[i], k2[i], k3[i], h);
             ok &= fabs(yn[i]) <= bfv[i]; /* finite and within the bound */
         }
         if (!ok) break; /* the stepper redoes this step and reports it */
