@@ -218,7 +218,7 @@ void spall_integrator_reset(spall_integrator *w)
     w->after_edge = 0;
     w->have_step = 0;
     w->h_next = w->st->type.adaptive ? w->opts.h : 0.0;
-    w->log_facold = log(1e-4);
+    w->log_facold = log(1e-4); /* facold = 1e-4 (Hairer's DOPRI5) */
     w->last_rejected = 0;
     w->fixed_pending = 0.0;
     w->landed_disc = 0;

@@ -28,7 +28,7 @@
 #define FIXED_MAX_HALVINGS 30
 
 /* ln 1e-4: the PI controller's memory facold = max(err, 1e-4) is kept as its log */
-#define LOG_FACOLD_MIN (-9.210340371976184)
+#define LOG_FACOLD_MIN log(1e-4)
 
 /* fmax(lo, fmin(hi, x)) inlined (libm's fmax/fmin are calls): the step-factor clamp;
  * NaN gives hi, as fmin/fmax do. */
@@ -288,7 +288,7 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
         w->have_step = 1;
         w->c.steps++;
         if (adaptive) {
-            /* ln max(err, 1e-4): ln is monotone, so max(ln err, ln 1e-4), the same value */
+            /* ln max(err, 1e-4) = max(ln err, ln 1e-4): ln is monotone */
             w->log_facold = lerr_last > LOG_FACOLD_MIN ? lerr_last : LOG_FACOLD_MIN;
             w->last_rejected = 0;
             w->h_next = hnew;
