@@ -3,6 +3,7 @@
  * order through defect edges and agrees with an independent high-accuracy reference. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
@@ -64,6 +65,142 @@ static double rel_err(const double *a, const double *ref)
     double ex = fmax(fabs(a[0] - ref[0]), fabs(a[1] - ref[1])) / fmax(fabs(ref[0]), fabs(ref[1]));
     double ev = fmax(fabs(a[2] - ref[2]), fabs(a[3] - ref[3])) / fmax(fabs(ref[2]), fabs(ref[3]));
     return fmax(ex, ev);
+}
+
+/* dopri5 as bench W3 runs it (atol: 10 um and 10 mm/s times rtol) from rest to t_end. */
+static long run_w3(spall_model *m, double rtol, double t_end, double *y, long *kinks)
+{
+    spall_integrator_opts o = spall_integrator_opts_default();
+    double atol[4] = {rtol * 1e-5, rtol * 1e-5, rtol * 1e-2, rtol * 1e-2};
+    o.rtol = rtol;
+    o.atol_vec = atol;
+    spall_integrator *w = NULL;
+    if (spall_integrator_create("dopri5", 4, &o, &w)) return -1;
+    memset(y, 0, 4 * sizeof *y);
+    spall_status st = spall_integrate(w, &m->ode, 0.0, y, t_end, 0.0, NULL, NULL);
+    if (st) printf("integrate failed: %s\n", spall_last_error());
+    long calls = spall_integrator_counters(w).rhs_calls;
+    *kinks = spall_integrator_counters(w).kinks;
+    spall_integrator_free(w);
+    return calls;
+}
+
+/* delta_j of the 6002 model at (t, y), written out independently (cos/sin per element):
+ * the first element whose sign differs between two states, or -1. */
+static int onset_between(const spall_rotor2dof_params *p, double ta, const double *ya, double tb,
+                         const double *yb)
+{
+    for (int j = 0; j < p->z; j++) {
+        double pa = p->phase0 + 2.0 * M_PI * j / p->z + p->omega_c * ta;
+        double pb = p->phase0 + 2.0 * M_PI * j / p->z + p->omega_c * tb;
+        double da = ya[0] * cos(pa) + ya[1] * sin(pa) - p->clearance;
+        double db = yb[0] * cos(pb) + yb[1] * sin(pb) - p->clearance;
+        if ((da > 0.0) != (db > 0.0)) return j;
+    }
+    return -1;
+}
+
+/* ode.next_kink (contact onsets and losses) against the onsets found by fine RK4 steps
+ * and an independent deflection; and what landing on them does to dopri5: its error
+ * follows the tolerance. */
+static void test_kinks(void)
+{
+    spall_rotor2dof_params p;
+    params(12000.0, 0.0, &p);
+    spall_model m;
+    spall_rotor2dof_create(&p, &m);
+    const double T = 1.0 / m.freqs.bpfo;
+    CHECK_TRUE("rotor2dof offers next_kink (n = 3/2)", m.ode.next_kink != NULL, "");
+    /* 1. predictions along the steady orbit (after 50 T), horizon T/20: every one that
+     * falls inside the horizon against the crossing of fine RK4 steps (T/20000, linear
+     * interpolation: error ~1e-9 T) */
+    spall_integrator_opts o = spall_integrator_opts_default();
+    o.h = T / 20000.0;
+    spall_integrator *w = NULL;
+    spall_integrator_create("rk4", 4, &o, &w);
+    double y[4] = {0}, t = 0.0;
+    spall_integrate(w, &m.ode, 0.0, y, 50.0 * T, 0.0, NULL, NULL);
+    t = 50.0 * T;
+    int npred = 0, nmissing = 0;
+    double worst = 0.0;
+    for (int step = 0; step < 4000; step++) {
+        double f[4];
+        m.ode.rhs(t, y, f, m.ode.ctx);
+        const double H = T / 20.0;
+        double tk = m.ode.next_kink(t, y, f, H, m.ode.ctx);
+        double ynext[4];
+        memcpy(ynext, y, sizeof ynext);
+        double tc = t;
+        if (isfinite(tk)) {
+            /* march with fine steps to the first sign change, interpolate linearly */
+            double yc[4], yp[4], ta = NAN;
+            memcpy(yc, y, sizeof yc);
+            for (int k = 0; k < 20000 / 20 + 10; k++) {
+                memcpy(yp, yc, sizeof yp);
+                double tp = tc;
+                spall_integrator_reset(w);
+                spall_integrate(w, &m.ode, tc, yc, tc + o.h, 0.0, NULL, NULL);
+                tc += o.h;
+                if (onset_between(&p, tp, yp, tc, yc) >= 0) {
+                    ta = tp + 0.5 * o.h; /* within h/2 = T/40000 */
+                    break;
+                }
+            }
+            npred++;
+            if (isnan(ta)) {
+                nmissing++;
+            } else {
+                worst = fmax(worst, fabs(tk - ta) / (tk - t));
+            }
+        }
+        /* on along the orbit by T/1000 */
+        spall_integrator_reset(w);
+        spall_integrate(w, &m.ode, t, ynext, t + T / 1000.0, 0.0, NULL, NULL);
+        memcpy(y, ynext, sizeof y);
+        t += T / 1000.0;
+    }
+    char det[160];
+    snprintf(det, sizeof det, "%d predictions inside T/20, %d without a crossing; worst |t_k - t_a| / "
+             "(t_k - t) = %.3g", npred, nmissing, worst);
+    printf("  next_kink: %s\n", det);
+    /* the second-order prediction's error grows as the lead time cubed: at T/20 a few % */
+    CHECK_TRUE("next_kink: predicted onsets within 5 % of their lead time, up to T/20 (and found)",
+               npred > 100 && nmissing == 0 && worst < 0.05, det);
+    spall_integrator_free(w);
+    /* 2. dopri5 with and without landing on the onsets: the Poincare point at 100 T from
+     * rest (bench W3: scales 10 um and 10 mm/s), against RK4 at T/16000 */
+    double ref[4];
+    run(&p, "rk4", T / 16000.0, 0, 0, 100.0 * T, ref);
+    const double rt[4] = {1e-6, 1e-8, 1e-9, 1e-10};
+    double ek[4], en[4];
+    long kinks_on = 0, kinks_off = 0;
+    for (int k = 0; k < 4; k++) {
+        double yk[4], yn[4];
+        long nk, nn;
+        long ck = run_w3(&m, rt[k], 100.0 * T, yk, &nk);
+        setenv("SPALL_KINK", "0", 1);
+        long cn = run_w3(&m, rt[k], 100.0 * T, yn, &nn);
+        unsetenv("SPALL_KINK");
+        kinks_on += nk;
+        kinks_off += nn;
+        ek[k] = hypot(yk[0] - ref[0], yk[1] - ref[1]) / hypot(ref[0], ref[1]);
+        en[k] = hypot(yn[0] - ref[0], yn[1] - ref[1]) / hypot(ref[0], ref[1]);
+        printf("  dopri5 rtol %.0e: landing on onsets %ld calls, error %.3g (%.1f rtol); without %ld calls, "
+               "error %.3g (%.1f rtol)\n", rt[k], ck, ek[k], ek[k] / rt[k], cn, en[k], en[k] / rt[k]);
+    }
+    int prop = 1;
+    for (int k = 0; k < 4; k++) prop &= ek[k] >= 0.5 * rt[k] && ek[k] <= 30.0 * rt[k];
+    snprintf(det, sizeof det, "errors %.3g, %.3g, %.3g, %.3g at rtol 1e-6, 1e-8, 1e-9, 1e-10", ek[0],
+             ek[1], ek[2], ek[3]);
+    CHECK_TRUE("dopri5 landing on contact onsets: error within [0.5, 30] rtol at every tolerance", prop,
+               det);
+    /* an onset and a loss each ball-pass period on the steady orbit (one element enters
+     * the load zone and one leaves it): about 200 a run */
+    snprintf(det, sizeof det, "%ld steps ended on onsets over 4 runs of 100 T; with SPALL_KINK=0: %ld",
+             kinks_on, kinks_off);
+    CHECK_TRUE("the landing steps are counted (about 2 a period), none with SPALL_KINK=0",
+               kinks_on >= 4 * 180 && kinks_on <= 4 * 260 && kinks_off == 0, det);
+    spall_model_destroy(&m);
 }
 
 int main(void)
@@ -168,5 +305,6 @@ int main(void)
         printf("rk4 blind across defect edges: observed order %.3f (4 for smooth problems)\n", order_blind);
         CHECK_TRUE("blind RK4 loses its order at defect edges (observed < 2.5)", order_blind < 2.5, NULL);
     }
+    test_kinks();
     return check_summary();
 }

@@ -50,6 +50,15 @@ typedef int (*spall_event_action_fn)(double t, double *y, size_t k, void *ctx);
 typedef long (*spall_rk4_fused_fn)(void *ctx, double *t, double *y, double *k0, double h,
                                    double t_target, double t_before, long max_steps);
 
+/* Optional: the first time in (t, t + horizon] at which the solution is predicted to lose
+ * smoothness although the right-hand side stays continuous (a Hertz contact starting or
+ * ending: the force K delta^1.5 has a continuous first and an infinite second
+ * derivative there), from the state y and its derivative f at t; +INFINITY when none.
+ * Adaptive steppers end the step there (no derivative is dropped, unlike a
+ * discontinuity), so that no step straddles the onset. */
+typedef double (*spall_next_kink_fn)(double t, const double *y, const double *f, double horizon,
+                                     void *ctx);
+
 typedef struct spall_ode {
     size_t n;                                     /* state size                          */
     spall_rhs_fn rhs;                             /* required                            */
@@ -62,6 +71,9 @@ typedef struct spall_ode {
     const char *const *names;                     /* optional state names, for errors    */
     void *ctx;                                    /* passed to every callback (borrowed) */
     spall_event_action_fn on_event;               /* optional (NULL): action at an event */
+    spall_next_kink_fn next_kink;                 /* optional (NULL): adaptive steppers
+                                                     land on predicted contact onsets;
+                                                     SPALL_KINK=0 turns it off           */
     spall_rk4_fused_fn rk4_fused;                 /* optional (NULL): used by the driver
                                                      for rk4 runs that neither stop at
                                                      discontinuities nor have events;
@@ -78,6 +90,8 @@ typedef struct spall_counters {
     double wall_s;       /* wall time of spall_integrate, s        */
     long fused_steps;    /* of the accepted steps, those taken by the model's fused kernel
                             (ode.rk4_fused)                         */
+    long kinks;          /* accepted steps that ended on a predicted contact onset or loss
+                            (ode.next_kink)                         */
 } spall_counters;
 
 /* Options; start from spall_integrator_opts_default(). */

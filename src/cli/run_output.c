@@ -152,6 +152,7 @@ static cJSON *counters_json(const spall_counters *k)
     cJSON_AddNumberToObject(o, "rhs_calls", (double)k->rhs_calls);
     cJSON_AddNumberToObject(o, "discontinuities", (double)k->discontinuities);
     cJSON_AddNumberToObject(o, "fused_steps", (double)k->fused_steps);
+    cJSON_AddNumberToObject(o, "kinks", (double)k->kinks);
     cli_json_num(o, "wall_s", k->wall_s);
     return o;
 }

@@ -66,6 +66,7 @@ struct spall_integrator {
     double fixed_pending;                    /* fixed step: rest of a step cut by rhs > 0  */
     int landed_disc;                         /* the last step landed on a discontinuity    */
     int fused_off;                           /* SPALL_FUSED=0: never use ode.rk4_fused      */
+    int kink_off;                            /* SPALL_KINK=0: never land on ode.next_kink   */
     spall_counters c;
 };
 

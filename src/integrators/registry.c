@@ -193,6 +193,9 @@ spall_status spall_integrator_create(const char *name, size_t n, const spall_int
      * tests compare the two bit for bit; benchmarks) */
     const char *fz = getenv("SPALL_FUSED");
     w->fused_off = fz && strcmp(fz, "0") == 0;
+    /* SPALL_KINK=0: adaptive steppers ignore ode.next_kink (comparisons) */
+    const char *kz = getenv("SPALL_KINK");
+    w->kink_off = kz && strcmp(kz, "0") == 0;
     spall_integrator_reset(w);
     *out = w;
     return SPALL_OK;
@@ -226,7 +229,7 @@ void spall_integrator_reset(spall_integrator *w)
 
 spall_counters spall_integrator_counters(const spall_integrator *w)
 {
-    spall_counters z = {0, 0, 0, 0, 0.0, 0};
+    spall_counters z = {0, 0, 0, 0, 0.0, 0, 0};
     return w ? w->c : z;
 }
 

@@ -180,6 +180,17 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
     } else {
         h = fixed_intended;
     }
+    /* a predicted loss of smoothness inside the step: end the step on it */
+    int target_is_kink = 0;
+    if (adaptive && sys->next_kink && !w->kink_off) {
+        const double reach = fmin(1.01 * h, t_target - t0);
+        const double tk = sys->next_kink(t0, y, w->k[0], reach, sys->ctx);
+        if (tk > t0 && tk < t_target) {
+            t_target = tk;
+            target_is_disc = 0;
+            target_is_kink = 1;
+        }
+    }
     const double hmin = fmax(w->opts.h_min, 16.0 * DBL_EPSILON * fabs(t0));
     const double expo1 = 1.0 / (double)(st->err_order > 0 ? st->err_order : 1) - 0.75 * st->pi_beta;
 
@@ -193,7 +204,9 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
             h = span;
             landing = 1;
         }
-        const double t_clamp = landing ? nextafter(t_target, -INFINITY) : INFINITY;
+        /* stages are clamped to the left limit of a discontinuity or t_stop; a kink is no
+         * discontinuity, and the end derivative is kept (FSAL) */
+        const double t_clamp = landing && !target_is_kink ? nextafter(t_target, -INFINITY) : INFINITY;
         double t_fail = t0;
         int rc = spall_erk_attempt(w, sys, t0, y, h, t_clamp, &t_fail);
         double err = 0.0, hnew = h;
@@ -298,6 +311,7 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
             double rest = fixed_intended - h;
             w->fixed_pending = rest > 1e-3 * w->opts.h ? rest : 0.0; /* as the landing snap */
         }
+        if (landing && target_is_kink) w->c.kinks++;
         if (landing && target_is_disc) {
             w->f_valid = 0;
             w->after_edge = 1;

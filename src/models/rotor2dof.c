@@ -252,6 +252,56 @@ static double next_edge(double t, void *ctx)
     return best;
 }
 
+/* ode.next_kink: the first time in (t + 0.01 horizon, t + horizon] at which an
+ * element's deflection delta_j crosses zero (a contact starts or ends), predicted from
+ * the state and its derivative at t by the second-order Taylor polynomial of
+ * delta_j(t) = x cos phi_j + y sin phi_j - u - drop_j with phi_j' = w_c:
+ *   delta'  = vx c + vy s + w_c (-x s + y c),
+ *   delta'' = ax c + ay s + 2 w_c (-vx s + vy c) - w_c^2 (x c + y s).
+ * Its error, O(tau^3), leaves the onset a few parts in 10^4 of a step from the step's
+ * end. The drops of the last evaluated slot are used when it is at t (defect edges are
+ * discontinuities of their own, landed on by next_discontinuity). Roots nearer than 1 %
+ * of the horizon are skipped: such an onset straddles the next step by that little. */
+static double next_kink(double t, const double *y, const double *f, double horizon, void *ctx)
+{
+    rotor2dof *m = (rotor2dof *)ctx;
+    if (!(horizon > 0.0)) return INFINITY;
+    double c1, s1;
+    spall_phasor_eval(&m->az, t, &c1, &s1);
+    const double w = m->p.omega_c, x = y[IX], yy = y[IY], vx = y[IVX], vy = y[IVY];
+    const double ax = f[IVX], ay = f[IVY];
+    const double *drop = (m->cur && m->cur->t == t) ? m->cur->drop : NULL;
+    const double tmin = 0.01 * horizon;
+    double best = INFINITY;
+    for (int j = 0; j < m->p.z; j++) {
+        const double cj = c1 * m->ring.cj[j] - s1 * m->ring.sj[j];
+        const double sj = s1 * m->ring.cj[j] + c1 * m->ring.sj[j];
+        const double p = x * cj + yy * sj, q = -x * sj + yy * cj;
+        const double d0 = p - m->ring.off[j] - (drop ? drop[j] : 0.0);
+        const double d1 = vx * cj + vy * sj + w * q;
+        const double d2 = ax * cj + ay * sj + 2.0 * w * (-vx * sj + vy * cj) - w * w * p;
+        /* out of reach within the horizon: skip the root */
+        if (fabs(d0) > horizon * (fabs(d1) + 0.5 * horizon * fabs(d2))) continue;
+        /* d0 + d1 tau + d2 tau^2 / 2 = 0: the smallest root in (tmin, horizon] */
+        double r[2];
+        int nr = 0;
+        if (fabs(d2) * horizon < 1e-12 * fabs(d1)) {
+            if (d1 != 0.0) r[nr++] = -d0 / d1;
+        } else {
+            const double disc = d1 * d1 - 2.0 * d2 * d0;
+            if (disc < 0.0) continue;
+            const double sq = sqrt(disc);
+            /* the cancellation-free pair: q = -(d1 + sign(d1) sq), roots q/d2 and 2 d0/q */
+            const double qq = -(d1 + (d1 >= 0.0 ? sq : -sq));
+            r[nr++] = qq / d2;
+            if (qq != 0.0) r[nr++] = 2.0 * d0 / qq;
+        }
+        for (int k = 0; k < nr; k++)
+            if (r[k] > tmin && r[k] <= horizon && r[k] < best) best = r[k];
+    }
+    return isfinite(best) ? t + best : INFINITY;
+}
+
 static void init_state(const spall_model *mm, double *y)
 {
     (void)mm;
@@ -404,6 +454,7 @@ spall_status spall_rotor2dof_create(const spall_rotor2dof_params *p, spall_model
     mm->ode.names = state_names;
     mm->ode.ctx = m;
     mm->ode.rk4_fused = rk4_fused_generic;
+    mm->ode.next_kink = p->n == 1.5 ? next_kink : NULL; /* Hertz point contact onsets */
 #ifdef SPALL_RING_AVX
     /* the AVX copy exactly when the chosen kernel is the AVX one (same bits either way) */
     const spall_ring_kernel *kavx = spall_ring_kernel_find("avx");
