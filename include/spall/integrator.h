@@ -59,6 +59,31 @@ typedef long (*spall_rk4_fused_fn)(void *ctx, double *t, double *y, double *k0, 
 typedef double (*spall_next_kink_fn)(double t, const double *y, const double *f, double horizon,
                                      void *ctx);
 
+/* The controller state of an adaptive run, handed to a model's fused DOPRI5 kernel
+ * (spall_dopri5_fused_fn) and taken back; the counters are added to by the kernel. */
+typedef struct spall_adaptive_ctl {
+    double h_next;         /* the next step to try, s (> 0)                   */
+    double log_facold;     /* ln max(err of the last accepted step, 1e-4)     */
+    int last_rejected;     /* the last attempt was rejected                    */
+    double rtol, atol;     /* tolerances (atol when atol_vec is NULL)          */
+    const double *atol_vec;
+    double h_max;          /* INFINITY: none                                   */
+    double h_min;          /* opts.h_min                                       */
+    int kink_off;          /* SPALL_KINK=0: no landing on next_kink            */
+    long steps, rejected, rhs_calls, kinks;
+} spall_adaptive_ctl;
+
+/* Optional fused DOPRI5 kernel: the steps of the "dopri5" stepper (spall_integrator_step)
+ * with the right-hand side, the error norm and the PI controller inlined. On entry
+ * (*t, y) is the state, k0 = f(*t, y) and ctl the controller. It takes the steps the
+ * stepper would take, landing on ode.next_kink as the stepper does, while a step would
+ * not land on t_target and its end is before t_before, at most max_steps of them; it
+ * stops before a step that would fail (h below h_min, a non-finite or out-of-bound
+ * state) or land, which the stepper then takes. Returns the accepted steps (0: none, or
+ * the model declines for its configuration). The bits must be the stepper's. */
+typedef long (*spall_dopri5_fused_fn)(void *ctx, spall_adaptive_ctl *ctl, double *t, double *y,
+                                      double *k0, double t_target, double t_before, long max_steps);
+
 typedef struct spall_ode {
     size_t n;                                     /* state size                          */
     spall_rhs_fn rhs;                             /* required                            */
@@ -74,6 +99,9 @@ typedef struct spall_ode {
     spall_next_kink_fn next_kink;                 /* optional (NULL): adaptive steppers
                                                      land on predicted contact onsets;
                                                      SPALL_KINK=0 turns it off           */
+    spall_dopri5_fused_fn dopri5_fused;           /* optional (NULL): used by the driver
+                                                     for dopri5 runs without events or
+                                                     discontinuities (SPALL_FUSED=0 off) */
     spall_rk4_fused_fn rk4_fused;                 /* optional (NULL): used by the driver
                                                      for rk4 runs that neither stop at
                                                      discontinuities nor have events;

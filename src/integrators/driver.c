@@ -135,6 +135,45 @@ static spall_status fused_steps(spall_integrator *w, const spall_ode *sys, doubl
     return SPALL_OK;
 }
 
+/* The plain steps of a dopri5 run through the model's fused kernel (spall_dopri5_fused_fn):
+ * the controller state goes in and comes back; the steps that hold an output sample, land
+ * on t1 or would fail are the stepper's. The dense output of the fused steps is not kept. */
+static void dopri5_fused_steps(spall_integrator *w, const spall_ode *sys, double *t, double *y,
+                               double t1, double t_before, long *work)
+{
+    long room = w->opts.max_steps > 0 ? w->opts.max_steps - *work : LONG_MAX;
+    if (room <= 0) return;
+    spall_adaptive_ctl ctl;
+    memset(&ctl, 0, sizeof ctl);
+    ctl.h_next = w->h_next;
+    ctl.log_facold = w->log_facold;
+    ctl.last_rejected = w->last_rejected;
+    ctl.rtol = w->opts.rtol;
+    ctl.atol = w->opts.atol;
+    ctl.atol_vec = w->opts.atol_vec;
+    ctl.h_max = w->opts.h_max > 0.0 ? w->opts.h_max : INFINITY;
+    ctl.h_min = w->opts.h_min;
+    ctl.kink_off = w->kink_off;
+    long nf = sys->dopri5_fused(sys->ctx, &ctl, t, y, w->k[0], t1, t_before, room);
+    w->c.steps += ctl.steps;
+    w->c.rejected += ctl.rejected;
+    w->c.rhs_calls += ctl.rhs_calls;
+    w->c.kinks += ctl.kinks;
+    w->c.fused_steps += nf;
+    *work += ctl.steps + ctl.rejected;
+    if (nf > 0) {
+        w->h_next = ctl.h_next;
+        w->log_facold = ctl.log_facold;
+        w->last_rejected = ctl.last_rejected;
+        w->have_step = 0;
+        w->landed_disc = 0;
+        w->after_edge = 0;
+        w->f_valid = 1;
+        w->t_cur = *t;
+        memcpy(w->ycur, y, w->n * sizeof *y);
+    }
+}
+
 /* Steps: validate; sample t0; loop { one step; events: earliest sign change of any g_k
  * in the step, located on the dense output, the state moved back there and the cached
  * derivative dropped; emit the grid samples that the step covers } ; time the run. */
@@ -197,7 +236,15 @@ spall_status spall_integrate(spall_integrator *w, const spall_ode *sys, double t
     /* a model's fused RK4 kernel (spall_rk4_fused_fn) takes the plain steps: same bits */
     const int fusable = sys->rk4_fused && w->st == &spall_stepper_rk4 && !w->fused_off &&
                         !w->opts.stop_at_discontinuities && !do_events;
+    const int fusable5 = sys->dopri5_fused && w->st == &spall_stepper_dopri5 && !w->fused_off &&
+                         !do_events && !sys->next_discontinuity;
     while (t < t1) {
+        if (fusable5 && w->f_valid && !w->after_edge && w->h_next > 0.0 && t == w->t_cur &&
+            memcmp(y, w->ycur, w->n * sizeof *y) == 0) {
+            dopri5_fused_steps(w, sys, &t, y, t1, sampling ? t0 + (double)k_out * dt_out : INFINITY,
+                               &work);
+            if (!(t < t1)) break;
+        }
         if (fusable && w->f_valid && !w->after_edge && w->fixed_pending == 0.0 && t == w->t_cur &&
             memcmp(y, w->ycur, w->n * sizeof *y) == 0) {
             s = fused_steps(w, sys, &t, y, t0, t1, sampling ? dt_out : 0.0, &k_out, &work, sample, user);

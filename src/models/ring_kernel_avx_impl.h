@@ -103,5 +103,56 @@ spall_ring_avx_body2(const spall_ring *r, const int zpad, double xa, double ya, 
     ob->nloaded = nlb;
 }
 
+/* Two states at two times (element 1's azimuth c1a, s1a and c1b, s1b; drops da_, db_):
+ * for each, the operations of spall_ring_avx_body in its order, so the same bits as two
+ * calls; the two chains interleaved. No element loads are stored. */
+static inline __attribute__((always_inline, target("avx,popcnt"))) void
+spall_ring_avx_body2t(const spall_ring *r, const int zpad, double xa, double ya, double c1a,
+                      double s1a, const double *dropa, double xb, double yb, double c1b,
+                      double s1b, const double *dropb, spall_ring_sums *oa, spall_ring_sums *ob)
+{
+    const __m256d vca = _mm256_set1_pd(c1a), vsa = _mm256_set1_pd(s1a), vcb = _mm256_set1_pd(c1b),
+                  vsb = _mm256_set1_pd(s1b), vxa = _mm256_set1_pd(xa), vya = _mm256_set1_pd(ya),
+                  vxb = _mm256_set1_pd(xb), vyb = _mm256_set1_pd(yb), vK = _mm256_set1_pd(r->K),
+                  zero = _mm256_setzero_pd();
+    __m256d axa = zero, aya = zero, axb = zero, ayb = zero;
+    int nla = 0, nlb = 0;
+    for (int j = 0; j < zpad; j += SPALL_RING_LANES) {
+        __m256d cj = _mm256_loadu_pd(r->cj + j), sj = _mm256_loadu_pd(r->sj + j);
+        __m256d off = _mm256_loadu_pd(r->off + j);
+        __m256d ca = _mm256_sub_pd(_mm256_mul_pd(vca, cj), _mm256_mul_pd(vsa, sj));
+        __m256d sa = _mm256_add_pd(_mm256_mul_pd(vsa, cj), _mm256_mul_pd(vca, sj));
+        __m256d cb = _mm256_sub_pd(_mm256_mul_pd(vcb, cj), _mm256_mul_pd(vsb, sj));
+        __m256d sb = _mm256_add_pd(_mm256_mul_pd(vsb, cj), _mm256_mul_pd(vcb, sj));
+        __m256d da = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(vxa, ca), _mm256_mul_pd(vya, sa)),
+                                   _mm256_add_pd(off, _mm256_loadu_pd(dropa + j)));
+        __m256d db = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(vxb, cb), _mm256_mul_pd(vyb, sb)),
+                                   _mm256_add_pd(off, _mm256_loadu_pd(dropb + j)));
+        int mka = _mm256_movemask_pd(_mm256_cmp_pd(da, zero, _CMP_GT_OQ));
+        int mkb = _mm256_movemask_pd(_mm256_cmp_pd(db, zero, _CMP_GT_OQ));
+        if (!(mka | mkb)) continue;
+        nla += __builtin_popcount((unsigned)mka);
+        nlb += __builtin_popcount((unsigned)mkb);
+        da = _mm256_max_pd(da, zero);
+        db = _mm256_max_pd(db, zero);
+        __m256d qa = _mm256_mul_pd(_mm256_mul_pd(vK, da), _mm256_sqrt_pd(da));
+        __m256d qb = _mm256_mul_pd(_mm256_mul_pd(vK, db), _mm256_sqrt_pd(db));
+        axa = _mm256_add_pd(axa, _mm256_mul_pd(qa, ca));
+        aya = _mm256_add_pd(aya, _mm256_mul_pd(qa, sa));
+        axb = _mm256_add_pd(axb, _mm256_mul_pd(qb, cb));
+        ayb = _mm256_add_pd(ayb, _mm256_mul_pd(qb, sb));
+    }
+    __m128d sxa = _mm_add_pd(_mm256_castpd256_pd128(axa), _mm256_extractf128_pd(axa, 1));
+    __m128d sya = _mm_add_pd(_mm256_castpd256_pd128(aya), _mm256_extractf128_pd(aya, 1));
+    __m128d sxb = _mm_add_pd(_mm256_castpd256_pd128(axb), _mm256_extractf128_pd(axb, 1));
+    __m128d syb = _mm_add_pd(_mm256_castpd256_pd128(ayb), _mm256_extractf128_pd(ayb, 1));
+    oa->qx = _mm_cvtsd_f64(sxa) + _mm_cvtsd_f64(_mm_unpackhi_pd(sxa, sxa));
+    oa->qy = _mm_cvtsd_f64(sya) + _mm_cvtsd_f64(_mm_unpackhi_pd(sya, sya));
+    ob->qx = _mm_cvtsd_f64(sxb) + _mm_cvtsd_f64(_mm_unpackhi_pd(sxb, sxb));
+    ob->qy = _mm_cvtsd_f64(syb) + _mm_cvtsd_f64(_mm_unpackhi_pd(syb, syb));
+    oa->nloaded = nla;
+    ob->nloaded = nlb;
+}
+
 #endif
 #endif

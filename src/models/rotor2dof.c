@@ -206,6 +206,8 @@ typedef struct r2batch {
     spall_output_info out[NSTATE * SPALL_ROTOR2DOF_BATCH_MAX];
 } r2batch;
 
+static double next_kink(double t, const double *y, const double *f, double horizon, void *ctx);
+
 /* rhs() and rk4_fused(): src/models/rotor2dof_fused_impl.h, once with the kernel
  * through its pointer (every CPU), once compiled for AVX with the AVX kernel inlined */
 #define R2_NAME(x) x##_generic
@@ -217,12 +219,21 @@ typedef struct r2batch {
         m->kernel(r, xb, yb, c, s, drop, Qb, rb);                                                  \
     } while (0)
 #define R2_KERNEL1(r, x, y, c, s, drop, Q, rs) m->kernel(r, x, y, c, s, drop, Q, rs)
+#define R2_KERNEL2T(r, zpad, xa, ya, ca, sa, xb, yb, cb, sb, drop, ra, rb)                        \
+    do {                                                                                           \
+        double Qt_[SPALL_RING_MAX];                                                                \
+        (void)(zpad);                                                                              \
+        m->kernel(r, xa, ya, ca, sa, drop, Qt_, ra);                                               \
+        m->kernel(r, xb, yb, cb, sb, drop, Qt_, rb);                                               \
+    } while (0)
 #include "models/rotor2dof_fused_impl.h"
 #include "models/rotor2dof_batch_impl.h"
+#include "models/rotor2dof_dopri5_impl.h"
 #undef R2_NAME
 #undef R2_ATTR
 #undef R2_KERNEL2
 #undef R2_KERNEL1
+#undef R2_KERNEL2T
 #ifdef SPALL_RING_AVX
 #define R2_NAME(x) x##_avx
 #define R2_ATTR __attribute__((target("avx,popcnt")))
@@ -234,12 +245,16 @@ typedef struct r2batch {
         spall_ring_avx_body2(r, zpad, xa, ya, xb, yb, c, s, drop, NULL, NULL, ra, rb);             \
     } while (0)
 #define R2_KERNEL1 spall_ring_avx_body
+#define R2_KERNEL2T(r, zpad, xa, ya, ca, sa, xb, yb, cb, sb, drop, ra, rb)                        \
+    spall_ring_avx_body2t(r, zpad, xa, ya, ca, sa, drop, xb, yb, cb, sb, drop, ra, rb)
 #include "models/rotor2dof_fused_impl.h"
 #include "models/rotor2dof_batch_impl.h"
+#include "models/rotor2dof_dopri5_impl.h"
 #undef R2_NAME
 #undef R2_ATTR
 #undef R2_KERNEL2
 #undef R2_KERNEL1
+#undef R2_KERNEL2T
 #endif
 
 /* First defect-window edge strictly after t, over all elements and defects; the interval
@@ -455,12 +470,16 @@ spall_status spall_rotor2dof_create(const spall_rotor2dof_params *p, spall_model
     mm->ode.ctx = m;
     mm->ode.rk4_fused = rk4_fused_generic;
     mm->ode.next_kink = p->n == 1.5 ? next_kink : NULL; /* Hertz point contact onsets */
+    /* the fused dopri5 kernel: the plain healthy model with its kink prediction */
+    const int dp5 = m->plain && !p->n_defects && p->n == 1.5;
+    mm->ode.dopri5_fused = dp5 ? dopri5_fused_generic : NULL;
 #ifdef SPALL_RING_AVX
     /* the AVX copy exactly when the chosen kernel is the AVX one (same bits either way) */
     const spall_ring_kernel *kavx = spall_ring_kernel_find("avx");
     if (kavx && m->kernel == kavx->fn) {
         mm->ode.rk4_fused = rk4_fused_avx;
         mm->ode.rhs = rhs_avx;
+        if (dp5) mm->ode.dopri5_fused = dopri5_fused_avx;
     }
 #endif
     mm->n_outputs = m->n_out;
