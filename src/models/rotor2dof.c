@@ -287,12 +287,19 @@ static double next_kink(double t, const double *y, const double *f, double horiz
     const double ax = f[IVX], ay = f[IVY];
     const double *drop = (m->cur && m->cur->t == t) ? m->cur->drop : NULL;
     const double tmin = 0.01 * horizon;
+    /* bounds on |d1| and |d2| for every element (|c x + s y| <= |x| + |y|): elements
+     * whose deflection cannot reach zero within the horizon are skipped after d0 alone */
+    const double aw = fabs(w), r1 = fabs(x) + fabs(yy), v1 = fabs(vx) + fabs(vy);
+    const double D1 = v1 + aw * r1, D2 = fabs(ax) + fabs(ay) + 2.0 * aw * v1 + aw * aw * r1;
+    const double reach = 1.001 * horizon * (D1 + 0.5 * horizon * D2);
     double best = INFINITY;
     for (int j = 0; j < m->p.z; j++) {
         const double cj = c1 * m->ring.cj[j] - s1 * m->ring.sj[j];
         const double sj = s1 * m->ring.cj[j] + c1 * m->ring.sj[j];
-        const double p = x * cj + yy * sj, q = -x * sj + yy * cj;
+        const double p = x * cj + yy * sj;
         const double d0 = p - m->ring.off[j] - (drop ? drop[j] : 0.0);
+        if (fabs(d0) > reach) continue;
+        const double q = -x * sj + yy * cj;
         const double d1 = vx * cj + vy * sj + w * q;
         const double d2 = ax * cj + ay * sj + 2.0 * w * (-vx * sj + vy * cj) - w * w * p;
         /* out of reach within the horizon: skip the root */
