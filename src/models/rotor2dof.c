@@ -292,13 +292,23 @@ static double next_kink(double t, const double *y, const double *f, double horiz
     const double aw = fabs(w), r1 = fabs(x) + fabs(yy), v1 = fabs(vx) + fabs(vy);
     const double D1 = v1 + aw * r1, D2 = fabs(ax) + fabs(ay) + 2.0 * aw * v1 + aw * aw * r1;
     const double reach = 1.001 * horizon * (D1 + 0.5 * horizon * D2);
+    /* every element's d0 in one branch-free loop (the compiler vectorises it) */
+    double d0v[SPALL_RING_MAX];
+    const double *cjv = m->ring.cj, *sjv = m->ring.sj, *offv = m->ring.off;
+    const int zp = m->ring.zpad;
+    if (drop)
+        for (int j = 0; j < zp; j++)
+            d0v[j] = x * (c1 * cjv[j] - s1 * sjv[j]) + yy * (s1 * cjv[j] + c1 * sjv[j]) - offv[j] - drop[j];
+    else
+        for (int j = 0; j < zp; j++)
+            d0v[j] = x * (c1 * cjv[j] - s1 * sjv[j]) + yy * (s1 * cjv[j] + c1 * sjv[j]) - offv[j];
     double best = INFINITY;
     for (int j = 0; j < m->p.z; j++) {
-        const double cj = c1 * m->ring.cj[j] - s1 * m->ring.sj[j];
-        const double sj = s1 * m->ring.cj[j] + c1 * m->ring.sj[j];
-        const double p = x * cj + yy * sj;
-        const double d0 = p - m->ring.off[j] - (drop ? drop[j] : 0.0);
+        const double d0 = d0v[j];
         if (fabs(d0) > reach) continue;
+        const double cj = c1 * cjv[j] - s1 * sjv[j];
+        const double sj = s1 * cjv[j] + c1 * sjv[j];
+        const double p = x * cj + yy * sj;
         const double q = -x * sj + yy * cj;
         const double d1 = vx * cj + vy * sj + w * q;
         const double d2 = ax * cj + ay * sj + 2.0 * w * (-vx * sj + vy * cj) - w * w * p;
