@@ -200,6 +200,71 @@ static void compare_sim(int cfg, double rpm, double out_per_step)
     spall_sim_result_free(&r[1]);
 }
 
+/* dopri5 from rest over n_periods at rpm (rtol, W3's scales), sampled every dt_out
+ * periods (0: none) into the first 64 x samples; final state and counters. */
+static int integrate_dopri5(int cfg, double rpm, double rtol, double n_periods, double dt_out,
+                            run_rec *r)
+{
+    spall_rotor2dof_params p;
+    params(cfg, rpm, &p);
+    spall_model m;
+    if (spall_rotor2dof_create(&p, &m)) return 1;
+    const double T = 1.0 / m.freqs.bpfo;
+    spall_integrator_opts o = spall_integrator_opts_default();
+    double atol[4] = {rtol * 1e-5, rtol * 1e-5, rtol * 1e-2, rtol * 1e-2};
+    o.rtol = rtol;
+    o.atol_vec = atol;
+    spall_integrator *w = NULL;
+    if (spall_integrator_create("dopri5", 4, &o, &w)) return 1;
+    memset(r, 0, sizeof *r);
+    spall_status st = spall_integrate(w, &m.ode, 0.0, r->y, n_periods * T, dt_out * T,
+                                      dt_out > 0 ? on_sample : NULL, r);
+    if (st) printf("integrate failed: %s\n", spall_last_error());
+    spall_counters c = spall_integrator_counters(w);
+    r->calls = c.rhs_calls;
+    r->steps = c.steps;
+    r->fused = c.fused_steps;
+    spall_integrator_free(w);
+    spall_model_destroy(&m);
+    return st != SPALL_OK;
+}
+
+/* The fused DOPRI5 kernel against the dopri5 stepper (SPALL_FUSED=0) and the portable
+ * kernel against AVX: final states, samples and counters bit for bit; it took the steps. */
+static void test_dopri5_fused(void)
+{
+    const double rt[3] = {1e-6, 1e-9, 1e-11};
+    const double samp[3] = {0.0, 0.37, 0.0};
+    const double rpm[3] = {12000.0, 12000.0, 7000.0};
+    const char *env[2] = {"SPALL_FUSED", "SPALL_KERNEL"}, *val[2] = {"0", "scalar"};
+    for (int k = 0; k < 3; k++)
+        for (int e = 0; e < 2; e++) {
+            run_rec a, b;
+            unsetenv("SPALL_FUSED");
+            unsetenv("SPALL_KERNEL");
+            int ea = integrate_dopri5(CFG_HEALTHY, rpm[k], rt[k], 30.0, samp[k], &a);
+            setenv(env[e], val[e], 1);
+            int eb = integrate_dopri5(CFG_HEALTHY, rpm[k], rt[k], 30.0, samp[k], &b);
+            unsetenv(env[e]);
+            char nm[160], det[220];
+            snprintf(nm, sizeof nm, "fused dopri5, %.0f rpm, rtol %.0e%s, %s=%s: states, samples, calls",
+                     rpm[k], rt[k], samp[k] > 0 ? ", sampled every 0.37 T" : "", env[e], val[e]);
+            snprintf(det, sizeof det, "x %.17g vs %.17g; calls %ld vs %ld; fused %ld of %ld steps, other %ld",
+                     a.y[0], b.y[0], a.calls, b.calls, a.fused, a.steps, b.fused);
+            int same = !ea && !eb && same_bits(a.y, b.y, 4) && a.calls == b.calls && a.steps == b.steps &&
+                       a.nxs == b.nxs && same_bits(a.xs, b.xs, (size_t)(a.nxs < 64 ? a.nxs : 64));
+            /* samples every 0.37 T against ~70 steps a period: most steps still fused */
+            int took = a.fused >= (samp[k] > 0 ? 0.5 : 0.95) * (double)a.steps && (e == 1 || b.fused == 0);
+            CHECK_TRUE(nm, same && took, det);
+        }
+    /* models the kernel declines: a defect (discontinuities) and friction */
+    run_rec d;
+    integrate_dopri5(CFG_OUTER, 12000.0, 1e-8, 5.0, 0.0, &d);
+    CHECK_INT("fused dopri5 declines a defect model (no fused steps)", 0, d.fused);
+    integrate_dopri5(CFG_FRICTION, 12000.0, 1e-8, 5.0, 0.0, &d);
+    CHECK_INT("fused dopri5 declines friction, unbalance, support", 0, d.fused);
+}
+
 /* The batch (spall_rotor2dof_batch_create): k models from rest over n_steps of 1/1000
  * ball-pass period in the scaled time; final states (4k) and counters. */
 static int integrate_batch(const double *rpm, size_t k, long n_steps, double *y, long *steps,
@@ -360,5 +425,7 @@ int main(void)
     compare_runs(CFG_INNER2, 7000.0, 30000, 0, "SPALL_WINDOW_REUSE", "0", "window reuse vs full test");
     /* 4. the batch of models side by side */
     test_batch();
+    /* 5. the fused DOPRI5 kernel */
+    test_dopri5_fused();
     return check_summary();
 }
