@@ -558,10 +558,12 @@ static void w3_run(spall_model *m, const char *method, double knob, double t1, c
     }
     double wall[64], cpu[64], y[4];
     spall_counters c;
-    /* "rk4-generic": the rk4 stepper without the model's fused kernel (SPALL_FUSED=0, read
-     * when the integrator is created): the integrators compared on one right-hand side */
-    const int generic = strcmp(method, "rk4-generic") == 0;
-    const char *stepper = generic ? "rk4" : method;
+    /* "rk4-generic", "dopri5-generic": the stepper without the model's fused kernel
+     * (SPALL_FUSED=0, read when the integrator is created): the integrators compared on
+     * one right-hand side */
+    const int generic = strstr(method, "-generic") != NULL;
+    const char *stepper = strcmp(method, "rk4-generic") == 0 ? "rk4"
+                          : strcmp(method, "dopri5-generic") == 0 ? "dopri5" : method;
     if (generic) setenv("SPALL_FUSED", "0", 1);
     /* short runs (ms) are repeated inside one timing, at least 0.05 s of work */
     double c0 = cpu_s();
@@ -588,13 +590,13 @@ static void w3_run(spall_model *m, const char *method, double knob, double t1, c
 static void w3_plot(const w3_pt *pts, int n, int use_wall, const char *base)
 {
     /* one x axis for all methods: the union of log10(x), NaN where a method has no point */
-    static double x[256], ys[4][256];
-    static const char *const names[4] = {"rk4", "rk4-generic", "dopri5", "rkf45"};
+    static double x[256], ys[5][256];
+    static const char *const names[5] = {"rk4", "rk4-generic", "dopri5", "dopri5-generic", "rkf45"};
     int idx[256], all = n;
     n = 0;
     for (int i = 0; i < all; i++)
-        /* rk4-generic has rk4's calls and errors: only on the wall-time plot */
-        if (use_wall || strcmp(pts[i].method, "rk4-generic") != 0) idx[n++] = i;
+        /* the generic runs have the fused runs' calls and errors: only on the wall-time plot */
+        if (use_wall || strstr(pts[i].method, "-generic") == NULL) idx[n++] = i;
     for (int i = 1; i < n; i++)
         for (int j = i; j > 0; j--) {
             double a = use_wall ? pts[idx[j - 1]].wall : pts[idx[j - 1]].calls;
@@ -608,10 +610,10 @@ static void w3_plot(const w3_pt *pts, int n, int use_wall, const char *base)
     for (int i = 0; i < n; i++) {
         const w3_pt *p = &pts[idx[i]];
         x[i] = log10(use_wall ? p->wall : p->calls);
-        for (int s = 0; s < 4; s++)
+        for (int s = 0; s < 5; s++)
             ys[s][i] = strcmp(p->method, names[s]) == 0 ? log10(p->err) : NAN;
     }
-    const double *yy[4] = {ys[0], ys[1], ys[2], ys[3]};
+    const double *yy[5] = {ys[0], ys[1], ys[2], ys[3], ys[4]};
     spall_figure fig;
     spall_figure_init(&fig);
     char path[512];
@@ -622,7 +624,7 @@ static void w3_plot(const w3_pt *pts, int n, int use_wall, const char *base)
     fig.xlabel = use_wall ? "log10(wall time / s)" : "log10(rhs calls)";
     fig.ylabel = "log10(relative error of (x, y) at t = 100 T)";
     fig.names = names;
-    spall_status st = spall_plot_rms_speed(&fig, x, (size_t)n, yy, 4);
+    spall_status st = spall_plot_rms_speed(&fig, x, (size_t)n, yy, 5);
     if (st) fprintf(stderr, "spall_bench: W3 plot failed: %s\n", spall_status_str(st));
 }
 
@@ -651,7 +653,7 @@ static void w3(void)
         (void)chk;
     }
     add_row("W3 reference check", w3_error(ychk, yref), "rel", "dopri5 1e-13 vs rk4 T/32000");
-    static w3_pt pts[128];
+    static w3_pt pts[160];
     int n = 0;
     const double rk_steps[] = {250,  354,  500,  707,  1000,  1414, 2000,
                                2828, 4000, 5657, 8000, 11314, 16000};
@@ -661,9 +663,12 @@ static void w3(void)
     const int g0 = n; /* the same steps through the generic stepper (same errors, same bits) */
     for (int i = 0; i < nrk; i++)
         w3_run(&m, "rk4-generic", rk_steps[i], t1, yref, &pts[n++]);
-    const char *adapt[2] = {"dopri5", "rkf45"};
-    int a0[2];
-    for (int a = 0; a < 2; a++) {
+    enum { NA = 3 };
+    /* dopri5 takes the model's fused kernel (ode.dopri5_fused), dopri5-generic the stepper
+     * (the same steps and bits), rkf45 has no fused kernel */
+    const char *adapt[NA] = {"dopri5", "dopri5-generic", "rkf45"};
+    int a0[NA];
+    for (int a = 0; a < NA; a++) {
         a0[a] = n;
         for (int k = 10; k <= 24; k++)
             w3_run(&m, adapt[a], pow(10.0, -0.5 * k), t1, yref, &pts[n++]);
@@ -683,8 +688,8 @@ static void w3(void)
     int best_rk = -1;
     for (int i = nrk - 1; i >= 0 && pts[i].err <= target; i--)
         best_rk = i;
-    int best_a[2] = {-1, -1};
-    for (int a = 0; a < 2; a++)
+    int best_a[NA] = {-1, -1, -1};
+    for (int a = 0; a < NA; a++)
         for (int i = a0[a] + 14; i >= a0[a] && pts[i].err <= target; i--)
             best_a[a] = i;
     if (best_rk >= 0) {
@@ -695,7 +700,7 @@ static void w3(void)
     }
     else
         add_row("W3 rk4 at 1e-8", NAN, "s", "not reached with h >= T/16000");
-    for (int a = 0; a < 2; a++) {
+    for (int a = 0; a < NA; a++) {
         char nm[48];
         snprintf(nm, sizeof nm, "W3 %s at 1e-8", adapt[a]);
         int b = best_a[a];
@@ -706,14 +711,20 @@ static void w3(void)
         add_row(nm, pts[b].wall, "s", "rtol %.1e, %.0f rhs calls, err %.1e", pts[b].knob,
                 pts[b].calls, pts[b].err);
         if (best_rk >= 0) {
-            const w3_pt *rg = &pts[g0 + best_rk];
-            snprintf(nm, sizeof nm, "W3 %s / rk4 wall time", adapt[a]);
-            add_row(nm, pts[b].wall / pts[best_rk].wall, "ratio",
-                    "vs the fused rk4 kernel; CPU-time ratio %.3f, rhs calls %.3f",
-                    pts[b].cpu / pts[best_rk].cpu, pts[b].calls / pts[best_rk].calls);
-            snprintf(nm, sizeof nm, "W3 %s / rk4-generic wall", adapt[a]);
-            add_row(nm, pts[b].wall / rg->wall, "ratio",
-                    "target <= 0.2, same rhs path; CPU-time ratio %.3f", pts[b].cpu / rg->cpu);
+            /* fused against fused, generic against generic (rkf45 has one path: both) */
+            const w3_pt *rf = &pts[best_rk], *rg = &pts[g0 + best_rk];
+            const int gen = strstr(adapt[a], "-generic") != NULL;
+            if (!gen) {
+                snprintf(nm, sizeof nm, "W3 %s / rk4 wall time", adapt[a]);
+                add_row(nm, pts[b].wall / rf->wall, "ratio",
+                        "target <= 0.2; vs the fused rk4; CPU %.3f, rhs calls %.3f",
+                        pts[b].cpu / rf->cpu, pts[b].calls / rf->calls);
+            }
+            if (gen || strcmp(adapt[a], "rkf45") == 0) {
+                snprintf(nm, sizeof nm, "W3 %s / rk4-generic wall", adapt[a]);
+                add_row(nm, pts[b].wall / rg->wall, "ratio",
+                        "both without fused kernels; CPU-time ratio %.3f", pts[b].cpu / rg->cpu);
+            }
         }
     }
     w3_plot(pts, n, 0, "w3_calls");
