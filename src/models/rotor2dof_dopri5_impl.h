@@ -13,35 +13,46 @@
  * stage 5 and the end state (the FSAL stage) on stages 3 and 4: three kernel pairs on
  * the critical path of a step instead of six kernels. */
 
-/* Dormand-Prince 5(4): the coefficients as src/integrators/dopri5.c writes them */
+/* Dormand-Prince 5(4): the coefficients as src/integrators/dopri5.c writes them (row i
+ * of a holds a_i0 .. a_i,i-1; e = b - b^), and the engine's weighted sum over them. */
 #ifndef R2_DP5_CONSTS
 #define R2_DP5_CONSTS
-#define DP_A10 0.2
-#define DP_A20 (3.0 / 40.0)
-#define DP_A21 (9.0 / 40.0)
-#define DP_A30 (44.0 / 45.0)
-#define DP_A31 (-56.0 / 15.0)
-#define DP_A32 (32.0 / 9.0)
-#define DP_A40 (19372.0 / 6561.0)
-#define DP_A41 (-25360.0 / 2187.0)
-#define DP_A42 (64448.0 / 6561.0)
-#define DP_A43 (-212.0 / 729.0)
-#define DP_A50 (9017.0 / 3168.0)
-#define DP_A51 (-355.0 / 33.0)
-#define DP_A52 (46732.0 / 5247.0)
-#define DP_A53 (49.0 / 176.0)
-#define DP_A54 (-5103.0 / 18656.0)
-#define DP_A60 (35.0 / 384.0)
-#define DP_A62 (500.0 / 1113.0)
-#define DP_A63 (125.0 / 192.0)
-#define DP_A64 (-2187.0 / 6784.0)
-#define DP_A65 (11.0 / 84.0)
-#define DP_E0 (71.0 / 57600.0)
-#define DP_E2 (-71.0 / 16695.0)
-#define DP_E3 (71.0 / 1920.0)
-#define DP_E4 (-17253.0 / 339200.0)
-#define DP_E5 (22.0 / 525.0)
-#define DP_E6 (-1.0 / 40.0)
+static const double r2_dp_a[7][6] = {
+    {0.0},
+    {0.2},
+    {3.0 / 40.0, 9.0 / 40.0},
+    {44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0},
+    {19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0},
+    {9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0},
+    {35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0}};
+static const double r2_dp_e[7] = {71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0,
+                                  -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0};
+
+/* sum_j (h w_j) K[j][c] over the non-zero w_j in the order of j, from the first term
+ * (spall_erk_combine's order) */
+static inline __attribute__((always_inline)) double r2_dp_sum(const double *wt, const int nj,
+                                                               double K[][NSTATE], const int c,
+                                                               const double h)
+{
+    double acc = 0.0;
+    int first = 1;
+    _Pragma("GCC unroll 7") for (int j = 0; j < nj; j++)
+        if (wt[j] != 0.0) {
+            const double term = (h * wt[j]) * K[j][c];
+            acc = first ? term : acc + term;
+            first = 0;
+        }
+    return acc;
+}
+
+/* components c0..c1 of stage i's argument, Y + sum_j (h a_ij) K[j] */
+static inline __attribute__((always_inline)) void r2_dp_stage(double *out, const double *Y,
+                                                              double K[][NSTATE], const int i,
+                                                              const int c0, const int c1,
+                                                              const double h)
+{
+    _Pragma("GCC unroll 4") for (int c = c0; c <= c1; c++) out[c] = Y[c] + r2_dp_sum(r2_dp_a[i], i, K, c, h);
+}
 #endif
 
 R2_ATTR static long R2_NAME(dopri5_fused)(void *ctx, spall_adaptive_ctl *ctl, double *tp, double *y,
@@ -89,79 +100,46 @@ R2_ATTR static long R2_NAME(dopri5_fused)(void *ctx, spall_adaptive_ctl *ctl, do
             double Ys[7][NSTATE];
             spall_ring_sums ra, rb;
             double d[NSTATE];
-            /* stages 1 and 2: positions from the start */
-            for (int c = 0; c < NSTATE; c++) Ys[1][c] = Y[c] + (h * DP_A10) * K[0][c];
-            K[1][IX] = Ys[1][IVX];
-            K[1][IY] = Ys[1][IVY];
-            for (int c = IX; c <= IY; c++)
-                Ys[2][c] = Y[c] + ((h * DP_A20) * K[0][c] + (h * DP_A21) * K[1][c]);
             double c1, s1, c2, s2;
-            spall_phasor_eval2(&m->az, t0 + 0.2 * h, t0 + 0.3 * h, &c1, &s1, &c2, &s2);
-            R2_KERNEL2T(&m->ring, zpad, Ys[1][IX], Ys[1][IY], c1, s1, Ys[2][IX], Ys[2][IY], c2, s2,
-                        drop, &ra, &rb);
-            R2_NAME(finish)(m, &cs, &m->slot, Ys[1], &ra, d, 1);
-            K[1][IVX] = d[IVX];
-            K[1][IVY] = d[IVY];
-            for (int c = IVX; c <= IVY; c++)
-                Ys[2][c] = Y[c] + ((h * DP_A20) * K[0][c] + (h * DP_A21) * K[1][c]);
-            R2_NAME(finish)(m, &cs, &m->slot, Ys[2], &rb, d, 1);
-            K[2][IX] = Ys[2][IVX];
-            K[2][IY] = Ys[2][IVY];
-            K[2][IVX] = d[IVX];
-            K[2][IVY] = d[IVY];
-            /* stages 3 and 4 */
-            for (int c = 0; c < NSTATE; c++)
-                Ys[3][c] = Y[c] + (((h * DP_A30) * K[0][c] + (h * DP_A31) * K[1][c]) + (h * DP_A32) * K[2][c]);
-            K[3][IX] = Ys[3][IVX];
-            K[3][IY] = Ys[3][IVY];
-            for (int c = IX; c <= IY; c++)
-                Ys[4][c] = Y[c] + ((((h * DP_A40) * K[0][c] + (h * DP_A41) * K[1][c]) + (h * DP_A42) * K[2][c]) +
-                                   (h * DP_A43) * K[3][c]);
-            spall_phasor_eval2(&m->az, t0 + 0.8 * h, t0 + (8.0 / 9.0) * h, &c1, &s1, &c2, &s2);
-            R2_KERNEL2T(&m->ring, zpad, Ys[3][IX], Ys[3][IY], c1, s1, Ys[4][IX], Ys[4][IY], c2, s2,
-                        drop, &ra, &rb);
-            R2_NAME(finish)(m, &cs, &m->slot, Ys[3], &ra, d, 1);
-            K[3][IVX] = d[IVX];
-            K[3][IVY] = d[IVY];
-            for (int c = IVX; c <= IVY; c++)
-                Ys[4][c] = Y[c] + ((((h * DP_A40) * K[0][c] + (h * DP_A41) * K[1][c]) + (h * DP_A42) * K[2][c]) +
-                                   (h * DP_A43) * K[3][c]);
-            R2_NAME(finish)(m, &cs, &m->slot, Ys[4], &rb, d, 1);
-            K[4][IX] = Ys[4][IVX];
-            K[4][IY] = Ys[4][IVY];
-            K[4][IVX] = d[IVX];
-            K[4][IVY] = d[IVY];
-            /* stage 5 and the end state (stage 6, FSAL), both at t + h */
-            for (int c = 0; c < NSTATE; c++)
-                Ys[5][c] = Y[c] + (((((h * DP_A50) * K[0][c] + (h * DP_A51) * K[1][c]) + (h * DP_A52) * K[2][c]) +
-                                    (h * DP_A53) * K[3][c]) + (h * DP_A54) * K[4][c]);
-            K[5][IX] = Ys[5][IVX];
-            K[5][IY] = Ys[5][IVY];
-            for (int c = IX; c <= IY; c++)
-                Yn[c] = Y[c] + (((((h * DP_A60) * K[0][c] + (h * DP_A62) * K[2][c]) + (h * DP_A63) * K[3][c]) +
-                                 (h * DP_A64) * K[4][c]) + (h * DP_A65) * K[5][c]);
-            spall_phasor_eval(&m->az, t0 + 1.0 * h, &c1, &s1);
-            R2_KERNEL2T(&m->ring, zpad, Ys[5][IX], Ys[5][IY], c1, s1, Yn[IX], Yn[IY], c1, s1, drop,
-                        &ra, &rb);
-            R2_NAME(finish)(m, &cs, &m->slot, Ys[5], &ra, d, 1);
-            K[5][IVX] = d[IVX];
-            K[5][IVY] = d[IVY];
-            for (int c = IVX; c <= IVY; c++)
-                Yn[c] = Y[c] + (((((h * DP_A60) * K[0][c] + (h * DP_A62) * K[2][c]) + (h * DP_A63) * K[3][c]) +
-                                 (h * DP_A64) * K[4][c]) + (h * DP_A65) * K[5][c]);
-            int finite = 1;
-            for (int c = 0; c < NSTATE; c++) finite &= isfinite(Yn[c]);
-            if (!finite) goto out; /* the stepper reports it */
-            R2_NAME(finish)(m, &cs, &m->slot, Yn, &rb, d, 1);
-            K[6][IX] = Yn[IVX];
-            K[6][IY] = Yn[IVY];
-            K[6][IVX] = d[IVX];
-            K[6][IVY] = d[IVY];
+            /* the pairs (i, i + 1) = (1, 2), (3, 4), (5, 6): stage i's whole argument and
+             * stage i + 1's position (k_i's position part is stage i's velocity), the two
+             * contact sums, then stage i's acceleration, stage i + 1's velocity and its
+             * acceleration; Ys[6] is the end state (FSAL) */
+            static const double ct[7] = {0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0};
+            _Pragma("GCC unroll 3") for (int i = 1; i <= 5; i += 2) {
+                r2_dp_stage(Ys[i], Y, K, i, IX, IVY, h);
+                K[i][IX] = Ys[i][IVX];
+                K[i][IY] = Ys[i][IVY];
+                r2_dp_stage(Ys[i + 1], Y, K, i + 1, IX, IY, h);
+                if (i < 5)
+                    spall_phasor_eval2(&m->az, t0 + ct[i] * h, t0 + ct[i + 1] * h, &c1, &s1, &c2, &s2);
+                else {
+                    spall_phasor_eval(&m->az, t0 + 1.0 * h, &c1, &s1); /* both at t + h */
+                    c2 = c1;
+                    s2 = s1;
+                }
+                R2_KERNEL2T(&m->ring, zpad, Ys[i][IX], Ys[i][IY], c1, s1, Ys[i + 1][IX],
+                            Ys[i + 1][IY], c2, s2, drop, &ra, &rb);
+                R2_NAME(finish)(m, &cs, &m->slot, Ys[i], &ra, d, 1);
+                K[i][IVX] = d[IVX];
+                K[i][IVY] = d[IVY];
+                r2_dp_stage(Ys[i + 1], Y, K, i + 1, IVX, IVY, h);
+                if (i + 1 == 6) {
+                    int finite = 1;
+                    for (int c = 0; c < NSTATE; c++) finite &= isfinite(Ys[6][c]);
+                    if (!finite) goto out; /* the stepper reports it */
+                }
+                R2_NAME(finish)(m, &cs, &m->slot, Ys[i + 1], &rb, d, 1);
+                K[i + 1][IX] = Ys[i + 1][IVX];
+                K[i + 1][IY] = Ys[i + 1][IVY];
+                K[i + 1][IVX] = d[IVX];
+                K[i + 1][IVY] = d[IVY];
+            }
+            memcpy(Yn, Ys[6], sizeof Yn);
             /* the error estimate and its norm (HNW I eq. II.4.11) */
             double acc = 0.0;
             for (int c = 0; c < NSTATE; c++) {
-                const double e = (((((h * DP_E0) * K[0][c] + (h * DP_E2) * K[2][c]) + (h * DP_E3) * K[3][c]) +
-                                   (h * DP_E4) * K[4][c]) + (h * DP_E5) * K[5][c]) + (h * DP_E6) * K[6][c];
+                const double e = r2_dp_sum(r2_dp_e, 7, K, c, h);
                 const double a = fabs(Y[c]), b = fabs(Yn[c]);
                 const double at = ctl->atol_vec ? ctl->atol_vec[c] : ctl->atol;
                 const double sc = at + ctl->rtol * (b > a ? b : a);
