@@ -11,6 +11,18 @@
 #include <immintrin.h>
 #define SPALL_RING_AVX 1
 
+/* The sums of a state's lane accumulators, in the order of every implementation:
+ * (lane 0 + lane 2) + (lane 1 + lane 3). */
+static inline __attribute__((always_inline, target("avx"))) void
+spall_ring_avx_sums(__m256d ax, __m256d ay, int nl, spall_ring_sums *o)
+{
+    __m128d sx = _mm_add_pd(_mm256_castpd256_pd128(ax), _mm256_extractf128_pd(ax, 1));
+    __m128d sy = _mm_add_pd(_mm256_castpd256_pd128(ay), _mm256_extractf128_pd(ay, 1));
+    o->qx = _mm_cvtsd_f64(sx) + _mm_cvtsd_f64(_mm_unpackhi_pd(sx, sx));
+    o->qy = _mm_cvtsd_f64(sy) + _mm_cvtsd_f64(_mm_unpackhi_pd(sy, sy));
+    o->nloaded = nl;
+}
+
 static inline __attribute__((always_inline, target("avx,popcnt"))) void
 spall_ring_avx_body(const spall_ring *r, double x, double y, double c1, double s1,
                     const double *drop, double *Q, spall_ring_sums *o)
@@ -40,11 +52,7 @@ spall_ring_avx_body(const spall_ring *r, double x, double y, double c1, double s
         ax = _mm256_add_pd(ax, _mm256_mul_pd(q, c));
         ay = _mm256_add_pd(ay, _mm256_mul_pd(q, s));
     }
-    __m128d sx = _mm_add_pd(_mm256_castpd256_pd128(ax), _mm256_extractf128_pd(ax, 1));
-    __m128d sy = _mm_add_pd(_mm256_castpd256_pd128(ay), _mm256_extractf128_pd(ay, 1));
-    o->qx = _mm_cvtsd_f64(sx) + _mm_cvtsd_f64(_mm_unpackhi_pd(sx, sx));
-    o->qy = _mm_cvtsd_f64(sy) + _mm_cvtsd_f64(_mm_unpackhi_pd(sy, sy));
-    o->nloaded = nl;
+    spall_ring_avx_sums(ax, ay, nl, o);
 }
 
 /* Two states (xa, ya) and (xb, yb) on the same ring at the same time, interleaved: for
@@ -91,16 +99,8 @@ spall_ring_avx_body2(const spall_ring *r, const int zpad, double xa, double ya, 
         axb = _mm256_add_pd(axb, _mm256_mul_pd(qb, c));
         ayb = _mm256_add_pd(ayb, _mm256_mul_pd(qb, s));
     }
-    __m128d sxa = _mm_add_pd(_mm256_castpd256_pd128(axa), _mm256_extractf128_pd(axa, 1));
-    __m128d sya = _mm_add_pd(_mm256_castpd256_pd128(aya), _mm256_extractf128_pd(aya, 1));
-    __m128d sxb = _mm_add_pd(_mm256_castpd256_pd128(axb), _mm256_extractf128_pd(axb, 1));
-    __m128d syb = _mm_add_pd(_mm256_castpd256_pd128(ayb), _mm256_extractf128_pd(ayb, 1));
-    oa->qx = _mm_cvtsd_f64(sxa) + _mm_cvtsd_f64(_mm_unpackhi_pd(sxa, sxa));
-    oa->qy = _mm_cvtsd_f64(sya) + _mm_cvtsd_f64(_mm_unpackhi_pd(sya, sya));
-    ob->qx = _mm_cvtsd_f64(sxb) + _mm_cvtsd_f64(_mm_unpackhi_pd(sxb, sxb));
-    ob->qy = _mm_cvtsd_f64(syb) + _mm_cvtsd_f64(_mm_unpackhi_pd(syb, syb));
-    oa->nloaded = nla;
-    ob->nloaded = nlb;
+    spall_ring_avx_sums(axa, aya, nla, oa);
+    spall_ring_avx_sums(axb, ayb, nlb, ob);
 }
 
 /* Two states at two times (element 1's azimuth c1a, s1a and c1b, s1b; drops da_, db_):
@@ -142,16 +142,8 @@ spall_ring_avx_body2t(const spall_ring *r, const int zpad, double xa, double ya,
         axb = _mm256_add_pd(axb, _mm256_mul_pd(qb, cb));
         ayb = _mm256_add_pd(ayb, _mm256_mul_pd(qb, sb));
     }
-    __m128d sxa = _mm_add_pd(_mm256_castpd256_pd128(axa), _mm256_extractf128_pd(axa, 1));
-    __m128d sya = _mm_add_pd(_mm256_castpd256_pd128(aya), _mm256_extractf128_pd(aya, 1));
-    __m128d sxb = _mm_add_pd(_mm256_castpd256_pd128(axb), _mm256_extractf128_pd(axb, 1));
-    __m128d syb = _mm_add_pd(_mm256_castpd256_pd128(ayb), _mm256_extractf128_pd(ayb, 1));
-    oa->qx = _mm_cvtsd_f64(sxa) + _mm_cvtsd_f64(_mm_unpackhi_pd(sxa, sxa));
-    oa->qy = _mm_cvtsd_f64(sya) + _mm_cvtsd_f64(_mm_unpackhi_pd(sya, sya));
-    ob->qx = _mm_cvtsd_f64(sxb) + _mm_cvtsd_f64(_mm_unpackhi_pd(sxb, sxb));
-    ob->qy = _mm_cvtsd_f64(syb) + _mm_cvtsd_f64(_mm_unpackhi_pd(syb, syb));
-    oa->nloaded = nla;
-    ob->nloaded = nlb;
+    spall_ring_avx_sums(axa, aya, nla, oa);
+    spall_ring_avx_sums(axb, ayb, nlb, ob);
 }
 
 #endif
