@@ -91,6 +91,22 @@ static int on_sample(double t, const double *y, void *user)
     return 0;
 }
 
+/* From rest to t1 with w on m, samples every dt (0: none) into r, the counters; frees w
+ * and m. Returns 0 on success. */
+static int run_from_rest(spall_integrator *w, spall_model *m, double t1, double dt, run_rec *r)
+{
+    memset(r, 0, sizeof *r);
+    spall_status st = spall_integrate(w, &m->ode, 0.0, r->y, t1, dt, dt > 0 ? on_sample : NULL, r);
+    if (st) printf("integrate failed: %s\n", spall_last_error());
+    spall_counters c = spall_integrator_counters(w);
+    r->calls = c.rhs_calls;
+    r->steps = c.steps;
+    r->fused = c.fused_steps;
+    spall_integrator_free(w);
+    spall_model_destroy(m);
+    return st != SPALL_OK;
+}
+
 static int integrate(int cfg, double rpm, long n_steps, double sample, run_rec *r)
 {
     spall_rotor2dof_params p;
@@ -105,17 +121,7 @@ static int integrate(int cfg, double rpm, long n_steps, double sample, run_rec *
     o.h = h;
     spall_integrator *w = NULL;
     if (spall_integrator_create("rk4", 4, &o, &w)) return 1;
-    memset(r, 0, sizeof *r);
-    spall_status st = spall_integrate(w, &m.ode, 0.0, r->y, (double)n_steps * h,
-                                      sample * h, sample > 0 ? on_sample : NULL, r);
-    if (st) printf("integrate failed: %s\n", spall_last_error());
-    spall_counters c = spall_integrator_counters(w);
-    r->calls = c.rhs_calls;
-    r->steps = c.steps;
-    r->fused = c.fused_steps;
-    spall_integrator_free(w);
-    spall_model_destroy(&m);
-    return st != SPALL_OK;
+    return run_from_rest(w, &m, (double)n_steps * h, sample * h, r);
 }
 
 static int same_bits(const double *a, const double *b, size_t n)
@@ -216,17 +222,7 @@ static int integrate_dopri5(int cfg, double rpm, double rtol, double n_periods, 
     o.atol_vec = atol;
     spall_integrator *w = NULL;
     if (spall_integrator_create("dopri5", 4, &o, &w)) return 1;
-    memset(r, 0, sizeof *r);
-    spall_status st = spall_integrate(w, &m.ode, 0.0, r->y, n_periods * T, dt_out * T,
-                                      dt_out > 0 ? on_sample : NULL, r);
-    if (st) printf("integrate failed: %s\n", spall_last_error());
-    spall_counters c = spall_integrator_counters(w);
-    r->calls = c.rhs_calls;
-    r->steps = c.steps;
-    r->fused = c.fused_steps;
-    spall_integrator_free(w);
-    spall_model_destroy(&m);
-    return st != SPALL_OK;
+    return run_from_rest(w, &m, n_periods * T, dt_out * T, r);
 }
 
 /* The fused DOPRI5 kernel against the dopri5 stepper (SPALL_FUSED=0) and the portable
