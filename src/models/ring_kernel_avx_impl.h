@@ -55,57 +55,13 @@ spall_ring_avx_body(const spall_ring *r, double x, double y, double c1, double s
     spall_ring_avx_sums(ax, ay, nl, o);
 }
 
-/* Two states (xa, ya) and (xb, yb) on the same ring at the same time, interleaved: for
- * each, the operations of spall_ring_avx_body in its order, so the same bits as two calls;
- * the two dependency chains overlap in the core. Qa or Qb NULL: those loads are not
- * stored (a constant NULL folds the stores away when inlined). zpad is r->zpad, passed
- * so that a caller with a constant unrolls the loop. */
-static inline __attribute__((always_inline, target("avx,popcnt"))) void
-spall_ring_avx_body2(const spall_ring *r, const int zpad, double xa, double ya, double xb, double yb, double c1,
-                     double s1, const double *drop, double *Qa, double *Qb, spall_ring_sums *oa,
-                     spall_ring_sums *ob)
-{
-    const __m256d vc1 = _mm256_set1_pd(c1), vs1 = _mm256_set1_pd(s1), vxa = _mm256_set1_pd(xa),
-                  vya = _mm256_set1_pd(ya), vxb = _mm256_set1_pd(xb), vyb = _mm256_set1_pd(yb),
-                  vK = _mm256_set1_pd(r->K), zero = _mm256_setzero_pd();
-    __m256d axa = zero, aya = zero, axb = zero, ayb = zero;
-    int nla = 0, nlb = 0;
-    for (int j = 0; j < zpad; j += SPALL_RING_LANES) {
-        __m256d cj = _mm256_loadu_pd(r->cj + j), sj = _mm256_loadu_pd(r->sj + j);
-        __m256d c = _mm256_sub_pd(_mm256_mul_pd(vc1, cj), _mm256_mul_pd(vs1, sj));
-        __m256d s = _mm256_add_pd(_mm256_mul_pd(vs1, cj), _mm256_mul_pd(vc1, sj));
-        __m256d gap = _mm256_add_pd(_mm256_loadu_pd(r->off + j), _mm256_loadu_pd(drop + j));
-        __m256d da = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(vxa, c), _mm256_mul_pd(vya, s)), gap);
-        __m256d db = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(vxb, c), _mm256_mul_pd(vyb, s)), gap);
-        int mka = _mm256_movemask_pd(_mm256_cmp_pd(da, zero, _CMP_GT_OQ));
-        int mkb = _mm256_movemask_pd(_mm256_cmp_pd(db, zero, _CMP_GT_OQ));
-        if (!(mka | mkb)) {
-            if (Qa) _mm256_storeu_pd(Qa + j, zero);
-            if (Qb) _mm256_storeu_pd(Qb + j, zero);
-            continue;
-        }
-        /* a state with no loaded element here adds zero products: its sums keep their
-         * bits (x + 0 = x, +0 + -0 = +0), as the skip of the one-state body */
-        nla += __builtin_popcount((unsigned)mka);
-        nlb += __builtin_popcount((unsigned)mkb);
-        da = _mm256_max_pd(da, zero);
-        db = _mm256_max_pd(db, zero);
-        __m256d qa = _mm256_mul_pd(_mm256_mul_pd(vK, da), _mm256_sqrt_pd(da));
-        __m256d qb = _mm256_mul_pd(_mm256_mul_pd(vK, db), _mm256_sqrt_pd(db));
-        if (Qa) _mm256_storeu_pd(Qa + j, qa);
-        if (Qb) _mm256_storeu_pd(Qb + j, qb);
-        axa = _mm256_add_pd(axa, _mm256_mul_pd(qa, c));
-        aya = _mm256_add_pd(aya, _mm256_mul_pd(qa, s));
-        axb = _mm256_add_pd(axb, _mm256_mul_pd(qb, c));
-        ayb = _mm256_add_pd(ayb, _mm256_mul_pd(qb, s));
-    }
-    spall_ring_avx_sums(axa, aya, nla, oa);
-    spall_ring_avx_sums(axb, ayb, nlb, ob);
-}
-
-/* Two states at two times (element 1's azimuth c1a, s1a and c1b, s1b; drops da_, db_):
- * for each, the operations of spall_ring_avx_body in its order, so the same bits as two
- * calls; the two chains interleaved. No element loads are stored. */
+/* Two states at two times (element 1's azimuth c1a, s1a and c1b, s1b; drops dropa,
+ * dropb), or at one (the same azimuth twice: the compiler computes the element angles
+ * once): for each, the operations of spall_ring_avx_body in its order, so the same bits
+ * as two calls; the two dependency chains interleaved for the out-of-order core. A state
+ * with no loaded element in a block where the other has one adds zero products: its sums
+ * keep their bits (x + 0 = x, +0 + -0 = +0), as the skip of the one-state body. No
+ * element loads are stored. */
 static inline __attribute__((always_inline, target("avx,popcnt"))) void
 spall_ring_avx_body2t(const spall_ring *r, const int zpad, double xa, double ya, double c1a,
                       double s1a, const double *dropa, double xb, double yb, double c1b,

@@ -242,7 +242,7 @@ static double next_kink(double t, const double *y, const double *f, double horiz
     do {                                                                                           \
         (void)(Qa);                                                                                \
         (void)(Qb);                                                                                \
-        spall_ring_avx_body2(r, zpad, xa, ya, xb, yb, c, s, drop, NULL, NULL, ra, rb);             \
+        spall_ring_avx_body2t(r, zpad, xa, ya, c, s, drop, xb, yb, c, s, drop, ra, rb);            \
     } while (0)
 #define R2_KERNEL1 spall_ring_avx_body
 #define R2_KERNEL2T(r, zpad, xa, ya, ca, sa, xb, yb, cb, sb, drop, ra, rb)                        \
