@@ -18,6 +18,7 @@
 #define M_PI 3.14159265358979323846
 #endif
 #include "spall/integrator.h"
+#include "integrators/controller_impl.h"
 
 /* ---- the oscillator: "high-entropy" parameters (chosen) */
 static const double W = 2.385, ZETA = 0.0737, X0 = 1.137, V0 = -0.4;
@@ -595,6 +596,43 @@ static void test_restart(const spall_integrator_type *ty)
 
 int main(void)
 {
+    /* the controller (controller_impl.h) against the textbook form of HNW I (II.4.13 with
+     * the PI memory of IV.2): fac = err^expo1 / facold^beta / SAFE clamped to
+     * [FACC2, FACC1], h_new / h = 1 / fac; and for a rejection min(err^expo1 / SAFE, FACC1) */
+    {
+        const double expo1 = 0.2 - 0.75 * 0.04, beta = 0.04;
+        double worst = 0.0;
+        for (int i = 0; i <= 400; i++) {
+            const double err = pow(10.0, -8.0 + 8.0 * i / 400.0); /* accepted: err <= 1 */
+            for (int k = 0; k < 3; k++) {
+                const double facold = k == 0 ? 1e-4 : (k == 1 ? 0.01 : 0.9);
+                double fac = pow(err, expo1) / pow(facold, beta) / SPALL_CTL_SAFE;
+                fac = fmax(SPALL_CTL_FACC2, fmin(SPALL_CTL_FACC1, fac));
+                double lerr;
+                const double g = spall_ctl_grow(err * err, expo1, beta, log(facold), &lerr);
+                worst = fmax(worst, fabs(g * fac - 1.0));
+                worst = fmax(worst, fabs(lerr - log(err)) / fmax(1.0, fabs(log(err))));
+            }
+            const double er = pow(10.0, 8.0 * i / 400.0) * 1.0000001; /* rejected: err > 1 */
+            const double fr = fmin(pow(er, expo1) / SPALL_CTL_SAFE, SPALL_CTL_FACC1);
+            worst = fmax(worst, fabs(spall_ctl_shrink(log(er), expo1) * fr - 1.0));
+        }
+        char d[80];
+        snprintf(d, sizeof d, "worst relative difference %.2g (bound 1e-13)", worst);
+        CHECK_TRUE("controller = HNW's formula over err in [1e-8, 1e8]", worst < 1e-13, d);
+        double le;
+        CHECK_CLOSE("controller: err = 0 grows the step 1/FACC2 = 10x", 10.0,
+                    spall_ctl_grow(0.0, expo1, beta, log(1e-4), &le), 0.0);
+        CHECK_CLOSE("controller: err = NaN shrinks it 1/FACC1 = 0.2x", 0.2,
+                    spall_ctl_grow(NAN, expo1, beta, log(1e-4), &le), 0.0);
+        CHECK_CLOSE("controller: a rejection with err = NaN shrinks it 0.2x", 0.2,
+                    spall_ctl_shrink(NAN, expo1), 0.0);
+        CHECK_CLOSE("scaled error e / (atol + rtol max|y|)", 2.0 / (1e-6 + 1e-3 * 4.0),
+                    spall_ctl_scaled(2.0, -3.0, 4.0, 1e-6, 1e-3), 1e-15);
+        CHECK_TRUE("scaled error with a zero scale: inf for e != 0, 0 for e = 0",
+                   spall_ctl_scaled(1e-9, 0.0, 0.0, 0.0, 1e-3) == INFINITY &&
+                       spall_ctl_scaled(0.0, 0.0, 0.0, 0.0, 1e-3) == 0.0, NULL);
+    }
     CHECK_TRUE("at least rk4 and dopri5 registered", spall_integrator_count() >= 2, NULL);
     CHECK_TRUE("unknown name is NULL", spall_integrator_find("euler9") == NULL, NULL);
     CHECK_CONTAINS("unknown name lists the valid ones", spall_last_error(), "rk4, dopri5");

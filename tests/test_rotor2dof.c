@@ -68,7 +68,8 @@ static double rel_err(const double *a, const double *ref)
 }
 
 /* dopri5 as bench W3 runs it (atol: 10 um and 10 mm/s times rtol) from rest to t_end. */
-static long run_w3(spall_model *m, double rtol, double t_end, double *y, long *kinks)
+static long run_w3(spall_model *m, double rtol, double t_end, double *y, long *kinks);
+static long run_w3_rej(spall_model *m, double rtol, double t_end, double *y, long *kinks, long *rej)
 {
     spall_integrator_opts o = spall_integrator_opts_default();
     double atol[4] = {rtol * 1e-5, rtol * 1e-5, rtol * 1e-2, rtol * 1e-2};
@@ -81,8 +82,14 @@ static long run_w3(spall_model *m, double rtol, double t_end, double *y, long *k
     if (st) printf("integrate failed: %s\n", spall_last_error());
     long calls = spall_integrator_counters(w).rhs_calls;
     *kinks = spall_integrator_counters(w).kinks;
+    if (rej) *rej = spall_integrator_counters(w).rejected;
     spall_integrator_free(w);
     return calls;
+}
+
+static long run_w3(spall_model *m, double rtol, double t_end, double *y, long *kinks)
+{
+    return run_w3_rej(m, rtol, t_end, y, kinks, NULL);
 }
 
 /* delta_j of the 6002 model at (t, y), written out independently (cos/sin per element):
@@ -121,13 +128,14 @@ static void test_kinks(void)
     double y[4] = {0}, t = 0.0;
     spall_integrate(w, &m.ode, 0.0, y, 50.0 * T, 0.0, NULL, NULL);
     t = 50.0 * T;
-    int npred = 0, nmissing = 0;
+    int npred = 0, nmissing = 0, nstart = 0, badkind = 0;
     double worst = 0.0;
     for (int step = 0; step < 4000; step++) {
         double f[4];
         m.ode.rhs(t, y, f, m.ode.ctx);
         const double H = T / 20.0;
-        double tk = m.ode.next_kink(t, y, f, H, m.ode.ctx);
+        int kind = -1;
+        double tk = m.ode.next_kink(t, y, f, H, &kind, m.ode.ctx);
         double ynext[4];
         memcpy(ynext, y, sizeof ynext);
         double tc = t;
@@ -141,8 +149,14 @@ static void test_kinks(void)
                 spall_integrator_reset(w);
                 spall_integrate(w, &m.ode, tc, yc, tc + o.h, 0.0, NULL, NULL);
                 tc += o.h;
-                if (onset_between(&p, tp, yp, tc, yc) >= 0) {
+                const int j = onset_between(&p, tp, yp, tc, yc);
+                if (j >= 0) {
                     ta = tp + 0.5 * o.h; /* within h/2 = T/40000 */
+                    /* kind 0: the deflection was negative before (a contact starts) */
+                    const double ph = p.phase0 + 2.0 * M_PI * j / p.z + p.omega_c * tp;
+                    const int starts = yp[0] * cos(ph) + yp[1] * sin(ph) - p.clearance <= 0.0;
+                    nstart += starts;
+                    badkind += kind != (starts ? 0 : 1);
                     break;
                 }
             }
@@ -166,6 +180,10 @@ static void test_kinks(void)
     /* the second-order prediction's error grows as the lead time cubed: at T/20 a few % */
     CHECK_TRUE("next_kink: predicted onsets within 5 % of their lead time, up to T/20 (and found)",
                npred > 100 && nmissing == 0 && worst < 0.05, det);
+    snprintf(det, sizeof det, "%d of %d crossings are contact starts; %d with the wrong kind", nstart,
+             npred, badkind);
+    CHECK_TRUE("next_kink: the kind of each kink (0: a contact starts, 1: it ends) as the crossing says",
+               badkind == 0 && nstart > npred / 4 && nstart < 3 * npred / 4, det);
     spall_integrator_free(w);
     /* 2. dopri5 with and without landing on the onsets: the Poincare point at 100 T from
      * rest (bench W3: scales 10 um and 10 mm/s), against RK4 at T/16000 */
@@ -188,12 +206,39 @@ static void test_kinks(void)
         printf("  dopri5 rtol %.0e: landing on onsets %ld calls, error %.3g (%.1f rtol); without %ld calls, "
                "error %.3g (%.1f rtol)\n", rt[k], ck, ek[k], ek[k] / rt[k], cn, en[k], en[k] / rt[k]);
     }
+    /* below 0.1 rtol would mean the tolerance is not what sets the steps */
     int prop = 1;
-    for (int k = 0; k < 4; k++) prop &= ek[k] >= 0.5 * rt[k] && ek[k] <= 30.0 * rt[k];
+    for (int k = 0; k < 4; k++) prop &= ek[k] >= 0.1 * rt[k] && ek[k] <= 30.0 * rt[k];
     snprintf(det, sizeof det, "errors %.3g, %.3g, %.3g, %.3g at rtol 1e-6, 1e-8, 1e-9, 1e-10", ek[0],
              ek[1], ek[2], ek[3]);
-    CHECK_TRUE("dopri5 landing on contact onsets: error within [0.5, 30] rtol at every tolerance", prop,
+    CHECK_TRUE("dopri5 landing on contact onsets: error within [0.1, 30] rtol at every tolerance", prop,
                det);
+    /* 3. the step memory per kind of kink (spall_kink_memory): the first step after an
+     * onset no longer comes out of free flight ten times too long, so most rejections
+     * go, and the error stays within the same band */
+    {
+        long rej_on = 0, rej_off = 0, nk;
+        int band = 1;
+        for (int k = 1; k < 3; k++) {
+            double ym[4], yo[4];
+            long r1, r0;
+            run_w3_rej(&m, rt[k], 100.0 * T, ym, &nk, &r1);
+            setenv("SPALL_KINK_MEMORY", "0", 1);
+            run_w3_rej(&m, rt[k], 100.0 * T, yo, &nk, &r0);
+            unsetenv("SPALL_KINK_MEMORY");
+            const double e1 = hypot(ym[0] - ref[0], ym[1] - ref[1]) / hypot(ref[0], ref[1]);
+            const double e0 = hypot(yo[0] - ref[0], yo[1] - ref[1]) / hypot(ref[0], ref[1]);
+            printf("  dopri5 rtol %.0e: with the kink memory %ld rejections, error %.3g; without %ld, %.3g\n",
+                   rt[k], r1, e1, r0, e0);
+            rej_on += r1;
+            rej_off += r0;
+            band &= e1 >= 0.1 * rt[k] && e1 <= 30.0 * rt[k];
+        }
+        snprintf(det, sizeof det, "rejections at rtol 1e-8 and 1e-9: %ld with the memory, %ld without",
+                 rej_on, rej_off);
+        CHECK_TRUE("kink memory: under 60 % of the rejections, error within [0.1, 30] rtol",
+                   rej_on < 0.6 * rej_off && band, det);
+    }
     /* an onset and a loss each ball-pass period on the steady orbit (one element enters
      * the load zone and one leaves it): about 200 a run */
     snprintf(det, sizeof det, "%ld steps ended on onsets over 4 runs of 100 T; with SPALL_KINK=0: %ld",

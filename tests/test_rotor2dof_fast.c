@@ -373,25 +373,38 @@ int main(void)
         printf("  phasor worst scaled error: %.3g eps (bound 8)\n", worst / 2.220446049250313e-16);
         CHECK_TRUE("phasor: the value at a time does not depend on the queries before it", order_same, "");
         /* the two-lane evaluation (fused kernels: t + h/2 and t + h) against two single
-         * ones, bit for bit, over steps that cross anchors; and it took its packed path */
-        spall_phasor p1, p2;
+         * ones, bit for bit, over steps that cross anchors (pairs on either side of one) */
+        spall_phasor p1;
         spall_phasor_init(&p1, w, ph0);
-        spall_phasor_init(&p2, w, ph0);
-        int pair_same = 1, packed = 0;
-        const double hstep = 0.0007 / w; /* 7e-4 rad a step: an anchor every ~14 steps */
+        int pair_same = 1, straddle = 0;
+        const double hstep = 0.0007 / w; /* 7e-4 rad a step: an anchor every ~9 steps */
         for (int i = 0; i < 20000; i++) {
             double t0 = 1.0 + i * hstep, th = t0 + 0.5 * hstep, tn = t0 + hstep;
-            double k0 = p1.k;
             double c1, s1, c2, s2, d1, e1, d2, e2;
             spall_phasor_eval2(&p1, th, tn, &c1, &s1, &c2, &s2);
-            packed += p1.k == k0 && (double)llrint(th * p1.inv_da) == k0;
-            spall_phasor_eval(&p2, th, &d1, &e1);
-            spall_phasor_eval(&p2, tn, &d2, &e2);
+            straddle += llrint(th * p1.inv_da) != llrint(tn * p1.inv_da);
+            spall_phasor_eval(&p1, th, &d1, &e1);
+            spall_phasor_eval(&p1, tn, &d2, &e2);
             pair_same &= c1 == d1 && s1 == e1 && c2 == d2 && s2 == e2;
         }
         char pdet[96];
-        snprintf(pdet, sizeof pdet, "%d of 20000 pairs on the packed path", packed);
-        CHECK_TRUE("phasor: two-lane evaluation = two single ones, bit for bit", pair_same && packed > 15000, pdet);
+        snprintf(pdet, sizeof pdet, "%d of 20000 pairs straddle an anchor", straddle);
+        CHECK_TRUE("phasor: two-lane evaluation = two single ones, bit for bit", pair_same && straddle > 1000, pdet);
+        /* negative rate: the anchors run backwards through the table */
+        {
+            spall_phasor q;
+            spall_phasor_init(&q, -w, ph0);
+            double wq = 0.0;
+            for (int i = 0; i < 20000; i++) {
+                double t = 7.0 * i / 20000.0 - 2.0, cq, sq; /* t < 0 too */
+                spall_phasor_eval(&q, t, &cq, &sq);
+                wq = fmax(wq, fmax(fabs(cq - cos(ph0 - w * t)), fabs(sq - sin(ph0 - w * t))) /
+                                  (1.0 + fabs(w * t)));
+            }
+            char qd[64];
+            snprintf(qd, sizeof qd, "worst %.3g eps", wq / 2.220446049250313e-16);
+            CHECK_TRUE("phasor, w < 0 and t < 0: |error| / (1 + |w t|) <= 8 eps", wq <= 8.0 * 2.220446049250313e-16, qd);
+        }
         spall_phasor z;
         spall_phasor_init(&z, 0.0, 0.7);
         double cz, sz;

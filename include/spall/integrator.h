@@ -55,9 +55,13 @@ typedef long (*spall_rk4_fused_fn)(void *ctx, double *t, double *y, double *k0, 
  * ending: the force K delta^1.5 has a continuous first and an infinite second
  * derivative there), from the state y and its derivative f at t; +INFINITY when none.
  * Adaptive steppers end the step there (no derivative is dropped, unlike a
- * discontinuity), so that no step straddles the onset. */
+ * discontinuity), so that no step straddles the onset. *kind receives the kind of that
+ * kink, 0 to SPALL_KINK_KINDS - 1 (rotor2dof: 0 a contact starts, 1 a contact ends): the
+ * steppers keep one step-size memory per kind (the first step after a kink tries at
+ * most the step proposed after the last kink of its kind). */
+#define SPALL_KINK_KINDS 2
 typedef double (*spall_next_kink_fn)(double t, const double *y, const double *f, double horizon,
-                                     void *ctx);
+                                     int *kind, void *ctx);
 
 /* The controller state of an adaptive run, handed to a model's fused DOPRI5 kernel
  * (spall_dopri5_fused_fn) and taken back; the counters are added to by the kernel. */
@@ -70,6 +74,9 @@ typedef struct spall_adaptive_ctl {
     double h_max;          /* INFINITY: none                                   */
     double h_min;          /* opts.h_min                                       */
     int kink_off;          /* SPALL_KINK=0: no landing on next_kink            */
+    int kink_mem_off;      /* SPALL_KINK_MEMORY=0: no step memory of kinks     */
+    int kink_pending;      /* kind of the kink the last step landed on, or -1 */
+    double kink_h[SPALL_KINK_KINDS]; /* step memory per kink kind, s (0: none) */
     long steps, rejected, rhs_calls, kinks;
 } spall_adaptive_ctl;
 

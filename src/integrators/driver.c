@@ -154,6 +154,9 @@ static void dopri5_fused_steps(spall_integrator *w, const spall_ode *sys, double
     ctl.h_max = w->opts.h_max > 0.0 ? w->opts.h_max : INFINITY;
     ctl.h_min = w->opts.h_min;
     ctl.kink_off = w->kink_off;
+    ctl.kink_mem_off = w->kink_mem_off;
+    ctl.kink_pending = w->kink_pending;
+    memcpy(ctl.kink_h, w->kink_h, sizeof ctl.kink_h);
     long nf = sys->dopri5_fused(sys->ctx, &ctl, t, y, w->k[0], t1, t_before, room);
     w->c.steps += ctl.steps;
     w->c.rejected += ctl.rejected;
@@ -165,6 +168,8 @@ static void dopri5_fused_steps(spall_integrator *w, const spall_ode *sys, double
         w->h_next = ctl.h_next;
         w->log_facold = ctl.log_facold;
         w->last_rejected = ctl.last_rejected;
+        w->kink_pending = ctl.kink_pending;
+        memcpy(w->kink_h, ctl.kink_h, sizeof w->kink_h);
         w->have_step = 0;
         w->landed_disc = 0;
         w->after_edge = 0;

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "integrators/controller_impl.h"
 #include "integrators/integrator_impl.h"
 
 /* The one list of steppers: feeds lookup, --help and "list available". */
@@ -196,6 +197,9 @@ spall_status spall_integrator_create(const char *name, size_t n, const spall_int
     /* SPALL_KINK=0: adaptive steppers ignore ode.next_kink (comparisons) */
     const char *kz = getenv("SPALL_KINK");
     w->kink_off = kz && strcmp(kz, "0") == 0;
+    /* SPALL_KINK_MEMORY=0: no step-size memory per kind of kink (comparisons) */
+    const char *km = getenv("SPALL_KINK_MEMORY");
+    w->kink_mem_off = km && strcmp(km, "0") == 0;
     spall_integrator_reset(w);
     *out = w;
     return SPALL_OK;
@@ -221,10 +225,12 @@ void spall_integrator_reset(spall_integrator *w)
     w->after_edge = 0;
     w->have_step = 0;
     w->h_next = w->st->type.adaptive ? w->opts.h : 0.0;
-    w->log_facold = log(1e-4); /* facold = 1e-4 (Hairer's DOPRI5) */
+    w->log_facold = SPALL_CTL_LOG_FACOLD_MIN; /* facold = 1e-4 (Hairer's DOPRI5) */
     w->last_rejected = 0;
     w->fixed_pending = 0.0;
     w->landed_disc = 0;
+    w->kink_pending = -1;
+    for (int k = 0; k < SPALL_KINK_KINDS; k++) w->kink_h[k] = 0.0;
 }
 
 spall_counters spall_integrator_counters(const spall_integrator *w)

@@ -20,41 +20,35 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "integrators/controller_impl.h"
 #include "integrators/integrator_impl.h"
 
-#define SAFE 0.9    /* safety factor (Hairer's DOPRI5 default)              */
-#define FACC1 5.0   /* 1/fac1: step may shrink at most 5x per attempt       */
-#define FACC2 0.1   /* 1/fac2: step may grow at most 10x per attempt        */
 #define FIXED_MAX_HALVINGS 30
-
-/* ln 1e-4: the PI controller's memory facold = max(err, 1e-4) is kept as its log */
-#define LOG_FACOLD_MIN log(1e-4)
-
-/* fmax(lo, fmin(hi, x)) inlined (libm's fmax/fmin are calls): the step-factor clamp;
- * NaN gives hi, as fmin/fmax do. */
-static inline double clamp_fac(double x, double lo, double hi)
-{
-    if (!(x < hi)) return hi;
-    return x > lo ? x : lo;
-}
+#define LOG_FACOLD_MIN SPALL_CTL_LOG_FACOLD_MIN
 
 static double atol_i(const spall_integrator *w, size_t i)
 {
     return w->opts.atol_vec ? w->opts.atol_vec[i] : w->opts.atol;
 }
 
-/* RMS norm of v scaled by atol + rtol max(|ya|, |yb|) (HNW I, eq. II.4.11). */
-SPALL_ALWAYS_INLINE double wnorm_n(const spall_integrator *w, const double *v, const double *ya,
-                                   const double *yb, const size_t n)
+/* RMS norm of v scaled by atol + rtol max(|ya|, |yb|) (HNW I, eq. II.4.11), squared: the
+ * mean square (the controller's q, controller_impl.h). */
+SPALL_ALWAYS_INLINE double wms_n(const spall_integrator *w, const double *v, const double *ya,
+                                 const double *yb, const size_t n)
 {
     double acc = 0.0;
     for (size_t i = 0; i < n; i++) {
-        const double a = fabs(ya[i]), b = fabs(yb[i]);
-        double sc = atol_i(w, i) + w->opts.rtol * (b > a ? b : a); /* fmax: both finite */
-        double r = sc > 0.0 ? v[i] / sc : (v[i] != 0.0 ? INFINITY : 0.0);
+        const double r = spall_ctl_scaled(v[i], ya[i], yb[i], atol_i(w, i), w->opts.rtol);
         acc += r * r;
     }
-    return sqrt(acc / (double)n);
+    return acc / (double)n;
+}
+
+/* the RMS norm itself (the initial step's estimates) */
+static double wnorm_n(const spall_integrator *w, const double *v, const double *ya,
+                      const double *yb, const size_t n)
+{
+    return sqrt(wms_n(w, v, ya, yb, n));
 }
 
 static double wnorm(const spall_integrator *w, const double *v, const double *ya, const double *yb)
@@ -181,17 +175,17 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
         h = fixed_intended;
     }
     /* a predicted loss of smoothness inside the step: end the step on it */
-    int target_is_kink = 0;
+    int target_is_kink = 0, kink_kind = 0;
     if (adaptive && sys->next_kink && !w->kink_off) {
         const double reach = fmin(1.01 * h, t_target - t0);
-        const double tk = sys->next_kink(t0, y, w->k[0], reach, sys->ctx);
+        const double tk = sys->next_kink(t0, y, w->k[0], reach, &kink_kind, sys->ctx);
         if (tk > t0 && tk < t_target) {
             t_target = tk;
             target_is_disc = 0;
             target_is_kink = 1;
         }
     }
-    const double hmin = fmax(w->opts.h_min, 16.0 * DBL_EPSILON * fabs(t0));
+    const double hmin = spall_ctl_hmin(w->opts.h_min, t0);
     const double expo1 = 1.0 / (double)(st->err_order > 0 ? st->err_order : 1) - 0.75 * st->pi_beta;
 
     int halvings = 0;
@@ -221,20 +215,16 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
                                        isnan(w->ynew[i]) ? "NaN" : "infinite", t0, state_text(sys, y, n, sb, sizeof sb));
                 }
             if (adaptive) {
-                err = wnorm_n(w, w->yerr, y, w->ynew, n);
-                /* fac = err^expo1 / facold^beta, as exp(expo1 ln err - beta ln facold):
-                 * one log and one exp a step (ln facold is kept), not two pow */
-                const double lerr = log(err);
-                lerr_last = lerr;
-                double fac = exp(expo1 * lerr - st->pi_beta * w->log_facold);
-                fac = clamp_fac(fac / SAFE, FACC2, FACC1);
-                if (err <= 1.0) {
-                    hnew = h / fac;
+                /* the mean square q = err^2 decides; h_new = h times the controller's
+                 * factor (controller_impl.h) */
+                const double q = wms_n(w, w->yerr, y, w->ynew, n);
+                if (q <= 1.0) {
+                    hnew = h * spall_ctl_grow(q, expo1, st->pi_beta, w->log_facold, &lerr_last);
                     if (w->last_rejected && hnew > h) hnew = h;
                 } else {
                     accept = 0;
-                    const double f11 = exp(expo1 * lerr) / SAFE; /* err^expo1 / SAFE */
-                    hnew = h / (f11 < FACC1 ? f11 : FACC1);
+                    err = sqrt(q);
+                    hnew = h * spall_ctl_shrink(0.5 * log(q), expo1);
                 }
             }
             if (accept && !st->tab->fsal) {
@@ -311,6 +301,9 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
             double rest = fixed_intended - h;
             w->fixed_pending = rest > 1e-3 * w->opts.h ? rest : 0.0; /* as the landing snap */
         }
+        if (adaptive && !w->kink_mem_off)
+            spall_kink_memory(&w->kink_pending, w->kink_h, landing && target_is_kink, kink_kind,
+                              &w->h_next);
         if (landing && target_is_kink) w->c.kinks++;
         if (landing && target_is_disc) {
             w->f_valid = 0;

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "integrators/controller_impl.h"
 #include "models/defect_windows_impl.h"
 #include "models/ring_kernel_impl.h"
 #include "models/ring_kernel_avx_impl.h"
@@ -206,7 +207,104 @@ typedef struct r2batch {
     spall_output_info out[NSTATE * SPALL_ROTOR2DOF_BATCH_MAX];
 } r2batch;
 
-static double next_kink(double t, const double *y, const double *f, double horizon, void *ctx);
+/* ode.next_kink: the first time in (t + 0.01 horizon, t + horizon] at which an
+ * element's deflection delta_j crosses zero (a contact starts or ends), predicted from
+ * the state and its derivative at t by the second-order Taylor polynomial of
+ * delta_j(t) = x cos phi_j + y sin phi_j - u - drop_j with phi_j' = w_c:
+ *   delta'  = vx c + vy s + w_c (-x s + y c),
+ *   delta'' = ax c + ay s + 2 w_c (-vx s + vy c) - w_c^2 (x c + y s).
+ * Its error, O(tau^3), leaves the onset a few parts in 10^4 of a step from the step's
+ * end. The drops of the last evaluated slot are used when it is at t (defect edges are
+ * discontinuities of their own, landed on by next_discontinuity). Roots nearer than 1 %
+ * of the horizon are skipped: such an onset straddles the next step by that little. */
+static inline __attribute__((always_inline)) double
+next_kink_cs(rotor2dof *m, double t, double c1, double s1, const double *y, const double *f,
+             double horizon, int *kind)
+{
+    const double w = m->p.omega_c, x = y[IX], yy = y[IY], vx = y[IVX], vy = y[IVY];
+    const double ax = f[IVX], ay = f[IVY];
+    const double *drop = (m->cur && m->cur->t == t) ? m->cur->drop : NULL;
+    const double tmin = 0.01 * horizon;
+    /* bounds on |d1| and |d2| for every element (|c x + s y| <= |x| + |y|): elements
+     * whose deflection cannot reach zero within the horizon are skipped after d0 alone */
+    const double aw = fabs(w), r1 = fabs(x) + fabs(yy), v1 = fabs(vx) + fabs(vy);
+    const double D1 = v1 + aw * r1, D2 = fabs(ax) + fabs(ay) + 2.0 * aw * v1 + aw * aw * r1;
+    const double reach = 1.001 * horizon * (D1 + 0.5 * horizon * D2);
+    /* every element's d0, two at a time (GCC vector extension: SSE2 on x86-64, the same
+     * IEEE operations in any width), and whether it is within reach; padding elements
+     * have off = +inf */
+    typedef double v2d __attribute__((vector_size(16)));
+    typedef long long v2l __attribute__((vector_size(16)));
+    const double *cjv = m->ring.cj, *sjv = m->ring.sj, *offv = m->ring.off;
+    const int zp = m->ring.zpad;
+    const v2d vc = {c1, c1}, vs = {s1, s1}, vx2 = {x, x}, vy2 = {yy, yy}, vr = {reach, reach};
+    const v2l sgn = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
+    double d0v[SPALL_RING_MAX];
+    long long near[SPALL_RING_MAX];
+    for (int j = 0; j < zp; j += 2) {
+        v2d cj, sj, off;
+        memcpy(&cj, cjv + j, sizeof cj);
+        memcpy(&sj, sjv + j, sizeof sj);
+        memcpy(&off, offv + j, sizeof off);
+        v2d d0 = vx2 * (vc * cj - vs * sj) + vy2 * (vs * cj + vc * sj) - off;
+        if (drop) {
+            v2d dr;
+            memcpy(&dr, drop + j, sizeof dr);
+            d0 = d0 - dr;
+        }
+        const v2d ad = (v2d)((v2l)d0 & sgn); /* fabs, lane by lane */
+        const v2l nr = ~(ad > vr);           /* NaN counts as near, as before */
+        memcpy(d0v + j, &d0, sizeof d0);
+        memcpy(near + j, &nr, sizeof nr);
+    }
+    double best = INFINITY;
+    for (int j = 0; j < m->p.z; j++) {
+        if (!near[j]) continue;
+        const double d0 = d0v[j];
+        const double cj = c1 * cjv[j] - s1 * sjv[j];
+        const double sj = s1 * cjv[j] + c1 * sjv[j];
+        const double p = x * cj + yy * sj;
+        const double q = -x * sj + yy * cj;
+        const double d1 = vx * cj + vy * sj + w * q;
+        const double d2 = ax * cj + ay * sj + 2.0 * w * (-vx * sj + vy * cj) - w * w * p;
+        /* out of reach within the horizon: skip the root */
+        if (fabs(d0) > horizon * (fabs(d1) + 0.5 * horizon * fabs(d2))) continue;
+        /* d0 + d1 tau + d2 tau^2 / 2 = 0: the smallest root in (tmin, horizon] */
+        double r[2];
+        int nr = 0;
+        if (fabs(d2) * horizon < 1e-12 * fabs(d1)) {
+            if (d1 != 0.0) r[nr++] = -d0 / d1;
+        } else {
+            const double disc = d1 * d1 - 2.0 * d2 * d0;
+            if (disc < 0.0) continue;
+            const double sq = sqrt(disc);
+            /* the cancellation-free pair: q = -(d1 + sign(d1) sq), roots q/d2 and 2 d0/q */
+            const double qq = -(d1 + (d1 >= 0.0 ? sq : -sq));
+            r[nr++] = qq / d2;
+            if (qq != 0.0) r[nr++] = 2.0 * d0 / qq;
+        }
+        for (int k = 0; k < nr; k++)
+            if (r[k] > tmin && r[k] <= horizon && r[k] < best) {
+                best = r[k];
+                /* the deflection grows through zero there: a contact starts (kind 0) */
+                *kind = d1 + d2 * r[k] > 0.0 ? 0 : 1;
+            }
+    }
+    return isfinite(best) ? t + best : INFINITY;
+}
+
+/* The hook: element 1's azimuth at t from the phasor, then next_kink_cs (the fused
+ * DOPRI5 kernel passes the cos/sin it already has for t: the same values). */
+static double next_kink(double t, const double *y, const double *f, double horizon, int *kind,
+                        void *ctx)
+{
+    rotor2dof *m = (rotor2dof *)ctx;
+    if (!(horizon > 0.0)) return INFINITY;
+    double c1, s1;
+    spall_phasor_eval(&m->az, t, &c1, &s1);
+    return next_kink_cs(m, t, c1, s1, y, f, horizon, kind);
+}
+
 
 /* rhs() and rk4_fused(): src/models/rotor2dof_fused_impl.h, once with the kernel
  * through its pointer (every CPU), once compiled for AVX with the AVX kernel inlined */
@@ -265,73 +363,6 @@ static double next_edge(double t, void *ctx)
     double best = spall_dwin_next_edge(&m->dw, t, NULL);
     spall_dwin_set_interval(&m->dw, t, best);
     return best;
-}
-
-/* ode.next_kink: the first time in (t + 0.01 horizon, t + horizon] at which an
- * element's deflection delta_j crosses zero (a contact starts or ends), predicted from
- * the state and its derivative at t by the second-order Taylor polynomial of
- * delta_j(t) = x cos phi_j + y sin phi_j - u - drop_j with phi_j' = w_c:
- *   delta'  = vx c + vy s + w_c (-x s + y c),
- *   delta'' = ax c + ay s + 2 w_c (-vx s + vy c) - w_c^2 (x c + y s).
- * Its error, O(tau^3), leaves the onset a few parts in 10^4 of a step from the step's
- * end. The drops of the last evaluated slot are used when it is at t (defect edges are
- * discontinuities of their own, landed on by next_discontinuity). Roots nearer than 1 %
- * of the horizon are skipped: such an onset straddles the next step by that little. */
-static double next_kink(double t, const double *y, const double *f, double horizon, void *ctx)
-{
-    rotor2dof *m = (rotor2dof *)ctx;
-    if (!(horizon > 0.0)) return INFINITY;
-    double c1, s1;
-    spall_phasor_eval(&m->az, t, &c1, &s1);
-    const double w = m->p.omega_c, x = y[IX], yy = y[IY], vx = y[IVX], vy = y[IVY];
-    const double ax = f[IVX], ay = f[IVY];
-    const double *drop = (m->cur && m->cur->t == t) ? m->cur->drop : NULL;
-    const double tmin = 0.01 * horizon;
-    /* bounds on |d1| and |d2| for every element (|c x + s y| <= |x| + |y|): elements
-     * whose deflection cannot reach zero within the horizon are skipped after d0 alone */
-    const double aw = fabs(w), r1 = fabs(x) + fabs(yy), v1 = fabs(vx) + fabs(vy);
-    const double D1 = v1 + aw * r1, D2 = fabs(ax) + fabs(ay) + 2.0 * aw * v1 + aw * aw * r1;
-    const double reach = 1.001 * horizon * (D1 + 0.5 * horizon * D2);
-    /* every element's d0 in one branch-free loop (the compiler vectorises it) */
-    double d0v[SPALL_RING_MAX];
-    const double *cjv = m->ring.cj, *sjv = m->ring.sj, *offv = m->ring.off;
-    const int zp = m->ring.zpad;
-    if (drop)
-        for (int j = 0; j < zp; j++)
-            d0v[j] = x * (c1 * cjv[j] - s1 * sjv[j]) + yy * (s1 * cjv[j] + c1 * sjv[j]) - offv[j] - drop[j];
-    else
-        for (int j = 0; j < zp; j++)
-            d0v[j] = x * (c1 * cjv[j] - s1 * sjv[j]) + yy * (s1 * cjv[j] + c1 * sjv[j]) - offv[j];
-    double best = INFINITY;
-    for (int j = 0; j < m->p.z; j++) {
-        const double d0 = d0v[j];
-        if (fabs(d0) > reach) continue;
-        const double cj = c1 * cjv[j] - s1 * sjv[j];
-        const double sj = s1 * cjv[j] + c1 * sjv[j];
-        const double p = x * cj + yy * sj;
-        const double q = -x * sj + yy * cj;
-        const double d1 = vx * cj + vy * sj + w * q;
-        const double d2 = ax * cj + ay * sj + 2.0 * w * (-vx * sj + vy * cj) - w * w * p;
-        /* out of reach within the horizon: skip the root */
-        if (fabs(d0) > horizon * (fabs(d1) + 0.5 * horizon * fabs(d2))) continue;
-        /* d0 + d1 tau + d2 tau^2 / 2 = 0: the smallest root in (tmin, horizon] */
-        double r[2];
-        int nr = 0;
-        if (fabs(d2) * horizon < 1e-12 * fabs(d1)) {
-            if (d1 != 0.0) r[nr++] = -d0 / d1;
-        } else {
-            const double disc = d1 * d1 - 2.0 * d2 * d0;
-            if (disc < 0.0) continue;
-            const double sq = sqrt(disc);
-            /* the cancellation-free pair: q = -(d1 + sign(d1) sq), roots q/d2 and 2 d0/q */
-            const double qq = -(d1 + (d1 >= 0.0 ? sq : -sq));
-            r[nr++] = qq / d2;
-            if (qq != 0.0) r[nr++] = 2.0 * d0 / qq;
-        }
-        for (int k = 0; k < nr; k++)
-            if (r[k] > tmin && r[k] <= horizon && r[k] < best) best = r[k];
-    }
-    return isfinite(best) ? t + best : INFINITY;
 }
 
 static void init_state(const spall_model *mm, double *y)

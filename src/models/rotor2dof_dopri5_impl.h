@@ -64,28 +64,33 @@ R2_ATTR static long R2_NAME(dopri5_fused)(void *ctx, spall_adaptive_ctl *ctl, do
     const int zpad = m->ring.zpad;
     const r2_consts cs = r2_consts_of(m);
     const double *drop = m->slot.drop; /* zeros: no defects */
-    const double safe = 0.9, facc1 = 5.0, facc2 = 0.1, beta = 0.04;
+    const double beta = 0.04;
     const double expo1 = 1.0 / 5.0 - 0.75 * beta;
-    const double lfmin = log(1e-4);
+    const double lfmin = SPALL_CTL_LOG_FACOLD_MIN;
     double t = *tp, Y[NSTATE], K[7][NSTATE];
     memcpy(Y, y, sizeof Y);
     memcpy(K[0], k0, sizeof K[0]);
     long n = 0;
+    double te = NAN, ce = 0.0, se = 0.0; /* the last end stage's time, cos and sin */
+    double c1 = 0.0, s1 = 0.0, c2, s2;
     while (n < max_steps) {
         const double t0 = t;
         double h = ctl->h_next;
         if (!(h < ctl->h_max)) h = ctl->h_max; /* fmin(h, hmax) */
         double tt = t_target;
-        int kink = 0;
+        int kink = 0, kind = 0;
         if (!ctl->kink_off) {
-            const double a = 1.01 * h, b = tt - t0;
-            const double tk = next_kink(t0, Y, K[0], b < a ? b : a, m);
+            const double a = 1.01 * h, b = tt - t0, hor = b < a ? b : a;
+            /* element 1's azimuth at t0: the last stage's when the step ended there */
+            double kc = ce, ks = se;
+            if (t0 != te) spall_phasor_eval(&m->az, t0, &kc, &ks);
+            const double tk = hor > 0.0 ? next_kink_cs(m, t0, kc, ks, Y, K[0], hor, &kind) : INFINITY;
             if (tk > t0 && tk < tt) {
                 tt = tk;
                 kink = 1;
             }
         }
-        const double hmin = fmax(ctl->h_min, 16.0 * DBL_EPSILON * fabs(t0));
+        const double hmin = spall_ctl_hmin(ctl->h_min, t0);
         int last_rej = ctl->last_rejected;
         long rej = 0;
         double hnew = h, lerr = lfmin, Yn[NSTATE];
@@ -100,7 +105,6 @@ R2_ATTR static long R2_NAME(dopri5_fused)(void *ctx, spall_adaptive_ctl *ctl, do
             double Ys[7][NSTATE];
             spall_ring_sums ra, rb;
             double d[NSTATE];
-            double c1, s1, c2, s2;
             /* the pairs (i, i + 1) = (1, 2), (3, 4), (5, 6): stage i's whole argument and
              * stage i + 1's position (k_i's position part is stage i's velocity), the two
              * contact sums, then stage i's acceleration, stage i + 1's velocity and its
@@ -136,28 +140,23 @@ R2_ATTR static long R2_NAME(dopri5_fused)(void *ctx, spall_adaptive_ctl *ctl, do
                 K[i + 1][IVY] = d[IVY];
             }
             memcpy(Yn, Ys[6], sizeof Yn);
-            /* the error estimate and its norm (HNW I eq. II.4.11) */
+            /* the error estimate, its mean square and the controller (controller_impl.h,
+             * as spall_integrator_step) */
             double acc = 0.0;
             for (int c = 0; c < NSTATE; c++) {
                 const double e = r2_dp_sum(r2_dp_e, 7, K, c, h);
-                const double a = fabs(Y[c]), b = fabs(Yn[c]);
                 const double at = ctl->atol_vec ? ctl->atol_vec[c] : ctl->atol;
-                const double sc = at + ctl->rtol * (b > a ? b : a);
-                const double r = sc > 0.0 ? e / sc : (e != 0.0 ? INFINITY : 0.0);
+                const double r = spall_ctl_scaled(e, Y[c], Yn[c], at, ctl->rtol);
                 acc += r * r;
             }
-            const double err = sqrt(acc / (double)NSTATE);
-            lerr = log(err);
-            double fac = exp(expo1 * lerr - beta * ctl->log_facold) / safe;
-            fac = !(fac < facc1) ? facc1 : (fac > facc2 ? fac : facc2);
-            if (err <= 1.0) {
-                hnew = h / fac;
+            const double q = acc / (double)NSTATE;
+            if (q <= 1.0) {
+                hnew = h * spall_ctl_grow(q, expo1, beta, ctl->log_facold, &lerr);
                 if (last_rej && hnew > h) hnew = h;
                 done = 1;
                 break;
             }
-            const double f11 = exp(expo1 * lerr) / safe;
-            hnew = h / (f11 < facc1 ? f11 : facc1);
+            hnew = h * spall_ctl_shrink(0.5 * log(q), expo1);
             rej++;
             last_rej = 1;
             h = hnew;
@@ -168,13 +167,18 @@ R2_ATTR static long R2_NAME(dopri5_fused)(void *ctx, spall_adaptive_ctl *ctl, do
             if (fabs(Yn[c]) > m->bound[c]) goto out; /* the stepper reports it */
         const double t_new = landing ? tt : t0 + h;
         if (!(t_new < t_before)) goto out; /* it holds an output sample: the stepper's */
-        /* commit */
+        /* commit; the end stage's azimuth (c1, s1 of the last pair, at t0 + 1.0 h) */
+        te = t0 + 1.0 * h;
+        ce = c1;
+        se = s1;
         t = t_new;
         memcpy(Y, Yn, sizeof Y);
         memcpy(K[0], K[6], sizeof K[0]);
         ctl->log_facold = lerr > lfmin ? lerr : lfmin;
         ctl->last_rejected = 0;
         ctl->h_next = hnew;
+        if (!ctl->kink_mem_off)
+            spall_kink_memory(&ctl->kink_pending, ctl->kink_h, landing && kink, kind, &ctl->h_next);
         ctl->steps++;
         ctl->rejected += rej;
         ctl->rhs_calls += 6 * (rej + 1);
