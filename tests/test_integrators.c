@@ -609,7 +609,7 @@ int main(void)
                 double fac = pow(err, expo1) / pow(facold, beta) / SPALL_CTL_SAFE;
                 fac = fmax(SPALL_CTL_FACC2, fmin(SPALL_CTL_FACC1, fac));
                 double lerr;
-                const double g = spall_ctl_grow(err * err, expo1, beta, log(facold), &lerr);
+                const double g = spall_ctl_grow(err * err, expo1, beta, log(facold), 0, &lerr);
                 worst = fmax(worst, fabs(g * fac - 1.0));
                 worst = fmax(worst, fabs(lerr - log(err)) / fmax(1.0, fabs(log(err))));
             }
@@ -622,9 +622,13 @@ int main(void)
         CHECK_TRUE("controller = HNW's formula over err in [1e-8, 1e8]", worst < 1e-13, d);
         double le;
         CHECK_CLOSE("controller: err = 0 grows the step 1/FACC2 = 10x", 10.0,
-                    spall_ctl_grow(0.0, expo1, beta, log(1e-4), &le), 0.0);
+                    spall_ctl_grow(0.0, expo1, beta, log(1e-4), 0, &le), 0.0);
         CHECK_CLOSE("controller: err = NaN shrinks it 1/FACC1 = 0.2x", 0.2,
-                    spall_ctl_grow(NAN, expo1, beta, log(1e-4), &le), 0.0);
+                    spall_ctl_grow(NAN, expo1, beta, log(1e-4), 0, &le), 0.0);
+        CHECK_CLOSE("controller: right after a rejection the step does not grow", 1.0,
+                    spall_ctl_grow(1e-6, expo1, beta, log(1e-4), 1, &le), 0.0);
+        CHECK_CLOSE("controller: ln facold is kept at ln 1e-4 at least", log(1e-4),
+                    spall_ctl_log_facold(log(1e-9)), 1e-15);
         CHECK_CLOSE("controller: a rejection with err = NaN shrinks it 0.2x", 0.2,
                     spall_ctl_shrink(NAN, expo1), 0.0);
         CHECK_CLOSE("scaled error e / (atol + rtol max|y|)", 2.0 / (1e-6 + 1e-3 * 4.0),

@@ -22,14 +22,6 @@
 /* ln 1e-4: the memory facold = max(err, 1e-4) is kept as its log */
 #define SPALL_CTL_LOG_FACOLD_MIN (-9.210340371976182)
 
-/* fmax(lo, fmin(hi, x)) inlined (libm's fmax/fmin are calls): the step-factor clamp;
- * NaN gives hi, as fmin/fmax do. */
-static inline double spall_ctl_clamp(double x, double lo, double hi)
-{
-    if (!(x < hi)) return hi;
-    return x > lo ? x : lo;
-}
-
 /* The smallest step allowed at t: opts.h_min, and at least 16 ulps of t (fmax inlined). */
 static inline double spall_ctl_hmin(double h_min, double t)
 {
@@ -53,15 +45,23 @@ static inline double spall_ctl_scaled(double e, double ya, double yb, double ato
  * ln err = ln(q) / 2. */
 
 /* After an accepted attempt: h_new / h = SAFE facold^beta / err^expo1, clamped to
- * [1/FACC1, 1/FACC2] (NaN gives 1/FACC1); *lerr receives ln err. */
+ * [1/FACC1, 1/FACC2] (NaN gives 1/FACC1), and at most 1 right after a rejection;
+ * *lerr receives ln err. */
 static inline double spall_ctl_grow(double q, double expo1, double beta, double log_facold,
-                                    double *lerr)
+                                    int last_rejected, double *lerr)
 {
     const double le = 0.5 * log(q);
     *lerr = le;
-    const double g = SPALL_CTL_SAFE * exp(beta * log_facold - expo1 * le);
-    if (!(g > 1.0 / SPALL_CTL_FACC1)) return 1.0 / SPALL_CTL_FACC1;
-    return g < 1.0 / SPALL_CTL_FACC2 ? g : 1.0 / SPALL_CTL_FACC2;
+    double g = SPALL_CTL_SAFE * exp(beta * log_facold - expo1 * le);
+    if (!(g > 1.0 / SPALL_CTL_FACC1)) g = 1.0 / SPALL_CTL_FACC1;
+    if (g > 1.0 / SPALL_CTL_FACC2) g = 1.0 / SPALL_CTL_FACC2;
+    return last_rejected && g > 1.0 ? 1.0 : g;
+}
+
+/* The memory for the next step: ln facold = max(ln err, ln 1e-4) of the accepted one. */
+static inline double spall_ctl_log_facold(double lerr)
+{
+    return lerr > SPALL_CTL_LOG_FACOLD_MIN ? lerr : SPALL_CTL_LOG_FACOLD_MIN;
 }
 
 /* After a rejected attempt (ln err = lerr): h_new / h = SAFE / err^expo1, at least

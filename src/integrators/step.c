@@ -24,7 +24,6 @@
 #include "integrators/integrator_impl.h"
 
 #define FIXED_MAX_HALVINGS 30
-#define LOG_FACOLD_MIN SPALL_CTL_LOG_FACOLD_MIN
 
 static double atol_i(const spall_integrator *w, size_t i)
 {
@@ -189,7 +188,7 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
     const double expo1 = 1.0 / (double)(st->err_order > 0 ? st->err_order : 1) - 0.75 * st->pi_beta;
 
     int halvings = 0;
-    double lerr_last = LOG_FACOLD_MIN; /* ln err of the accepted attempt (adaptive) */
+    double lerr_last = SPALL_CTL_LOG_FACOLD_MIN; /* ln err of the accepted attempt (adaptive) */
     for (;;) {
         const double span = t_target - t0;
         int landing = 0;
@@ -219,8 +218,8 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
                  * factor (controller_impl.h) */
                 const double q = wms_n(w, w->yerr, y, w->ynew, n);
                 if (q <= 1.0) {
-                    hnew = h * spall_ctl_grow(q, expo1, st->pi_beta, w->log_facold, &lerr_last);
-                    if (w->last_rejected && hnew > h) hnew = h;
+                    hnew = h * spall_ctl_grow(q, expo1, st->pi_beta, w->log_facold, w->last_rejected,
+                                              &lerr_last);
                 } else {
                     accept = 0;
                     err = sqrt(q);
@@ -291,8 +290,7 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
         w->have_step = 1;
         w->c.steps++;
         if (adaptive) {
-            /* ln max(err, 1e-4) = max(ln err, ln 1e-4): ln is monotone */
-            w->log_facold = lerr_last > LOG_FACOLD_MIN ? lerr_last : LOG_FACOLD_MIN;
+            w->log_facold = spall_ctl_log_facold(lerr_last);
             w->last_rejected = 0;
             w->h_next = hnew;
         } else {

@@ -151,8 +151,7 @@ R2_ATTR static long R2_NAME(dopri5_fused)(void *ctx, spall_adaptive_ctl *ctl, do
             }
             const double q = acc / (double)NSTATE;
             if (q <= 1.0) {
-                hnew = h * spall_ctl_grow(q, expo1, beta, ctl->log_facold, &lerr);
-                if (last_rej && hnew > h) hnew = h;
+                hnew = h * spall_ctl_grow(q, expo1, beta, ctl->log_facold, last_rej, &lerr);
                 done = 1;
                 break;
             }
@@ -174,7 +173,7 @@ R2_ATTR static long R2_NAME(dopri5_fused)(void *ctx, spall_adaptive_ctl *ctl, do
         t = t_new;
         memcpy(Y, Yn, sizeof Y);
         memcpy(K[0], K[6], sizeof K[0]);
-        ctl->log_facold = lerr > lfmin ? lerr : lfmin;
+        ctl->log_facold = spall_ctl_log_facold(lerr);
         ctl->last_rejected = 0;
         ctl->h_next = hnew;
         if (!ctl->kink_mem_off)
