@@ -83,7 +83,8 @@ typedef struct spall_adaptive_ctl {
 /* Optional fused DOPRI5 kernel: the steps of the "dopri5" stepper (spall_integrator_step)
  * with the right-hand side, the error norm and the PI controller inlined. On entry
  * (*t, y) is the state, k0 = f(*t, y) and ctl the controller. It takes the steps the
- * stepper would take, landing on ode.next_kink as the stepper does, while a step would
+ * stepper would take, landing on ode.next_kink and keeping ctl's kink memory as the
+ * stepper does (src/integrators/controller_impl.h), while a step would
  * not land on t_target and its end is before t_before, at most max_steps of them; it
  * stops before a step that would fail (h below h_min, a non-finite or out-of-bound
  * state) or land, which the stepper then takes. Returns the accepted steps (0: none, or
