@@ -615,7 +615,7 @@ int main(void)
             }
             const double er = pow(10.0, 8.0 * i / 400.0) * 1.0000001; /* rejected: err > 1 */
             const double fr = fmin(pow(er, expo1) / SPALL_CTL_SAFE, SPALL_CTL_FACC1);
-            worst = fmax(worst, fabs(spall_ctl_shrink(log(er), expo1) * fr - 1.0));
+            worst = fmax(worst, fabs(spall_ctl_shrink(er * er, expo1) * fr - 1.0));
         }
         char d[80];
         snprintf(d, sizeof d, "worst relative difference %.2g (bound 1e-13)", worst);

@@ -68,7 +68,6 @@ static double rel_err(const double *a, const double *ref)
 }
 
 /* dopri5 as bench W3 runs it (atol: 10 um and 10 mm/s times rtol) from rest to t_end. */
-static long run_w3(spall_model *m, double rtol, double t_end, double *y, long *kinks);
 static long run_w3_rej(spall_model *m, double rtol, double t_end, double *y, long *kinks, long *rej)
 {
     spall_integrator_opts o = spall_integrator_opts_default();

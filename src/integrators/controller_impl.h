@@ -64,11 +64,11 @@ static inline double spall_ctl_log_facold(double lerr)
     return lerr > SPALL_CTL_LOG_FACOLD_MIN ? lerr : SPALL_CTL_LOG_FACOLD_MIN;
 }
 
-/* After a rejected attempt (ln err = lerr): h_new / h = SAFE / err^expo1, at least
+/* After a rejected attempt (mean square q): h_new / h = SAFE / err^expo1, at least
  * 1/FACC1 (NaN gives 1/FACC1). */
-static inline double spall_ctl_shrink(double lerr, double expo1)
+static inline double spall_ctl_shrink(double q, double expo1)
 {
-    const double g = SPALL_CTL_SAFE * exp(-expo1 * lerr);
+    const double g = SPALL_CTL_SAFE * exp(-expo1 * (0.5 * log(q)));
     return g > 1.0 / SPALL_CTL_FACC1 ? g : 1.0 / SPALL_CTL_FACC1;
 }
 
@@ -82,10 +82,12 @@ static inline double spall_ctl_shrink(double lerr, double expo1)
  * that served last time (tests/test_rotor2dof.c, docs/parts/bench.md). The memory only
  * caps the step, so a wrong one costs a few short steps, never accuracy. *pending is the
  * kind of the kink the step before landed on (-1: none); landed and kind describe this
- * step; *h_next is the controller's proposal, capped here. */
-static inline void spall_kink_memory(int *pending, double *mem, int landed, int kind,
+ * step; *h_next is the controller's proposal, capped here. off (SPALL_KINK_MEMORY=0)
+ * leaves everything as it is. */
+static inline void spall_kink_memory(int off, int *pending, double *mem, int landed, int kind,
                                      double *h_next)
 {
+    if (off) return;
     if (*pending >= 0) {
         mem[*pending] = *h_next;
         *pending = -1;

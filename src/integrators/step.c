@@ -223,7 +223,7 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
                 } else {
                     accept = 0;
                     err = sqrt(q);
-                    hnew = h * spall_ctl_shrink(0.5 * log(q), expo1);
+                    hnew = h * spall_ctl_shrink(q, expo1);
                 }
             }
             if (accept && !st->tab->fsal) {
@@ -299,8 +299,8 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
             double rest = fixed_intended - h;
             w->fixed_pending = rest > 1e-3 * w->opts.h ? rest : 0.0; /* as the landing snap */
         }
-        if (adaptive && !w->kink_mem_off)
-            spall_kink_memory(&w->kink_pending, w->kink_h, landing && target_is_kink, kink_kind,
+        if (adaptive)
+            spall_kink_memory(w->kink_mem_off, &w->kink_pending, w->kink_h, landing && target_is_kink, kink_kind,
                               &w->h_next);
         if (landing && target_is_kink) w->c.kinks++;
         if (landing && target_is_disc) {

@@ -155,7 +155,7 @@ R2_ATTR static long R2_NAME(dopri5_fused)(void *ctx, spall_adaptive_ctl *ctl, do
                 done = 1;
                 break;
             }
-            hnew = h * spall_ctl_shrink(0.5 * log(q), expo1);
+            hnew = h * spall_ctl_shrink(q, expo1);
             rej++;
             last_rej = 1;
             h = hnew;
@@ -176,8 +176,8 @@ R2_ATTR static long R2_NAME(dopri5_fused)(void *ctx, spall_adaptive_ctl *ctl, do
         ctl->log_facold = spall_ctl_log_facold(lerr);
         ctl->last_rejected = 0;
         ctl->h_next = hnew;
-        if (!ctl->kink_mem_off)
-            spall_kink_memory(&ctl->kink_pending, ctl->kink_h, landing && kink, kind, &ctl->h_next);
+        spall_kink_memory(ctl->kink_mem_off, &ctl->kink_pending, ctl->kink_h, landing && kink, kind,
+                          &ctl->h_next);
         ctl->steps++;
         ctl->rejected += rej;
         ctl->rhs_calls += 6 * (rej + 1);
