@@ -138,7 +138,7 @@ int main(void)
     if (x) {
         CHECK_INT("analysis (healthy)", 0, spall_analysis_run(x, n, FS, &f, &opt, &a));
         if (a) {
-            printf("  healthy verdict: %s\n", a->diag.verdict);
+            printf("  healthy verdict: %s\n", a->diag.evidence);
             CHECK_TRUE("healthy: not diagnosed as a rolling-element fault", a->diag.fault != SPALL_FAULT_ELEMENT,
                        a->diag.verdict);
         }

@@ -3,7 +3,8 @@
  * BPFI first, 97 (healthy, 48 kHz) "no fault detected", and 118 (ball 0.007 in, whose fault line
  * the record does not show) no confident race fault. The same verdicts are required of the
  * fan-end and base accelerometers of the same runs (independent sensors, not used to set any
- * threshold), and of four disjoint quarters of each drive-end record. Fault frequencies from the
+ * threshold), and of four disjoint quarters of each drive-end record; the whole drive-end
+ * records of 130 and 105 must be confident, 118 must get no confident wrong class. Fault frequencies from the
  * CWRU multipliers of shaft speed (README; reference.md sec. 3.1) and the record's own X<nnn>RPM.
  * Reads the .mat files with matio directly. */
 #include <math.h>
@@ -79,6 +80,7 @@ static void run_record(const rec *r, const char *chan, int q)
                "K %.2f), verdict \"%s\"%s\n",
                r->id, chan, rpm[0], r->fs, a->highpass, a->band_lo, a->band_hi, a->band_level,
                a->band_kurtosis, a->diag.verdict, a->diag.confident ? " (confident)" : "");
+        printf("  evidence: %s\n", a->diag.evidence);
         for (int k = 0; k < SPALL_FAULT_COUNT; k++) {
             const spall_hypothesis *h = &a->diag.hyp[a->diag.rank[k]];
             printf("  %-16s %-4s %7.2f Hz: passed %d score %6.1f harmonics %d sidebands %d; f1 "
@@ -102,11 +104,15 @@ static void run_record(const rec *r, const char *chan, int q)
             snprintf(what, sizeof what, "CWRU %d %s: no fault detected", r->id, chan);
             CHECK_INT(what, -1, a->diag.fault);
         } else {
-            int ok =
-                a->diag.fault == -1 || (a->diag.fault == SPALL_FAULT_CAGE && !a->diag.confident);
-            snprintf(what, sizeof what, "CWRU %d %s: no fault claimed (at most a weak cage line)",
-                     r->id, chan);
-            CHECK_TRUE(what, ok, a->diag.verdict);
+            /* a ball fault: a rolling-element verdict is right; any other class must not be
+             * confident (Smith & Randall 2015 grade record 118 not diagnosable) */
+            int ok = a->diag.fault == -1 || a->diag.fault == SPALL_FAULT_ELEMENT || !a->diag.confident;
+            snprintf(what, sizeof what, "CWRU %d %s: no confident wrong class", r->id, chan);
+            CHECK_TRUE(what, ok, a->diag.evidence);
+        }
+        if (r->want >= 0 && q < 0 && strcmp(chan, "DE") == 0) {
+            snprintf(what, sizeof what, "CWRU %d DE: the verdict is confident (clear in >= 2 methods)", r->id);
+            CHECK_INT(what, 1, a->diag.confident);
         }
         spall_analysis_free(a);
     }

@@ -32,6 +32,21 @@ typedef enum spall_fault_kind {
     SPALL_FAULT_COUNT = 4
 } spall_fault_kind;
 
+/* Graded evidence for one line family (chosen levels; docs/models.md "Fault diagnosis"). */
+typedef enum spall_evidence_level {
+    SPALL_EVIDENCE_ABSENT = 0, /* family p-value >= pfa_weak and the line rule not met        */
+    SPALL_EVIDENCE_WEAK = 1,   /* p < pfa_weak, or the line rule met without a clear family   */
+    SPALL_EVIDENCE_CLEAR = 2   /* p < pfa_clear, line rule met, modulation depth >= depth_min */
+} spall_evidence_level;
+
+/* The three diagnosis methods of Smith & Randall's CWRU benchmark (MSSP 64-65, 2015, 100-131). */
+typedef enum spall_method_kind {
+    SPALL_METHOD_KURTOGRAM = 0, /* envelope analysis of the band of largest spectral kurtosis   */
+    SPALL_METHOD_CPW = 1,       /* cepstral pre-whitening, squared-envelope spectrum, whole band */
+    SPALL_METHOD_BENCHMARK = 2, /* discrete components removed, kurtogram band, SES             */
+    SPALL_METHOD_COUNT = 3
+} spall_method_kind;
+
 /* How the demodulation band is chosen. */
 typedef enum spall_band_mode {
     SPALL_BAND_KURTOGRAM = 0, /* fast kurtogram maximum (default) */
@@ -45,7 +60,7 @@ typedef struct spall_diag_options {
     int nharm;            /* harmonics searched, 1..SPALL_DIAG_MAX_HARM   (4)                    */
     int min_harmonics;    /* harmonics (incl. the fundamental) to pass    (2)                    */
     double pfa;           /* false-alarm probability of one line search   (0.01)                 */
-    int prewhiten;        /* cepstral pre-whitening first, 0/1            (1)                    */
+    int prewhiten;        /* run the cepstral pre-whitening method (CPW), 0/1 (1)              */
     spall_band_mode band; /* band selection                               (SPALL_BAND_KURTOGRAM) */
     double band_lo;       /* fixed band low edge, Hz                      (0)                    */
     double band_hi;       /* fixed band high edge, Hz                     (0)                    */
@@ -55,6 +70,12 @@ typedef struct spall_diag_options {
                            frequency; < 0: off; not in fixed-band mode (0)                   */
     int filter_order;   /* Butterworth order of the demodulation band   (6, chosen)            */
     const char *window; /* SES window                                   ("hann")               */
+    double pfa_clear;   /* family p-value below which a family is clear (1e-4, chosen)         */
+    double pfa_weak;    /* family p-value below which a family is weak  (1e-2, chosen)         */
+    double depth_min;   /* least modulation depth of a clear family     (0.05, chosen)         */
+    double discrete_db; /* discrete-component threshold over the local median, dB (10, chosen) */
+    double floor_db;    /* instrument floor: white noise this far below the record's std, dB;
+                           0: none                                      (70, chosen)           */
 } spall_diag_options;
 
 /* One searched spectral line. */
@@ -67,6 +88,8 @@ typedef struct spall_line {
     double snr_db;        /* 20 log10(amp / median), dB                                 */
     double thr_db;        /* detection threshold for this window, dB                    */
     int found;            /* snr_db >= thr_db and not coincident with a shaft harmonic  */
+    double p;             /* P(noise alone gives a line this strong in the window); 1 when
+                             coincident with a shaft harmonic                           */
     int shaft_coincident; /* the window holds an integer multiple of the shaft rate    */
 } spall_line;
 
@@ -87,7 +110,17 @@ typedef struct spall_hypothesis {
     int sidebands_found; /* found sideband lines                                          */
     double score;        /* sum of (snr - thr) dB of found harmonics + 1/2 of sidebands    */
     int passed;          /* fundamental found and harmonics_found >= min_harmonics        */
-    int confident;       /* passed and the fundamental >= 6 dB above its threshold (chosen) */
+    int confident;       /* clear in >= 2 methods, no rival clear (combined diagnosis only) */
+    int nlines;          /* lines pooled into p_family                                     */
+    double p_family;     /* Fisher's pooled p-value of the family (harmonics, sidebands, BSF) */
+    double depth;        /* modulation depth: SES line / mean squared envelope (NaN: unknown) */
+    spall_evidence_level level; /* graded evidence (combined: over the methods)             */
+    int shallow;         /* significant family whose depth is below depth_min              */
+    int periodic;        /* combined: found by a method but absent once the discrete
+                            (periodic) components are removed: not fault evidence          */
+    int via_ftf;         /* element: carried by the cage-rate (FTF) modulation family       */
+    unsigned methods_clear; /* combined: bit m set when clear in method m                   */
+    unsigned methods_weak;  /* combined: bit m set when weak in method m                    */
 } spall_hypothesis;
 
 /* The verdict and the ranked hypotheses. */
@@ -97,7 +130,21 @@ typedef struct spall_diagnosis {
     int fault;                   /* spall_fault_kind of the verdict, -1: no fault detected */
     const char *verdict;         /* "outer race fault", ..., "no fault detected"          */
     int confident;               /* the verdict's hypothesis is confident (0 when none)   */
+    int cage_direct;             /* an FTF line stands in the raw amplitude spectrum        */
+    char evidence[768];          /* the evidence in words (terminal, summary.json, report) */
 } spall_diagnosis;
+
+/* One method's result. */
+typedef struct spall_method_result {
+    int ran;                 /* 0 when not run (CPW with prewhiten = 0)                    */
+    const char *name;        /* "kurtogram", "cpw", "benchmark"                            */
+    double band_lo, band_hi; /* demodulation band, Hz                                      */
+    double band_level;       /* kurtogram level of the band (-1 when not from it)          */
+    double band_kurtosis;    /* excess kurtosis of the band's analytic signal              */
+    double ses_mean;         /* mean squared envelope of the band (the SES's DC)           */
+    double *ses;             /* [nbins] squared-envelope spectrum (owned)                  */
+    spall_diagnosis diag;    /* this method's evidence (no combination rules)              */
+} spall_method_result;
 
 /* Everything the pipeline computed (heap object; arrays owned). */
 typedef struct spall_analysis {
@@ -116,11 +163,23 @@ typedef struct spall_analysis {
     double df;                 /* SES bin spacing fs/n, Hz                                  */
     double *ses;               /* [nbins] squared-envelope spectrum (owned)                 */
     spall_kurtogram_map kurtogram; /* the whole map (owned; nrows = 0 when not computed)  */
-    spall_diagnosis diag;          /* verdict and evidence                                      */
+    spall_diagnosis diag;          /* combined verdict and evidence                             */
+    spall_method_result method[SPALL_METHOD_COUNT]; /* each method's band, SES and evidence */
+    int primary;                   /* the method whose band, SES and map are the fields above */
+    double floor_rms;              /* standard deviation of the instrument floor added        */
+    double synchronous_fraction;   /* share of the record's energy periodic at the shaft or
+                                      cage period (removed for the benchmark method)          */
+    double discrete_fraction;      /* share of the rest in other discrete lines               */
 } spall_analysis;
 
 /* Set the defaults listed in spall_diag_options. */
 SPALL_API void spall_diag_options_init(spall_diag_options *o);
+
+/* Short name of a method ("kurtogram", "cpw", "benchmark"). */
+SPALL_API const char *spall_method_name(spall_method_kind m);
+
+/* "clear", "weak" or "absent". */
+SPALL_API const char *spall_evidence_name(spall_evidence_level l);
 
 /* Short name of a fault kind ("outer race"). */
 SPALL_API const char *spall_fault_name(spall_fault_kind k);

@@ -154,6 +154,24 @@ SPALL_API void spall_whitener_free(spall_whitener *w);
  * Randall & Endo 2007). Bins with |X| = 0 are set to 0. y may equal x. */
 SPALL_API spall_status spall_whiten(spall_whitener *w, const double *x, double *y);
 
+/* Discrete-component removal by spectral editing (the deterministic/random separation step
+ * of Randall & Antoni 2011 fig. 27, done on the whole record's spectrum): every bin of the
+ * record's FFT whose magnitude exceeds thr_db over the local median of the magnitudes (a
+ * window of 2 floor(n / 800) + 1 bins, at least 65; chosen) is scaled down to that median,
+ * its phase kept. Periodic components of any period (shaft harmonics, gear mesh, varying
+ * compliance, a slip-free simulation's ball passes) are lines and go; the random and
+ * cyclostationary part (bearing-fault impacts with slip) is spread and stays. *removed, when
+ * not NULL, is the share of the record's energy (mean removed) taken out. y may equal x. */
+SPALL_API spall_status spall_discrete_remove(spall_whitener *w, const double *x, double thr_db,
+                                             double *y, double *removed);
+
+/* y = x less its part periodic at fundamental f0 (all harmonics below fs/2): the
+ * time-synchronous average at period 1/f0 removed, for any real period (no whole number of
+ * samples needed), by Hann-weighted harmonic estimates through Bluestein's chirp-z transform,
+ * two passes. The record must hold >= 2 periods. y may equal x. */
+SPALL_API spall_status spall_synchronous_remove(const double *x, size_t n, double fs, double f0,
+                                                double *y);
+
 /* ---------------------------------------------------------------- fast kurtogram */
 
 /* The whole kurtogram: rows of levels 0, 1, 1.6, 2, 2.6, ..., L (Antoni 2007 fig. 4). */

@@ -10,8 +10,14 @@
  * bin of its search window (M bins) exceeds the local median by the ratio r_T that M noise bins
  * all stay below with probability 1 - pfa:  r_T^2 = -log2(1 - (1 - pfa)^(1/M)). */
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
 
 #include "spall/diagnosis.h"
 
@@ -32,6 +38,24 @@ void spall_diag_options_init(spall_diag_options *o)
     o->filter_order = 6;
     o->highpass = 0.0;
     o->window = "hann";
+    o->pfa_clear = 1e-4;
+    o->pfa_weak = 1e-2;
+    o->depth_min = 0.05;
+    o->discrete_db = 10.0;
+    o->floor_db = 70.0;
+}
+
+static const char *const method_names[SPALL_METHOD_COUNT] = {"kurtogram", "cpw", "benchmark"};
+static const char *const level_names[3] = {"absent", "weak", "clear"};
+
+const char *spall_method_name(spall_method_kind m)
+{
+    return (m >= 0 && m < SPALL_METHOD_COUNT) ? method_names[m] : "none";
+}
+
+const char *spall_evidence_name(spall_evidence_level l)
+{
+    return (l >= 0 && l <= SPALL_EVIDENCE_CLEAR) ? level_names[l] : "absent";
 }
 
 static const char *const fault_names[SPALL_FAULT_COUNT] = {"cage", "outer race", "inner race",
@@ -57,6 +81,7 @@ typedef struct diag_ctx {
     double df;
     double fr; /* shaft rate for the coincidence rule */
     double pfa;
+    double dc;       /* mean squared envelope (the SES's DC); 0: unknown */
     double *scratch; /* median scratch [nbins] */
 } diag_ctx;
 
@@ -90,6 +115,7 @@ static void search_line(const diag_ctx *c, double centre, double hw, double mw, 
         if (k0 < 1 || k0 > (long)c->nbins - 2) {
             L->snr_db = -INFINITY;
             L->thr_db = INFINITY;
+            L->p = 1.0;
             return;
         }
     }
@@ -117,11 +143,29 @@ static void search_line(const diag_ctx *c, double centre, double hw, double mw, 
             if (fabs(L->f - m * c->fr) <= fabs(L->f - centre)) L->shaft_coincident = 1;
     }
     L->found = (L->snr_db >= L->thr_db) && !L->shaft_coincident;
+    /* P(the largest of M Rayleigh bins exceeds r median) = 1 - (1 - 2^(-r^2))^M */
+    L->p = 1.0;
+    if (!L->shaft_coincident && L->median > 0.0 && b > 0.0) {
+        double r = b / L->median, q = exp2(-r * r);
+        L->p = -expm1(M * log1p(-q));
+        if (!(L->p > 1e-300)) L->p = 1e-300;
+    }
+}
+
+/* Fisher's method: X = -2 sum ln p_i is chi-squared with 2k degrees of freedom under noise. */
+static double fisher_pool(const double *p, int k)
+{
+    if (k <= 0) return 1.0;
+    double X = 0.0;
+    for (int i = 0; i < k; i++) X -= 2.0 * log(p[i]);
+    double q = gsl_cdf_chisq_Q(X, 2.0 * k);
+    return q > 1e-300 ? q : 1e-300;
 }
 
 /* One hypothesis: harmonic k = 1 in f_kin (1 +- tol); harmonic k >= 2 around k f1 (f1 the
  * found fundamental, window k df/2 + 2 df, at most tol k f_kin) or around k f_kin (1 +- tol);
- * sidebands +- s around every found harmonic, window max(2 df, tol s). */
+ * sidebands +- s around every harmonic (at the peak found, else at k f_kin), window
+ * max(2 df, tol s); the BSF line for the element. grade() turns the lines into evidence. */
 static void eval_hypothesis(const diag_ctx *c, const spall_diag_options *o, spall_fault_kind kind,
                             double f_kin, double s, double f_extra, spall_hypothesis *h)
 {
@@ -131,6 +175,8 @@ static void eval_hypothesis(const diag_ctx *c, const spall_diag_options *o, spal
     h->key = fault_keys[kind];
     h->f_kin = f_kin;
     h->sb_spacing = s;
+    h->p_family = 1.0;
+    h->depth = NAN;
     double f_top = (double)(c->nbins - 2) * c->df;
     if (!(f_kin > 0.0) || f_kin * (1.0 + o->tol) >= f_top) return;
     double mw = 0.5 * f_kin; /* local-median half-width (chosen: half the fundamental) */
@@ -150,37 +196,128 @@ static void eval_hypothesis(const diag_ctx *c, const spall_diag_options *o, spal
             search_line(c, kk * f1, hw, mw, L);
         }
         if (k == 1 && L->found) f1 = L->f;
-        if (L->found) {
-            h->harmonics_found++;
-            h->score += L->snr_db - L->thr_db;
-            if (s > 0.0) {
-                double hw = fmax(2.0 * c->df, o->tol * s);
-                search_line(c, L->f - s, hw, mw, &h->sb_lo[k - 1]);
-                search_line(c, L->f + s, hw, mw, &h->sb_hi[k - 1]);
-                spall_line *sb[2] = {&h->sb_lo[k - 1], &h->sb_hi[k - 1]};
-                for (int j = 0; j < 2; j++)
-                    if (sb[j]->found) {
-                        h->sidebands_found++;
-                        h->score += 0.5 * (sb[j]->snr_db - sb[j]->thr_db);
-                    }
-            }
+        if (s > 0.0) {
+            double hw = fmax(2.0 * c->df, o->tol * s), fc = L->found ? L->f : L->f_expected;
+            search_line(c, fc - s, hw, mw, &h->sb_lo[k - 1]);
+            search_line(c, fc + s, hw, mw, &h->sb_hi[k - 1]);
         }
     }
-    int fundamental = h->harm[0].found;
     if (f_extra > 0.0 && f_extra * (1.0 + o->tol) < f_top) {
         h->has_extra = 1;
         search_line(c, f_extra, o->tol * f_extra, 0.5 * f_extra, &h->extra);
-        if (h->extra.found) {
-            h->harmonics_found++;
-            h->score += h->extra.snr_db - h->extra.thr_db;
-            fundamental = 1;
+    }
+}
+
+/* Frequencies (Hz) already explained by a stronger family, each with its tolerance. */
+#define SPALL_CLAIMS_MAX 1024
+typedef struct claims {
+    double f[SPALL_CLAIMS_MAX], tol[SPALL_CLAIMS_MAX];
+    int n;
+    double df;
+} claims;
+
+static int explained(const claims *cl, const spall_line *L)
+{
+    for (int i = 0; cl && i < cl->n; i++)
+        if (fabs(L->f - cl->f[i]) <= cl->tol[i]) return 1;
+    return 0;
+}
+
+static void claim(claims *cl, double f, double tol)
+{
+    if (cl->n < SPALL_CLAIMS_MAX && f > 0.0) {
+        cl->f[cl->n] = f;
+        cl->tol[cl->n++] = tol;
+    }
+}
+
+/* A family explains its found lines and, from its found fundamental f1, the lattice
+ * k f1 + m s (k = 1 .. nharm + 2, |m| <= 6, s the sideband spacing): an inner-race fault's
+ * spectrum holds k BPFI +- m f_shaft, and 2 BPFI - 6 f_shaft lies 2 % from 2xBSF on a 6205. */
+static void claim_lines(claims *cl, const spall_hypothesis *h)
+{
+    double df = cl->df;
+    for (int k = 0; k < h->nharm; k++) {
+        if (h->harm[k].found) claim(cl, h->harm[k].f, 1.5 * df);
+        if (h->sb_spacing > 0.0) {
+            if (h->sb_lo[k].found) claim(cl, h->sb_lo[k].f, 1.5 * df);
+            if (h->sb_hi[k].found) claim(cl, h->sb_hi[k].f, 1.5 * df);
         }
     }
-    h->passed = fundamental && h->harmonics_found >= o->min_harmonics;
-    double margin = h->harm[0].found ? h->harm[0].snr_db - h->harm[0].thr_db : -INFINITY;
-    if (h->has_extra && h->extra.found && h->extra.snr_db - h->extra.thr_db > margin)
-        margin = h->extra.snr_db - h->extra.thr_db;
-    h->confident = h->passed && margin >= 6.0;
+    if (h->has_extra && h->extra.found) claim(cl, h->extra.f, 1.5 * df);
+    if (!h->harm[0].found) return;
+    double f1 = h->harm[0].f, s = h->sb_spacing;
+    int mmax = s > 0.0 ? 6 : 0;
+    for (int k = 1; k <= h->nharm + 2; k++)
+        for (int m = -mmax; m <= mmax; m++)
+            claim(cl, k * f1 + m * s, (1.5 + 0.5 * k) * df + 0.005 * abs(m) * s);
+}
+
+/* Evidence of one family: every line's p-value pooled by Fisher's method into p_family (a
+ * line that a stronger family already explains counts as absent, p = 1); the modulation depth
+ * is the strongest first-order line (harmonic 1, or BSF) over the SES's DC; the level. */
+static void grade(const diag_ctx *c, const spall_diag_options *o, const claims *cl,
+                  spall_hypothesis *h)
+{
+    h->harmonics_found = h->sidebands_found = 0;
+    h->score = 0.0;
+    h->p_family = 1.0;
+    h->nlines = 0;
+    h->passed = 0;
+    h->shallow = 0;
+    h->level = SPALL_EVIDENCE_ABSENT;
+    if (h->nharm == 0) return;
+    double pl[3 * SPALL_DIAG_MAX_HARM + 1];
+    int np = 0, fund = 0;
+    double a1 = 0.0;
+#define LINE_P(L) (explained(cl, (L)) ? 1.0 : (L)->p)
+#define LINE_FOUND(L) ((L)->found && !explained(cl, (L)))
+    for (int k = 0; k < h->nharm; k++) {
+        const spall_line *L = &h->harm[k];
+        pl[np++] = LINE_P(L);
+        int fk = LINE_FOUND(L);
+        if (fk) {
+            h->harmonics_found++;
+            h->score += L->snr_db - L->thr_db;
+            if (k == 0) {
+                fund = 1;
+                a1 = L->amp;
+            }
+        }
+        if (h->sb_spacing > 0.0) {
+            const spall_line *sb[2] = {&h->sb_lo[k], &h->sb_hi[k]};
+            for (int j = 0; j < 2; j++) {
+                if (sb[j]->f_expected <= 0.0) continue; /* a sideband below 0 Hz */
+                pl[np++] = LINE_P(sb[j]);
+                if (LINE_FOUND(sb[j]) && fk) {
+                    h->sidebands_found++;
+                    h->score += 0.5 * (sb[j]->snr_db - sb[j]->thr_db);
+                }
+            }
+        }
+    }
+    if (h->has_extra) {
+        pl[np++] = LINE_P(&h->extra);
+        if (LINE_FOUND(&h->extra)) {
+            h->harmonics_found++;
+            h->score += h->extra.snr_db - h->extra.thr_db;
+            fund = 1;
+            if (h->extra.amp > a1) a1 = h->extra.amp;
+        }
+    }
+#undef LINE_P
+#undef LINE_FOUND
+    h->nlines = np;
+    h->p_family = fisher_pool(pl, np);
+    h->depth = c->dc > 0.0 && fund ? a1 / c->dc : (c->dc > 0.0 ? 0.0 : NAN);
+    h->passed = fund && h->harmonics_found >= o->min_harmonics;
+    int deep = !(h->depth < o->depth_min); /* NaN (unknown depth) passes */
+    if (h->passed && h->p_family < o->pfa_clear && deep) {
+        h->level = SPALL_EVIDENCE_CLEAR;
+    } else if (h->passed || h->p_family < o->pfa_weak) {
+        h->level = SPALL_EVIDENCE_WEAK;
+        h->shallow = h->passed && h->p_family < o->pfa_clear && !deep;
+    }
 }
 
 static spall_status check_options(const spall_diag_options *o)
@@ -195,11 +332,204 @@ static spall_status check_options(const spall_diag_options *o)
                            o->min_harmonics, o->nharm + 1);
     if (!(o->pfa > 0.0 && o->pfa < 0.5))
         return SPALL_ERROR(SPALL_ERANGE, "diagnosis pfa %g: need 0 < pfa < 0.5", o->pfa);
+    if (!(o->pfa_clear > 0.0 && o->pfa_clear <= o->pfa_weak && o->pfa_weak < 0.5))
+        return SPALL_ERROR(SPALL_ERANGE,
+                           "diagnosis pfa_clear %g, pfa_weak %g: need 0 < pfa_clear <= pfa_weak < 0.5",
+                           o->pfa_clear, o->pfa_weak);
+    if (!(o->depth_min >= 0.0 && o->depth_min < 2.0))
+        return SPALL_ERROR(SPALL_ERANGE, "diagnosis depth_min %g: need 0 <= depth_min < 2",
+                           o->depth_min);
+    if (!(o->floor_db >= 0.0 && o->floor_db <= 300.0))
+        return SPALL_ERROR(SPALL_ERANGE, "diagnosis floor_db %g: need 0 (off) .. 300 dB", o->floor_db);
+    if (!(o->discrete_db > 0.0 && o->discrete_db < 100.0))
+        return SPALL_ERROR(SPALL_ERANGE, "diagnosis discrete_db %g: need 0 < discrete_db < 100 dB",
+                           o->discrete_db);
     return SPALL_OK;
 }
 
-/* Steps: evaluate the four hypotheses, rank (passed first, then by score), verdict = best
- * passed hypothesis or "no fault detected". */
+/* Order of two hypotheses: level, then methods clear (combined only), then family p-value. */
+static int better(const spall_hypothesis *b, const spall_hypothesis *a)
+{
+    if (b->level != a->level) return b->level > a->level;
+    int cb = __builtin_popcount(b->methods_clear), ca = __builtin_popcount(a->methods_clear);
+    if (cb != ca) return cb > ca;
+    return b->p_family < a->p_family;
+}
+
+static void rank_hypotheses(spall_diagnosis *d)
+{
+    for (int i = 0; i < SPALL_FAULT_COUNT; i++) d->rank[i] = i;
+    for (int i = 1; i < SPALL_FAULT_COUNT; i++) { /* insertion sort, best first */
+        int v = d->rank[i], j = i;
+        while (j > 0 && better(&d->hyp[v], &d->hyp[d->rank[j - 1]])) {
+            d->rank[j] = d->rank[j - 1];
+            j--;
+        }
+        d->rank[j] = v;
+    }
+}
+
+/* A rolling-element defect is carried through the load zone at the cage rate, so an FTF
+ * family is element evidence (Randall & Antoni 2011 sec. 2); "cage fault" needs the cage's
+ * own symptom, an FTF line in the raw spectrum, and no direct element evidence (chosen rule). */
+static void element_reasoning(spall_diagnosis *d, int cage_direct)
+{
+    spall_hypothesis *E = &d->hyp[SPALL_FAULT_ELEMENT], *C = &d->hyp[SPALL_FAULT_CAGE];
+    int element_direct = E->level > SPALL_EVIDENCE_ABSENT;
+    if (C->level > E->level) {
+        E->level = C->level;
+        E->via_ftf = 1;
+        E->depth = C->depth;
+        if (C->p_family < E->p_family) E->p_family = C->p_family;
+    }
+    if (!cage_direct || element_direct) C->level = SPALL_EVIDENCE_ABSENT;
+}
+
+static void set_verdict(spall_diagnosis *d)
+{
+    rank_hypotheses(d);
+    const spall_hypothesis *best = &d->hyp[d->rank[0]];
+    int clear = best->level == SPALL_EVIDENCE_CLEAR;
+    d->fault = clear ? (int)best->kind : -1;
+    d->verdict = clear ? fault_verdicts[best->kind] : "no fault detected";
+}
+
+static spall_status diagnose_one(const double *ses, size_t nbins, double df, double dc,
+                                 const spall_freqs *f, const spall_diag_options *opt,
+                                 int cage_direct, spall_diagnosis *out)
+{
+    if (nbins < 16 || !(df > 0.0))
+        return SPALL_ERROR(SPALL_EINVAL,
+                           "envelope spectrum of %zu bins, df = %g Hz: need >= 16 bins, df > 0",
+                           nbins, df);
+    double fr = fabs(f->shaft - f->outer);
+    if (!(fr > 0.0) || !(f->bpfo > 0.0) || !(f->bpfi > 0.0))
+        return SPALL_ERROR(SPALL_EINVAL,
+                           "fault frequencies: shaft %g, BPFO %g, BPFI %g Hz: must be > 0", fr,
+                           f->bpfo, f->bpfi);
+    diag_ctx c = {ses, nbins, df, fr, opt->pfa, dc, malloc(nbins * sizeof(double))};
+    if (!c.scratch)
+        return SPALL_ERROR(SPALL_ENOMEM, "diagnosis scratch of %zu bins: out of memory (%zu bytes)",
+                           nbins, nbins * sizeof(double));
+    memset(out, 0, sizeof *out);
+    eval_hypothesis(&c, opt, SPALL_FAULT_CAGE, f->ftf, 0.0, 0.0, &out->hyp[SPALL_FAULT_CAGE]);
+    eval_hypothesis(&c, opt, SPALL_FAULT_OUTER, f->bpfo, 0.0, 0.0, &out->hyp[SPALL_FAULT_OUTER]);
+    eval_hypothesis(&c, opt, SPALL_FAULT_INNER, f->bpfi, fr, 0.0, &out->hyp[SPALL_FAULT_INNER]);
+    eval_hypothesis(&c, opt, SPALL_FAULT_ELEMENT, f->bsf2, f->ftf, f->bsf,
+                    &out->hyp[SPALL_FAULT_ELEMENT]);
+    /* explaining away: grade every family alone, then, strongest first, each family with the
+     * lines of the stronger (weak or clear) families taken out: the 3rd harmonic of 2xBSF on
+     * the 4th of BPFO is no evidence of an element defect (chosen rule) */
+    for (int k = 0; k < SPALL_FAULT_COUNT; k++) grade(&c, opt, NULL, &out->hyp[k]);
+    rank_hypotheses(out);
+    int order[SPALL_FAULT_COUNT];
+    memcpy(order, out->rank, sizeof order);
+    static __thread claims cl;
+    cl.n = 0;
+    cl.df = df;
+    for (int r = 0; r < SPALL_FAULT_COUNT; r++) {
+        spall_hypothesis *h = &out->hyp[order[r]];
+        if (r > 0) grade(&c, opt, &cl, h);
+        if (h->level > SPALL_EVIDENCE_ABSENT) claim_lines(&cl, h);
+    }
+    free(c.scratch);
+    element_reasoning(out, cage_direct);
+    out->cage_direct = cage_direct;
+    set_verdict(out);
+    return SPALL_OK;
+}
+
+/* ------------------------------------------------------------------ evidence in words */
+
+static void cat(char *buf, size_t cap, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void cat(char *buf, size_t cap, const char *fmt, ...)
+{
+    size_t len = strlen(buf);
+    if (len + 1 >= cap) return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf + len, cap - len, fmt, ap);
+    va_end(ap);
+}
+
+static void cat_methods(char *buf, size_t cap, unsigned mask)
+{
+    int first = 1;
+    for (int m = 0; m < SPALL_METHOD_COUNT; m++)
+        if (mask & (1u << m)) {
+            cat(buf, cap, "%s%s", first ? "" : ", ", method_names[m]);
+            first = 0;
+        }
+}
+
+static const char *family_word(const spall_hypothesis *h)
+{
+    static const char *const fam[SPALL_FAULT_COUNT] = {"FTF", "BPFO", "BPFI", "2xBSF"};
+    return h->via_ftf ? "cage-rate (FTF) modulation" : fam[h->kind];
+}
+
+/* The first-order line the family is described by: harmonic 1, or BSF when stronger. */
+static const spall_line *lead_line(const spall_hypothesis *h)
+{
+    if (h->has_extra && h->extra.found && (!h->harm[0].found || h->extra.snr_db > h->harm[0].snr_db))
+        return &h->extra;
+    return &h->harm[0];
+}
+
+static void describe(char *buf, size_t cap, const spall_diagnosis *d, int combined, double depth_min)
+{
+    buf[0] = '\0';
+    if (d->fault >= 0) {
+        const spall_hypothesis *h = &d->hyp[d->fault];
+        /* an element verdict carried by the FTF family is described by that family's lines */
+        const spall_hypothesis *hl = h->via_ftf ? &d->hyp[SPALL_FAULT_CAGE] : h;
+        const spall_line *L = lead_line(hl);
+        cat(buf, cap, "%s", d->verdict);
+        if (combined) cat(buf, cap, " (%s)", d->confident ? "confident" : "probable");
+        cat(buf, cap, ": %s family clear", family_word(h));
+        if (combined) {
+            cat(buf, cap, " in ");
+            cat_methods(buf, cap, h->methods_clear);
+            if (h->methods_weak) {
+                cat(buf, cap, ", weak in ");
+                cat_methods(buf, cap, h->methods_weak);
+            }
+        }
+        if (h->via_ftf)
+            cat(buf, cap, " (the defect carried through the load zone at the cage rate; no 2xBSF line)");
+        cat(buf, cap, " - %s line at %.2f Hz (kinematic %.2f Hz), %d harmonics, %d sidebands, SNR %.1f dB, "
+            "p %s %.1e, modulation depth %.2f",
+            L == &hl->extra ? "bsf" : hl->key, L->f, L->f_expected,
+            hl->harmonics_found, hl->sidebands_found, L->snr_db, h->p_family > 1e-300 ? "=" : "<",
+            h->p_family, h->depth);
+    } else {
+        cat(buf, cap, "no fault detected: no line family is clear");
+    }
+    /* the rest: weak, shallow and periodic families */
+    for (int r = 0; r < SPALL_FAULT_COUNT; r++) {
+        const spall_hypothesis *h = &d->hyp[d->rank[r]];
+        if ((int)h->kind == d->fault) continue;
+        if (h->kind == SPALL_FAULT_CAGE && d->hyp[SPALL_FAULT_ELEMENT].via_ftf) continue;
+        if (h->periodic) {
+            cat(buf, cap, "; periodic, not fault evidence: %s family (clear in ", family_word(h));
+            cat_methods(buf, cap, h->methods_clear);
+            cat(buf, cap, ", not once the discrete components are removed)");
+        } else if (h->level == SPALL_EVIDENCE_CLEAR) {
+            cat(buf, cap, "; also clear: %s family (p %s %.1e)", family_word(h),
+                h->p_family > 1e-300 ? "=" : "<", h->p_family);
+        } else if (h->level == SPALL_EVIDENCE_WEAK) {
+            cat(buf, cap, "; weak: %s family (p %s %.1e", family_word(h),
+                h->p_family > 1e-300 ? "=" : "<", h->p_family);
+            if (combined && h->methods_weak) {
+                cat(buf, cap, ", ");
+                cat_methods(buf, cap, h->methods_weak);
+            }
+            if (h->shallow) cat(buf, cap, ", modulation depth %.3f < %.2f: too shallow for impacts", h->depth, depth_min);
+            cat(buf, cap, ")");
+        }
+    }
+}
+
 spall_status spall_diagnose_spectrum(const double *ses, size_t nbins, double df,
                                      const spall_freqs *f, const spall_diag_options *opt,
                                      spall_diagnosis *out)
@@ -214,63 +544,212 @@ spall_status spall_diagnose_spectrum(const double *ses, size_t nbins, double df,
     }
     spall_status st = check_options(opt);
     if (st) return st;
-    if (nbins < 16 || !(df > 0.0))
-        return SPALL_ERROR(SPALL_EINVAL,
-                           "envelope spectrum of %zu bins, df = %g Hz: need >= 16 bins, df > 0",
-                           nbins, df);
-    double fr = fabs(f->shaft - f->outer);
-    if (!(fr > 0.0) || !(f->bpfo > 0.0) || !(f->bpfi > 0.0))
-        return SPALL_ERROR(SPALL_EINVAL,
-                           "fault frequencies: shaft %g, BPFO %g, BPFI %g Hz: must be > 0", fr,
-                           f->bpfo, f->bpfi);
-    diag_ctx c = {ses, nbins, df, fr, opt->pfa, malloc(nbins * sizeof(double))};
-    if (!c.scratch) return SPALL_ERROR(SPALL_ENOMEM, "diagnosis scratch of %zu bins", nbins);
-    memset(out, 0, sizeof *out);
-    eval_hypothesis(&c, opt, SPALL_FAULT_CAGE, f->ftf, 0.0, 0.0, &out->hyp[SPALL_FAULT_CAGE]);
-    eval_hypothesis(&c, opt, SPALL_FAULT_OUTER, f->bpfo, 0.0, 0.0, &out->hyp[SPALL_FAULT_OUTER]);
-    eval_hypothesis(&c, opt, SPALL_FAULT_INNER, f->bpfi, fr, 0.0, &out->hyp[SPALL_FAULT_INNER]);
-    eval_hypothesis(&c, opt, SPALL_FAULT_ELEMENT, f->bsf2, f->ftf, f->bsf,
-                    &out->hyp[SPALL_FAULT_ELEMENT]);
-    free(c.scratch);
-    for (int i = 0; i < SPALL_FAULT_COUNT; i++)
-        out->rank[i] = i;
-    for (int i = 1; i < SPALL_FAULT_COUNT; i++) { /* insertion sort: passed, then score */
-        int v = out->rank[i], j = i;
-        while (j > 0) {
-            const spall_hypothesis *a = &out->hyp[out->rank[j - 1]], *b = &out->hyp[v];
-            int better = (b->passed > a->passed) || (b->passed == a->passed && b->score > a->score);
-            if (!better) break;
-            out->rank[j] = out->rank[j - 1];
-            j--;
-        }
-        out->rank[j] = v;
-    }
-    const spall_hypothesis *best = &out->hyp[out->rank[0]];
-    out->fault = best->passed ? (int)best->kind : -1;
-    out->verdict = best->passed ? fault_verdicts[best->kind] : "no fault detected";
-    out->confident = best->passed ? best->confident : 0;
+    if ((st = diagnose_one(ses, nbins, df, 0.0, f, opt, 0, out))) return st;
+    describe(out->evidence, sizeof out->evidence, out, 0, opt->depth_min);
     return SPALL_OK;
+}
+
+/* Combination (chosen rules, docs/models.md): a family's level is its level in the benchmark
+ * method, the only one that removes the discrete (periodic) components before the envelope;
+ * a family clear in the kurtogram or CPW method but not in the benchmark method is periodic,
+ * not fault evidence. The verdict is the best clear family; it is confident when clear in
+ * >= 2 methods, not carried by the FTF family alone, and no rival family is clear. */
+static void combine(const spall_method_result *m, const spall_diag_options *opt, int cage_direct,
+                    spall_diagnosis *out)
+{
+    memset(out, 0, sizeof *out);
+    out->cage_direct = cage_direct;
+    int bench = m[SPALL_METHOD_BENCHMARK].ran;
+    for (int k = 0; k < SPALL_FAULT_COUNT; k++) {
+        unsigned mc = 0, mw = 0;
+        int rep = -1;
+        for (int j = 0; j < SPALL_METHOD_COUNT; j++) {
+            if (!m[j].ran) continue;
+            const spall_hypothesis *h = &m[j].diag.hyp[k];
+            if (h->level == SPALL_EVIDENCE_CLEAR) mc |= 1u << j;
+            if (h->level == SPALL_EVIDENCE_WEAK) mw |= 1u << j;
+            if (rep < 0 || h->level > m[rep].diag.hyp[k].level ||
+                (h->level == m[rep].diag.hyp[k].level && h->p_family < m[rep].diag.hyp[k].p_family))
+                rep = j;
+        }
+        spall_hypothesis *o = &out->hyp[k];
+        *o = m[rep].diag.hyp[k];
+        o->methods_clear = mc;
+        o->methods_weak = mw;
+        o->confident = 0;
+        o->periodic = 0;
+        /* the benchmark method, which removed the discrete components first, decides; a
+         * family clear elsewhere but not there is periodic content, not fault evidence */
+        if (bench) {
+            const spall_hypothesis *hb = &m[SPALL_METHOD_BENCHMARK].diag.hyp[k];
+            o->level = hb->level;
+            o->via_ftf = hb->via_ftf;
+            o->periodic = (mc & ~(1u << SPALL_METHOD_BENCHMARK)) && hb->level != SPALL_EVIDENCE_CLEAR;
+            if (o->periodic) o->level = SPALL_EVIDENCE_ABSENT;
+        }
+    }
+    set_verdict(out);
+    if (out->fault >= 0) {
+        spall_hypothesis *h = &out->hyp[out->fault];
+        int rival = 0;
+        for (int k = 0; k < SPALL_FAULT_COUNT; k++) {
+            if (k == out->fault || out->hyp[k].level != SPALL_EVIDENCE_CLEAR) continue;
+            /* a rival: another clear family with at least a quarter of the verdict's
+             * modulation depth (chosen; a far shallower one is a by-product of the strong
+             * family's spectrum, e.g. its combination lines) */
+            if (!(out->hyp[k].depth < 0.25 * h->depth)) rival = 1;
+        }
+        h->confident = __builtin_popcount(h->methods_clear) >= 2 && !h->via_ftf && !rival;
+        out->confident = h->confident;
+    }
+    describe(out->evidence, sizeof out->evidence, out, 1, opt->depth_min);
 }
 
 void spall_analysis_free(spall_analysis *a)
 {
     if (!a) return;
-    free(a->ses);
+    for (int m = 0; m < SPALL_METHOD_COUNT; m++) free(a->method[m].ses);
     spall_kurtogram_map_clear(&a->kurtogram);
     free(a);
 }
 
-/* Pipeline (Randall & Antoni 2011 fig. 27, without the order-tracking and discrete/random
- * separation steps, which need a tachometer or a long record):
- * 1. keep the first n' = spall_fft_good_size(n) samples (fast FFT lengths; n' >= 0.97 n
- *    for n >= 10^4), statistics of them;
- * 2. cepstral pre-whitening (opt->prewhiten);
- * 2b. high-pass at f_env = (nharm + 1) x the largest fault frequency (not for a fixed band;
- *    Bedrosian 1963: the envelope separates from the carrier only above the modulation band);
- * 3. band: fast kurtogram of the (whitened) record, maximum over bands of bandwidth >= min_bw,
- *    or the fixed band, or the whole band;
- * 4. squared-envelope spectrum of that band (FFT-domain Butterworth band, order filter_order);
- * 5. spall_diagnose_spectrum. */
+static double max_fault_freq(const spall_freqs *f)
+{
+    return fmax(fmax(f->bpfo, f->bpfi), fmax(f->bsf2, f->ftf));
+}
+
+/* Workspaces shared by the methods of one analysis. */
+typedef struct method_ws {
+    size_t n;
+    double fs;
+    spall_filter *flt;
+    spall_kurtogram *kg;
+    spall_envelope *env;
+    double *tmp; /* [n] */
+} method_ws;
+
+/* One method on the prepared record w (overwritten): high-pass (Bedrosian 1963: the envelope
+ * separates from the carrier only above the modulation band, so not for a fixed band), band
+ * (kurtogram / fixed / whole), SES, band kurtosis and the SES's DC, evidence. map: the
+ * kurtogram map when the band came from it (else left empty). */
+static spall_status run_method(method_ws *ws, spall_analysis *a, spall_method_kind kind,
+                               double *w, const spall_freqs *f, const spall_diag_options *opt,
+                               int cage_direct, spall_kurtogram_map *map)
+{
+    spall_status st;
+    spall_method_result *r = &a->method[kind];
+    double fs = ws->fs;
+    size_t nu = ws->n;
+    r->ran = 1;
+    r->name = method_names[kind];
+    r->band_level = -1.0;
+    spall_band_mode mode = opt->band;
+    if (kind == SPALL_METHOD_CPW && mode == SPALL_BAND_KURTOGRAM) mode = SPALL_BAND_FULL;
+    double fm = max_fault_freq(f);
+    a->highpass = 0.0;
+    if (mode != SPALL_BAND_FIXED && opt->highpass >= 0.0) {
+        double hp = opt->highpass > 0.0 ? opt->highpass : (double)(opt->nharm + 1) * fm;
+        if (hp > 0.0 && hp < 0.25 * fs) {
+            if ((st = spall_filter_bandpass(ws->flt, w, fs, hp, 0.5 * fs, opt->filter_order, w)))
+                return st;
+            a->highpass = hp;
+        }
+    }
+    switch (mode) {
+    case SPALL_BAND_KURTOGRAM: {
+        double min_bw = opt->min_bw;
+        if (min_bw <= 0.0) {
+            min_bw = (double)(opt->nharm + 1) * fm;
+            if (min_bw > 0.5 * fs) min_bw = 0.5 * fs;
+        }
+        spall_kurtogram_pick p;
+        if ((st = spall_kurtogram_compute(ws->kg, w, fs, min_bw, &p)) ||
+            (map && (st = spall_kurtogram_map_copy(spall_kurtogram_get_map(ws->kg), map))))
+            return st;
+        r->band_lo = fmax(a->highpass, p.fc - 0.5 * p.bw);
+        r->band_hi = fmin(0.5 * fs, p.fc + 0.5 * p.bw);
+        r->band_level = p.level;
+        break;
+    }
+    case SPALL_BAND_FIXED:
+        if (!(opt->band_lo >= 0.0 && opt->band_hi > opt->band_lo && opt->band_hi <= 0.5 * fs))
+            return SPALL_ERROR(SPALL_ERANGE, "fixed band [%g, %g] Hz: need 0 <= lo < hi <= fs/2 = %g",
+                               opt->band_lo, opt->band_hi, 0.5 * fs);
+        r->band_lo = opt->band_lo;
+        r->band_hi = opt->band_hi;
+        break;
+    case SPALL_BAND_FULL:
+        r->band_lo = a->highpass;
+        r->band_hi = 0.5 * fs;
+        break;
+    default:
+        return SPALL_ERROR(SPALL_EINVAL, "band mode %d: use kurtogram (0), fixed (1) or full (2)",
+                           (int)opt->band);
+    }
+    r->ses = malloc(a->nbins * sizeof *r->ses);
+    if (!r->ses)
+        return SPALL_ERROR(SPALL_ENOMEM, "envelope spectrum of %zu bins: out of memory (%zu bytes)",
+                           a->nbins, a->nbins * sizeof *r->ses);
+    double lo = r->band_lo, hi = r->band_hi;
+    if (lo <= 0.0 && hi >= 0.5 * fs) lo = hi = 0.0; /* whole band */
+    if (lo <= 0.0 && hi > 0.0) lo = 0.0;
+    if ((st = spall_envelope_spectrum(ws->env, w, fs, lo, hi, opt->filter_order, 1, r->ses)))
+        return st;
+    /* band kurtosis of the analytic band signal z: E|z|^4 / (E|z|^2)^2 - 2 (0 for complex
+     * Gaussian noise, -1 for a tone, > 0 for impacts; Antoni 2006 MSSP 20:282-307); E|z|^2 is
+     * the DC of the squared envelope, the reference of the modulation depth */
+    if ((st = spall_envelope_compute(ws->env, w, fs, lo, hi, opt->filter_order, ws->tmp))) return st;
+    double m2 = 0.0, m4 = 0.0;
+    for (size_t i = 0; i < nu; i++) {
+        double p2 = ws->tmp[i] * ws->tmp[i];
+        m2 += p2;
+        m4 += p2 * p2;
+    }
+    m2 /= (double)nu;
+    m4 /= (double)nu;
+    r->band_kurtosis = m2 > 0.0 ? m4 / (m2 * m2) - 2.0 : 0.0;
+    r->ses_mean = m2;
+    return diagnose_one(r->ses, a->nbins, a->df, m2, f, opt, cage_direct, &r->diag);
+}
+
+/* The cage's own symptom: an FTF line in the raw amplitude spectrum (CFAR, pfa_clear). */
+static spall_status cage_line(const double *x, size_t n, double fs, const spall_freqs *f,
+                              const spall_diag_options *opt, int *direct)
+{
+    *direct = 0;
+    spall_spectrum *sp = NULL;
+    size_t nb = n / 2 + 1;
+    double *amp = malloc(nb * sizeof *amp), *scr = malloc(nb * sizeof *scr);
+    spall_status st = SPALL_OK;
+    if (!amp || !scr) {
+        st = SPALL_ERROR(SPALL_ENOMEM, "spectrum of %zu samples: out of memory", n);
+        goto done;
+    }
+    if ((st = spall_spectrum_create(n, "hann", &sp)) || (st = spall_spectrum_amplitude(sp, x, amp)))
+        goto done;
+    diag_ctx c = {amp, nb, fs / (double)n, fabs(f->shaft - f->outer), opt->pfa, 0.0, scr};
+    spall_line L;
+    if (f->ftf * (1.0 + opt->tol) < 0.5 * fs) {
+        search_line(&c, f->ftf, opt->tol * f->ftf, 0.5 * f->ftf, &L);
+        *direct = L.found && L.p < opt->pfa_clear;
+    }
+done:
+    spall_spectrum_free(sp);
+    free(amp);
+    free(scr);
+    return st;
+}
+
+/* Pipeline (Randall & Antoni 2011 fig. 27; Smith & Randall 2015's three methods):
+ * 1. keep the last n' = spall_fft_good_size(n) samples (fast FFT lengths; n' >= 0.97 n for
+ *    n >= 10^4), statistics of them;
+ * 2. the cage's own symptom in the raw spectrum (for the element/cage rule);
+ * 3. method "kurtogram": the record, high-passed, band of largest spectral kurtosis, SES;
+ *    method "cpw": cepstral pre-whitening, high-passed, whole band, SES (opt->prewhiten);
+ *    method "benchmark": the parts periodic at the shaft and cage periods removed
+ *    (synchronous removal), then every other discrete line (spectral editing), high-passed,
+ *    kurtogram band, SES;
+ * 4. graded evidence per method, combined into one verdict. */
 spall_status spall_analysis_run(const double *x, size_t n, double fs, const spall_freqs *f,
                                 const spall_diag_options *opt, spall_analysis **out)
 {
@@ -290,19 +769,23 @@ spall_status spall_analysis_run(const double *x, size_t n, double fs, const spal
     size_t nu = spall_fft_good_size(n);
     if (nu < 4096)
         return SPALL_ERROR(SPALL_EINVAL, "record of %zu samples: the analysis needs >= 4096", n);
+    const double *x0 = x + (n - nu);
     for (size_t i = 0; i < nu; i++)
-        if (!isfinite(x[i]))
-            return SPALL_ERROR(SPALL_EINVAL, "sample %zu is %g: the record must be finite", i,
-                               x[i]);
+        if (!isfinite(x0[i]))
+            return SPALL_ERROR(SPALL_EINVAL, "sample %zu is %g: the record must be finite",
+                               n - nu + i, x0[i]);
 
     spall_analysis *a = calloc(1, sizeof *a);
     double *w = malloc(nu * sizeof *w);
     spall_whitener *wh = NULL;
-    spall_kurtogram *kg = NULL;
-    spall_envelope *env = NULL;
-    spall_filter *flt = NULL;
-    if (!a || !w) {
-        st = SPALL_ERROR(SPALL_ENOMEM, "analysis of %zu samples", nu);
+    spall_kurtogram_map maps[SPALL_METHOD_COUNT];
+    memset(maps, 0, sizeof maps);
+    method_ws ws = {nu, fs, NULL, NULL, NULL, malloc(nu * sizeof(double))};
+    double *xf = malloc(nu * sizeof *xf);
+    const double *xs = xf;
+    if (!a || !w || !ws.tmp || !xf) {
+        st = SPALL_ERROR(SPALL_ENOMEM, "analysis of %zu samples: out of memory (%zu bytes asked)", nu,
+                         2 * nu * sizeof(double));
         goto fail;
     }
     a->fs = fs;
@@ -310,115 +793,115 @@ spall_status spall_analysis_run(const double *x, size_t n, double fs, const spal
     a->n = nu;
     a->nbins = nu / 2 + 1;
     a->df = fs / (double)nu;
-    a->band_level = -1.0;
     a->band_mode = opt->band;
-    if ((st = spall_stats_compute(x, nu, &a->stats))) goto fail;
-    memcpy(w, x, nu * sizeof *w);
+    if ((st = spall_stats_compute(x0, nu, &a->stats))) goto fail;
+    /* the instrument floor: white Gaussian noise opt->floor_db below the record's standard
+     * deviation (fixed seed), so that content below any measurement chain's dynamic range
+     * (a noise-free simulation's round-off, its integrator's step pattern) cannot be picked as
+     * a band or a line; far below the noise of every measured record */
+    memcpy(xf, x0, nu * sizeof *xf);
+    a->floor_rms = 0.0;
+    if (opt->floor_db > 0.0 && a->stats.std > 0.0) {
+        gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+        if (!rng) {
+            st = SPALL_ERROR(SPALL_ENOMEM, "noise floor generator: out of memory");
+            goto fail;
+        }
+        gsl_rng_set(rng, 1);
+        a->floor_rms = a->stats.std * pow(10.0, -opt->floor_db / 20.0);
+        for (size_t i = 0; i < nu; i++) xf[i] += gsl_ran_gaussian_ziggurat(rng, a->floor_rms);
+        gsl_rng_free(rng);
+    }
+    int L = opt->kurtogram_levels;
+    if (L <= 0) {
+        L = 7;
+        while (L > 1 && nu / ((size_t)1 << L) < 64) L--;
+    }
+    if ((st = spall_filter_create(nu, &ws.flt)) || (st = spall_envelope_create(nu, opt->window, &ws.env)) ||
+        (st = spall_whitener_create(nu, &wh)) ||
+        (opt->band == SPALL_BAND_KURTOGRAM && (st = spall_kurtogram_create(nu, L, &ws.kg))))
+        goto fail;
+    for (size_t i = 0; i < nu; i++) w[i] = xs[i] - a->stats.mean;
+    int cage_direct = 0;
+    if ((st = cage_line(w, nu, fs, f, opt, &cage_direct))) goto fail;
+    double hp = 0.0;
+    /* kurtogram */
+    if ((st = run_method(&ws, a, SPALL_METHOD_KURTOGRAM, w, f, opt, cage_direct,
+                         &maps[SPALL_METHOD_KURTOGRAM])))
+        goto fail;
+    hp = a->highpass;
+    /* cpw */
     if (opt->prewhiten) {
-        if ((st = spall_whitener_create(nu, &wh)) || (st = spall_whiten(wh, w, w))) goto fail;
+        if ((st = spall_whiten(wh, xs, w)) ||
+            (st = run_method(&ws, a, SPALL_METHOD_CPW, w, f, opt, cage_direct, NULL)))
+            goto fail;
         a->prewhitened = 1;
     }
-    /* Bedrosian's product theorem: the Hilbert envelope recovers the modulation only when the
-     * carrier band lies above the modulation band. Envelope lines are analysed up to
-     * f_env = (nharm + 1) x the largest fault frequency, so for the kurtogram and whole-band
-     * modes the record is high-passed at f_env first (a fixed band is the user's choice). */
-    a->highpass = 0.0;
-    if (opt->band != SPALL_BAND_FIXED && opt->highpass >= 0.0) {
-        double fm = fmax(fmax(f->bpfo, f->bpfi), fmax(f->bsf2, f->ftf));
-        double hp = opt->highpass > 0.0 ? opt->highpass : (double)(opt->nharm + 1) * fm;
-        if (hp > 0.0 && hp < 0.25 * fs) {
-            if ((st = spall_filter_create(nu, &flt)) ||
-                (st = spall_filter_bandpass(flt, w, fs, hp, 0.5 * fs, opt->filter_order, w)))
+    /* benchmark: the parts periodic at the shaft period and at the cage period (whose
+     * harmonics hold the ball-pass rate Z f_c, where varying compliance lives) go first, by
+     * synchronous removal at the kinematic periods; then every other discrete line */
+    for (size_t i = 0; i < nu; i++) w[i] = xs[i] - a->stats.mean;
+    {
+        /* BPFO = Z f_c exactly in the kinematics, not always in published multipliers */
+        double e0 = 0.0, e1 = 0.0, fper[3] = {fabs(f->shaft - f->outer), f->ftf, f->bpfo};
+        for (size_t i = 0; i < nu; i++) e0 += w[i] * w[i];
+        for (int q = 0; q < 3; q++)
+            if (fper[q] > 0.0 && fper[q] * (double)nu / fs >= 2.0 &&
+                (st = spall_synchronous_remove(w, nu, fs, fper[q], w)))
                 goto fail;
-            a->highpass = hp;
-        }
+        for (size_t i = 0; i < nu; i++) e1 += w[i] * w[i];
+        a->synchronous_fraction = e0 > 0.0 ? 1.0 - e1 / e0 : 0.0;
     }
-    switch (opt->band) {
-    case SPALL_BAND_KURTOGRAM: {
-        int L = opt->kurtogram_levels;
-        if (L <= 0) {
-            L = 7;
-            while (L > 1 && nu / ((size_t)1 << L) < 64)
-                L--;
-        }
-        double min_bw = opt->min_bw;
-        if (min_bw <= 0.0) {
-            double fm = fmax(fmax(f->bpfo, f->bpfi), fmax(f->bsf2, f->ftf));
-            min_bw = (double)(opt->nharm + 1) * fm;
-            if (min_bw > 0.5 * fs) min_bw = 0.5 * fs;
-        }
-        spall_kurtogram_pick p;
-        if ((st = spall_kurtogram_create(nu, L, &kg)) ||
-            (st = spall_kurtogram_compute(kg, w, fs, min_bw, &p)) ||
-            (st = spall_kurtogram_map_copy(spall_kurtogram_get_map(kg), &a->kurtogram)))
-            goto fail;
-        a->band_lo = p.fc - 0.5 * p.bw;
-        a->band_hi = p.fc + 0.5 * p.bw;
-        if (a->band_lo < 0.0) a->band_lo = 0.0;
-        if (a->band_hi > 0.5 * fs) a->band_hi = 0.5 * fs;
-        a->band_level = p.level;
-        break;
-    }
-    case SPALL_BAND_FIXED:
-        if (!(opt->band_lo >= 0.0 && opt->band_hi > opt->band_lo && opt->band_hi <= 0.5 * fs)) {
-            st = SPALL_ERROR(SPALL_ERANGE, "fixed band [%g, %g] Hz: need 0 <= lo < hi <= fs/2 = %g",
-                             opt->band_lo, opt->band_hi, 0.5 * fs);
-            goto fail;
-        }
-        a->band_lo = opt->band_lo;
-        a->band_hi = opt->band_hi;
-        break;
-    case SPALL_BAND_FULL:
-        a->band_lo = 0.0;
-        a->band_hi = 0.5 * fs;
-        break;
-    default:
-        st = SPALL_ERROR(SPALL_EINVAL, "band mode %d: use kurtogram (0), fixed (1) or full (2)",
-                         (int)opt->band);
+    if ((st = spall_discrete_remove(wh, w, opt->discrete_db, w, &a->discrete_fraction)) ||
+        (st = run_method(&ws, a, SPALL_METHOD_BENCHMARK, w, f, opt, cage_direct,
+                         &maps[SPALL_METHOD_BENCHMARK])))
         goto fail;
-    }
-    a->band_fc = 0.5 * (a->band_lo + a->band_hi);
-    a->band_bw = a->band_hi - a->band_lo;
-    a->ses = malloc(a->nbins * sizeof *a->ses);
-    if (!a->ses) {
-        st = SPALL_ERROR(SPALL_ENOMEM, "envelope spectrum of %zu bins", a->nbins);
-        goto fail;
-    }
-    {
-        double lo = a->band_lo, hi = a->band_hi;
-        if (lo <= 0.0 && hi >= 0.5 * fs) lo = hi = 0.0; /* whole band */
-        if ((st = spall_envelope_create(nu, opt->window, &env)) ||
-            (st = spall_envelope_spectrum(env, w, fs, lo, hi, opt->filter_order, 1, a->ses)))
-            goto fail;
-    }
-    {
-        /* band kurtosis of the analytic band signal z: E|z|^4 / (E|z|^2)^2 - 2 (0 for complex
-         * Gaussian noise, -1 for a tone, > 0 for impacts; Antoni 2006 MSSP 20:282-307) */
-        double lo = a->band_lo, hi = a->band_hi, m2 = 0.0, m4 = 0.0;
-        if (lo <= 0.0 && hi >= 0.5 * fs) lo = hi = 0.0;
-        if ((st = spall_envelope_compute(env, w, fs, lo, hi, opt->filter_order, w))) goto fail;
-        for (size_t i = 0; i < nu; i++) {
-            double p2 = w[i] * w[i];
-            m2 += p2;
-            m4 += p2 * p2;
+    a->highpass = hp;
+    combine(a->method, opt, cage_direct, &a->diag);
+    /* the primary method: the one whose evidence carried the verdict (lowest p among those
+     * where it is clear), else the benchmark method */
+    int prim = SPALL_METHOD_BENCHMARK;
+    if (a->diag.fault >= 0) {
+        double best = INFINITY;
+        for (int m = 0; m < SPALL_METHOD_COUNT; m++) {
+            const spall_hypothesis *h = &a->method[m].diag.hyp[a->diag.fault];
+            if (a->method[m].ran && h->level == SPALL_EVIDENCE_CLEAR && h->p_family < best) {
+                best = h->p_family;
+                prim = m;
+            }
         }
-        m2 /= (double)nu;
-        m4 /= (double)nu;
-        a->band_kurtosis = m2 > 0.0 ? m4 / (m2 * m2) - 2.0 : 0.0;
     }
-    if ((st = spall_diagnose_spectrum(a->ses, a->nbins, a->df, f, opt, &a->diag))) goto fail;
-    spall_envelope_free(env);
-    spall_filter_free(flt);
-    spall_kurtogram_free(kg);
+    a->primary = prim;
+    const spall_method_result *pr = &a->method[prim];
+    a->ses = pr->ses;
+    a->band_lo = pr->band_lo;
+    a->band_hi = pr->band_hi;
+    a->band_fc = 0.5 * (pr->band_lo + pr->band_hi);
+    a->band_bw = pr->band_hi - pr->band_lo;
+    a->band_level = pr->band_level;
+    a->band_kurtosis = pr->band_kurtosis;
+    a->band_mode = prim == SPALL_METHOD_CPW && opt->band == SPALL_BAND_KURTOGRAM ? SPALL_BAND_FULL : opt->band;
+    int mapm = maps[prim].nrows > 0 ? prim : SPALL_METHOD_BENCHMARK;
+    a->kurtogram = maps[mapm];
+    memset(&maps[mapm], 0, sizeof maps[mapm]);
+    for (int m = 0; m < SPALL_METHOD_COUNT; m++) spall_kurtogram_map_clear(&maps[m]);
+    spall_envelope_free(ws.env);
+    spall_filter_free(ws.flt);
+    spall_kurtogram_free(ws.kg);
     spall_whitener_free(wh);
+    free(ws.tmp);
+    free(xf);
     free(w);
     *out = a;
     return SPALL_OK;
 fail:
-    spall_envelope_free(env);
-    spall_filter_free(flt);
-    spall_kurtogram_free(kg);
+    for (int m = 0; m < SPALL_METHOD_COUNT; m++) spall_kurtogram_map_clear(&maps[m]);
+    spall_envelope_free(ws.env);
+    spall_filter_free(ws.flt);
+    spall_kurtogram_free(ws.kg);
     spall_whitener_free(wh);
+    free(ws.tmp);
+    free(xf);
     free(w);
     spall_analysis_free(a);
     return st;

@@ -201,14 +201,7 @@ int cmd_analyze(int argc, char **argv)
     if (!quiet && !json) {
         printf("spall analyze: %s, channel %s, %zu samples at %g Hz, %g rpm, bearing %s -> %s\n", input,
                rec->channel, rec->n, fs, rpm, b.name, out);
-        if (dg.fault >= 0) {
-            const spall_hypothesis *h = &dg.hyp[dg.fault];
-            printf("  verdict: %s%s — %s line at %.2f Hz (kinematic %.2f), %d harmonics, %d sidebands, SNR %.1f dB\n",
-                   dg.verdict, dg.confident ? "" : " (weak evidence)", h->key, h->harm[0].f, h->f_kin,
-                   h->harmonics_found, h->sidebands_found, h->harm[0].snr_db);
-        } else {
-            printf("  verdict: %s\n", dg.verdict);
-        }
+        printf("  verdict: %s\n", dg.evidence);
     }
     goto done;
 fail:

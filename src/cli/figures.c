@@ -55,38 +55,73 @@ void cli_figs_report(const cli_figs *F, spall_report *r)
     for (size_t i = 0; r && i < F->n; i++) spall_report_figure(r, F->name[i], F->formats, F->caption[i]);
 }
 
-cJSON *cli_diagnosis_json(const spall_diagnosis *dg)
+static cJSON *line_json(const spall_line *L, int order)
+{
+    cJSON *l = cJSON_CreateObject();
+    if (order > 0) cJSON_AddNumberToObject(l, "order", order);
+    cli_json_num(l, "expected_hz", L->f_expected);
+    cli_json_num(l, "peak_hz", L->f);
+    cli_json_num(l, "amplitude", L->amp);
+    cli_json_num(l, "snr_db", L->snr_db);
+    cli_json_num(l, "threshold_db", L->thr_db);
+    cli_json_num(l, "p_value", L->p);
+    cJSON_AddBoolToObject(l, "found", L->found);
+    if (L->shaft_coincident) cJSON_AddBoolToObject(l, "shaft_coincident", 1);
+    return l;
+}
+
+static void methods_json(cJSON *e, const char *key, unsigned mask)
+{
+    cJSON *arr = cJSON_AddArrayToObject(e, key);
+    for (int m = 0; m < SPALL_METHOD_COUNT; m++)
+        if (mask & (1u << m)) cJSON_AddItemToArray(arr, cJSON_CreateString(spall_method_name(m)));
+}
+
+cJSON *cli_diagnosis_json(const spall_diagnosis *dg, int combined)
 {
     cJSON *o = cJSON_CreateObject();
     cJSON_AddStringToObject(o, "verdict", dg->verdict ? dg->verdict : "no fault detected");
     cJSON_AddStringToObject(o, "fault", dg->fault >= 0 ? dg->hyp[dg->fault].key : "none");
-    cJSON_AddBoolToObject(o, "confident", dg->confident);
+    if (combined) cJSON_AddBoolToObject(o, "confident", dg->confident);
+    cJSON_AddStringToObject(o, "evidence", dg->evidence);
+    cJSON_AddBoolToObject(o, "cage_line_in_raw_spectrum", dg->cage_direct);
     cJSON *arr = cJSON_AddArrayToObject(o, "ranked");
     for (int i = 0; i < SPALL_FAULT_COUNT; i++) {
         const spall_hypothesis *h = &dg->hyp[dg->rank[i]];
         cJSON *e = cJSON_CreateObject();
         cJSON_AddStringToObject(e, "hypothesis", h->name);
         cJSON_AddStringToObject(e, "line", h->key);
+        cJSON_AddStringToObject(e, "level", spall_evidence_name(h->level));
+        cli_json_num(e, "p_family", h->p_family);
+        cJSON_AddNumberToObject(e, "lines_pooled", h->nlines);
+        cli_json_num(e, "modulation_depth", h->depth);
         cli_json_num(e, "kinematic_hz", h->f_kin);
         cli_json_num(e, "score", h->score);
         cJSON_AddBoolToObject(e, "passed", h->passed);
-        cJSON_AddBoolToObject(e, "confident", h->confident);
+        if (combined) {
+            cJSON_AddBoolToObject(e, "confident", h->confident);
+            cJSON_AddBoolToObject(e, "periodic", h->periodic);
+            methods_json(e, "clear_in", h->methods_clear);
+            methods_json(e, "weak_in", h->methods_weak);
+        }
+        if (h->shallow) cJSON_AddBoolToObject(e, "shallow", 1);
+        if (h->kind == SPALL_FAULT_ELEMENT) cJSON_AddBoolToObject(e, "via_ftf_family", h->via_ftf);
         cJSON_AddNumberToObject(e, "harmonics_found", h->harmonics_found);
         cJSON_AddNumberToObject(e, "sidebands_found", h->sidebands_found);
         cli_json_num(e, "sideband_spacing_hz", h->sb_spacing);
         cJSON *hs = cJSON_AddArrayToObject(e, "harmonics");
-        for (int k = 0; k < h->nharm; k++) {
-            const spall_line *L = &h->harm[k];
-            cJSON *l = cJSON_CreateObject();
-            cJSON_AddNumberToObject(l, "order", k + 1);
-            cli_json_num(l, "expected_hz", L->f_expected);
-            cli_json_num(l, "peak_hz", L->f);
-            cli_json_num(l, "amplitude", L->amp);
-            cli_json_num(l, "snr_db", L->snr_db);
-            cli_json_num(l, "threshold_db", L->thr_db);
-            cJSON_AddBoolToObject(l, "found", L->found);
-            cJSON_AddItemToArray(hs, l);
+        for (int k = 0; k < h->nharm; k++) cJSON_AddItemToArray(hs, line_json(&h->harm[k], k + 1));
+        if (h->sb_spacing > 0.0) {
+            cJSON *sb = cJSON_AddArrayToObject(e, "sidebands");
+            for (int k = 0; k < h->nharm; k++) {
+                cJSON *pair = cJSON_CreateObject();
+                cJSON_AddNumberToObject(pair, "order", k + 1);
+                cJSON_AddItemToObject(pair, "lower", line_json(&h->sb_lo[k], 0));
+                cJSON_AddItemToObject(pair, "upper", line_json(&h->sb_hi[k], 0));
+                cJSON_AddItemToArray(sb, pair);
+            }
         }
+        if (h->has_extra) cJSON_AddItemToObject(e, "bsf_line", line_json(&h->extra, 0));
         cJSON_AddItemToArray(arr, e);
     }
     return o;
@@ -180,6 +215,7 @@ spall_status cli_analysis(const double *x, size_t n, double fs, const char *chan
     cli_json_num(s, "kurtosis", a->stats.kurtosis);
     cli_json_num(s, "skewness", a->stats.skewness);
     cJSON *band = cJSON_AddObjectToObject(o, "demodulation_band");
+    cJSON_AddStringToObject(band, "method", spall_method_name(a->primary));
     cJSON_AddStringToObject(band, "chosen_by", a->band_mode == SPALL_BAND_KURTOGRAM ? "kurtogram"
                                                : a->band_mode == SPALL_BAND_FIXED ? "fixed" : "full");
     cli_json_num(band, "low_hz", a->band_lo);
@@ -190,7 +226,25 @@ spall_status cli_analysis(const double *x, size_t n, double fs, const char *chan
     cli_json_num(band, "kurtosis", a->band_kurtosis);
     cJSON_AddBoolToObject(o, "prewhitened", a->prewhitened);
     cli_json_num(o, "highpass_hz", a->highpass);
-    cJSON_AddItemToObject(o, "diagnosis", cli_diagnosis_json(&a->diag));
+    cli_json_num(o, "instrument_floor_rms", a->floor_rms);
+    cli_json_num(o, "synchronous_energy_fraction", a->synchronous_fraction);
+    cli_json_num(o, "discrete_energy_fraction", a->discrete_fraction);
+    cJSON_AddStringToObject(o, "primary_method", spall_method_name(a->primary));
+    cJSON_AddItemToObject(o, "diagnosis", cli_diagnosis_json(&a->diag, 1));
+    cJSON *ms = cJSON_AddArrayToObject(o, "methods");
+    for (int mi = 0; mi < SPALL_METHOD_COUNT; mi++) {
+        const spall_method_result *mr = &a->method[mi];
+        if (!mr->ran) continue;
+        cJSON *mj = cJSON_CreateObject();
+        cJSON_AddStringToObject(mj, "method", mr->name);
+        cli_json_num(mj, "band_low_hz", mr->band_lo);
+        cli_json_num(mj, "band_high_hz", mr->band_hi);
+        cli_json_num(mj, "kurtogram_level", mr->band_level);
+        cli_json_num(mj, "band_kurtosis", mr->band_kurtosis);
+        cli_json_num(mj, "ses_mean", mr->ses_mean);
+        cJSON_AddItemToObject(mj, "diagnosis", cli_diagnosis_json(&mr->diag, 0));
+        cJSON_AddItemToArray(ms, mj);
+    }
     if (diag_out) *diag_out = a->diag;
     if (F) {
         const spall_kurtogram_map *km = &a->kurtogram;
@@ -355,50 +409,85 @@ static const char *jstro(const cJSON *o, const char *k, const char *def)
     return v ? v : def;
 }
 
-static void report_diagnosis_json(spall_report *r, const cJSON *dg)
+static void join_strings(const cJSON *arr, char *buf, size_t cap)
 {
-    const char *verdict = jstr(dg, "verdict");
+    buf[0] = '\0';
+    const cJSON *e;
+    size_t len = 0;
+    cJSON_ArrayForEach(e, arr) {
+        if (!cJSON_IsString(e)) continue;
+        int w = snprintf(buf + len, cap - len, "%s%s", len ? ", " : "", e->valuestring);
+        if (w < 0 || (size_t)w >= cap - len) break;
+        len += (size_t)w;
+    }
+    if (!len) snprintf(buf, cap, "-");
+}
+
+/* The verdict in the same words as the terminal and summary.json, the hypotheses with their
+ * graded evidence, and each method's own result. */
+static void report_diagnosis_json(spall_report *r, const cJSON *dg, const cJSON *methods)
+{
+    const char *ev = jstr(dg, "evidence");
+    spall_report_note(r, SPALL_NOTE_VERDICT, ev ? ev : jstro(dg, "verdict", "?"));
     const cJSON *ranked = jget(dg, "ranked");
-    const cJSON *best = cJSON_IsArray(ranked) ? cJSON_GetArrayItem(ranked, 0) : NULL;
-    const char *fault = jstr(dg, "fault");
-    char buf[512];
-    if (fault && strcmp(fault, "none") != 0 && best) {
-        const cJSON *h0 = cJSON_GetArrayItem(jget(best, "harmonics"), 0);
-        snprintf(buf, sizeof buf, "%s%s: %s line at %.2f Hz (kinematic %.2f Hz), %d harmonic(s) and "
-                 "%d sideband(s) found, fundamental SNR %.1f dB over the local median",
-                 verdict ? verdict : "?", cJSON_IsTrue(jget(dg, "confident")) ? "" : " (weak evidence)",
-                 jstro(best, "line", "?"), jnum(h0, "peak_hz"), jnum(best, "kinematic_hz"),
-                 (int)jnum(best, "harmonics_found"), (int)jnum(best, "sidebands_found"), jnum(h0, "snr_db"));
-    } else {
-        snprintf(buf, sizeof buf, "No fault detected: no fault line passes its detection threshold "
-                 "with enough harmonics (see the table).");
-    }
-    spall_report_note(r, SPALL_NOTE_VERDICT, buf);
     int n = cJSON_GetArraySize(ranked);
-    if (n <= 0) return;
-    if (n > 8) n = 8;
-    static const char *const head[7] = {"rank", "hypothesis", "kinematic (Hz)", "peak (Hz)",
-                                        "SNR (dB)", "harmonics / sidebands", "passed"};
-    const char *cells[9 * 7];
-    char store[8][7][64];
-    for (int j = 0; j < 7; j++) cells[j] = head[j];
-    for (int i = 0; i < n; i++) {
-        const cJSON *h = cJSON_GetArrayItem(ranked, i);
-        const cJSON *h0 = cJSON_GetArrayItem(jget(h, "harmonics"), 0);
-        snprintf(store[i][0], 64, "%d", i + 1);
-        snprintf(store[i][1], 64, "%s (%s)", jstro(h, "hypothesis", "?"),
-                 jstro(h, "line", "?"));
-        snprintf(store[i][2], 64, "%.3f", jnum(h, "kinematic_hz"));
-        snprintf(store[i][3], 64, "%.3f", jnum(h0, "peak_hz"));
-        snprintf(store[i][4], 64, "%.1f (thr %.1f)", jnum(h0, "snr_db"), jnum(h0, "threshold_db"));
-        snprintf(store[i][5], 64, "%d / %d", (int)jnum(h, "harmonics_found"), (int)jnum(h, "sidebands_found"));
-        snprintf(store[i][6], 64, "%s", cJSON_IsTrue(jget(h, "passed"))
-                                            ? (cJSON_IsTrue(jget(h, "confident")) ? "yes, confident" : "yes")
-                                            : "no");
-        for (int j = 0; j < 7; j++) cells[(i + 1) * 7 + j] = store[i][j];
+    if (n > 0) {
+        if (n > 8) n = 8;
+        enum { NC = 8 };
+        static const char *const head[NC] = {"hypothesis", "level", "p (family)", "modulation depth",
+                                             "clear in", "weak in", "harmonics / sidebands",
+                                             "line (Hz), SNR (dB)"};
+        const char *cells[9 * NC];
+        char store[8][NC][96];
+        for (int j = 0; j < NC; j++) cells[j] = head[j];
+        for (int i = 0; i < n; i++) {
+            const cJSON *h = cJSON_GetArrayItem(ranked, i);
+            const cJSON *h0 = cJSON_GetArrayItem(jget(h, "harmonics"), 0);
+            snprintf(store[i][0], 96, "%s (%s)%s", jstro(h, "hypothesis", "?"), jstro(h, "line", "?"),
+                     cJSON_IsTrue(jget(h, "periodic")) ? ", periodic" : "");
+            snprintf(store[i][1], 96, "%s", jstro(h, "level", "?"));
+            snprintf(store[i][2], 96, "%.2g", jnum(h, "p_family"));
+            snprintf(store[i][3], 96, "%.3g", jnum(h, "modulation_depth"));
+            join_strings(jget(h, "clear_in"), store[i][4], 96);
+            join_strings(jget(h, "weak_in"), store[i][5], 96);
+            snprintf(store[i][6], 96, "%d / %d", (int)jnum(h, "harmonics_found"), (int)jnum(h, "sidebands_found"));
+            snprintf(store[i][7], 96, "%.2f (kin. %.2f), %.1f", jnum(h0, "peak_hz"), jnum(h, "kinematic_hz"),
+                     jnum(h0, "snr_db"));
+            for (int j = 0; j < NC; j++) cells[(i + 1) * NC + j] = store[i][j];
+        }
+        spall_report_table(r, "Fault hypotheses, best first: graded evidence of the benchmark method, "
+                           "the methods where each family is clear or weak", (size_t)n + 1, NC, cells, 1);
     }
-    spall_report_table(r, "Fault hypotheses, best first (envelope-spectrum evidence)", (size_t)n + 1, 7,
-                       cells, 1);
+    int nm = cJSON_GetArraySize(methods);
+    if (nm > 0) {
+        if (nm > 3) nm = 3;
+        enum { MC = 5 };
+        static const char *const head[MC] = {"method", "band (Hz)", "band kurtosis", "verdict of the method",
+                                             "families (level)"};
+        const char *cells[4 * MC];
+        char store[3][MC][160];
+        for (int j = 0; j < MC; j++) cells[j] = head[j];
+        for (int i = 0; i < nm; i++) {
+            const cJSON *m = cJSON_GetArrayItem(methods, i), *md = jget(m, "diagnosis");
+            snprintf(store[i][0], 160, "%s", jstro(m, "method", "?"));
+            snprintf(store[i][1], 160, "%.6g - %.6g", jnum(m, "band_low_hz"), jnum(m, "band_high_hz"));
+            snprintf(store[i][2], 160, "%.3g", jnum(m, "band_kurtosis"));
+            snprintf(store[i][3], 160, "%s", jstro(md, "verdict", "?"));
+            size_t len = 0;
+            store[i][4][0] = '\0';
+            const cJSON *h;
+            cJSON_ArrayForEach(h, jget(md, "ranked")) {
+                int w = snprintf(store[i][4] + len, 160 - len, "%s%s %s", len ? ", " : "",
+                                 jstro(h, "line", "?"), jstro(h, "level", "?"));
+                if (w < 0 || (size_t)w >= 160 - len) break;
+                len += (size_t)w;
+            }
+            for (int j = 0; j < MC; j++) cells[(i + 1) * MC + j] = store[i][j];
+        }
+        spall_report_table(r, "The three methods of Smith & Randall's benchmark (MSSP 64-65, 2015): "
+                           "kurtogram band; cepstral pre-whitening; discrete components removed, kurtogram band",
+                           (size_t)nm + 1, MC, cells, 1);
+    }
 }
 
 spall_status cli_report_from_summary(const char *dir, const cJSON *s, const cli_figs *F)
@@ -457,7 +546,7 @@ spall_status cli_report_from_summary(const char *dir, const cJSON *s, const cli_
                          jnum(an, "samples_used"), jnum(an, "sample_rate_hz"));
         spall_report_kvf(r, "demodulation band", "%.6g - %.6g Hz (%s)", jnum(band, "low_hz"), jnum(band, "high_hz"),
                          jstro(band, "chosen_by", "?"));
-        report_diagnosis_json(r, jget(an, "diagnosis"));
+        report_diagnosis_json(r, jget(an, "diagnosis"), jget(an, "methods"));
     } else {
         spall_report_paragraph(r, jstr(an, "error") ? jstr(an, "error")
                                                     : "No envelope analysis (too few steady-state samples).");

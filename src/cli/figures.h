@@ -79,7 +79,7 @@ spall_status cli_analysis(const double *x, size_t n, double fs, const char *chan
                           spall_diagnosis *diag_out);
 
 /* The diagnosis as JSON (verdict, confidence, ranked hypotheses with their evidence). */
-cJSON *cli_diagnosis_json(const spall_diagnosis *dg);
+cJSON *cli_diagnosis_json(const spall_diagnosis *dg, int combined);
 
 
 #endif

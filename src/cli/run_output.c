@@ -501,7 +501,7 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
             printf("  motion: %s — %s\n", spall_motion_str(mi.type), mi.reason);
         const cJSON *an = cJSON_GetObjectItemCaseSensitive(root, "analysis");
         const cJSON *dg = an ? cJSON_GetObjectItemCaseSensitive(an, "diagnosis") : NULL;
-        const cJSON *vd = dg ? cJSON_GetObjectItemCaseSensitive(dg, "verdict") : NULL;
+        const cJSON *vd = dg ? cJSON_GetObjectItemCaseSensitive(dg, "evidence") : NULL;
         if (cJSON_IsString(vd))
             printf("  diagnosis (envelope analysis of %s): %s\n", m.outputs[ss.chan].name, vd->valuestring);
         if (o->plots) printf("  report: %s/report.html\n", o->out_dir);

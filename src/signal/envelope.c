@@ -332,3 +332,77 @@ spall_status spall_whiten(spall_whitener *w, const double *x, double *y)
     memcpy(y, w->buf, n * sizeof *y);
     return SPALL_OK;
 }
+
+/* ------------------------------------------------------------------ discrete components */
+
+static int cmp_dbl(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+spall_status spall_discrete_remove(spall_whitener *w, const double *x, double thr_db, double *y,
+                                   double *removed)
+{
+    if (!w || !x || !y)
+        return SPALL_ERROR(SPALL_EINVAL, "NULL argument (w %p, x %p, y %p)", (void *)w,
+                           (const void *)x, (void *)y);
+    if (!(thr_db > 0.0 && thr_db < 100.0))
+        return SPALL_ERROR(SPALL_ERANGE, "discrete-component threshold %g dB: need 0 < thr < 100",
+                           thr_db);
+    size_t n = w->n, nb = n / 2 + 1;
+    size_t half = n / 800;
+    if (half < 32) half = 32;
+    size_t win = 2 * half + 1;
+    if (win > nb) win = nb | 1;
+    /* the local median is evaluated every `step` bins and interpolated linearly between */
+    size_t step = win / 8 + 1, ng = (nb + step - 1) / step + 1;
+    double mean = 0.0;
+    for (size_t i = 0; i < n; i++) mean += x[i];
+    mean /= (double)n;
+    for (size_t i = 0; i < n; i++) w->buf[i] = x[i] - mean;
+    fftw_execute(w->fwd);
+    double *mag = malloc(nb * sizeof *mag), *grid = malloc(ng * sizeof *grid),
+           *tmp = malloc(win * sizeof *tmp);
+    if (!mag || !grid || !tmp) {
+        free(mag);
+        free(grid);
+        free(tmp);
+        return SPALL_ERROR(SPALL_ENOMEM, "discrete-component removal of %zu samples: out of memory "
+                           "(%zu bytes asked)", n, (nb + ng + win) * sizeof(double));
+    }
+    for (size_t k = 0; k < nb; k++) mag[k] = hypot(w->X[k][0], w->X[k][1]);
+    for (size_t g = 0; g < ng; g++) {
+        size_t c = g * step < nb ? g * step : nb - 1;
+        size_t lo = c > half ? c - half : 0, hi = lo + win;
+        if (hi > nb) {
+            hi = nb;
+            lo = nb > win ? nb - win : 0;
+        }
+        memcpy(tmp, mag + lo, (hi - lo) * sizeof *tmp);
+        qsort(tmp, hi - lo, sizeof *tmp, cmp_dbl);
+        grid[g] = tmp[(hi - lo) / 2];
+    }
+    double r = pow(10.0, thr_db / 20.0), e_all = 0.0, e_cut = 0.0;
+    for (size_t k = 1; k < nb; k++) {
+        size_t g = k / step;
+        double u = (double)(k - g * step) / (double)step;
+        double med = g + 1 < ng ? (1.0 - u) * grid[g] + u * grid[g + 1] : grid[ng - 1];
+        double wk = (n % 2 == 0 && k == nb - 1) ? 1.0 : 2.0; /* one-sided energy weight */
+        e_all += wk * mag[k] * mag[k];
+        if (mag[k] > r * med) {
+            double s = med / mag[k];
+            e_cut += wk * (mag[k] * mag[k] - med * med);
+            w->X[k][0] *= s;
+            w->X[k][1] *= s;
+        }
+    }
+    w->X[0][0] = w->X[0][1] = 0.0;
+    free(mag);
+    free(grid);
+    free(tmp);
+    fftw_execute(w->bwd);
+    for (size_t i = 0; i < n; i++) y[i] = w->buf[i] / (double)n;
+    if (removed) *removed = e_all > 0.0 ? e_cut / e_all : 0.0;
+    return SPALL_OK;
+}
