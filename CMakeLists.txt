@@ -80,6 +80,20 @@ file(GLOB_RECURSE SPALL_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 list(FILTER SPALL_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
 list(FILTER SPALL_LIB_SOURCES EXCLUDE REGEX "/src/mpi/")
 file(GLOB_RECURSE SPALL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.c)
+# the report page's scripts and styles (vendored uPlot + src/report/viewer.*), as C arrays
+set(SPALL_REPORT_ASSET_FILES ${CMAKE_CURRENT_SOURCE_DIR}/third_party/uplot/uPlot.iife.min.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/third_party/uplot/uPlot.min.css ${CMAKE_CURRENT_SOURCE_DIR}/third_party/uplot/LICENSE
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/report/viewer.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/report/viewer.css)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.c
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.c
+    -DNAMES=spall_asset_uplot_js,spall_asset_uplot_css,spall_asset_uplot_licence,spall_asset_viewer_js,spall_asset_viewer_css
+    -DFILES=${CMAKE_CURRENT_SOURCE_DIR}/third_party/uplot/uPlot.iife.min.js,${CMAKE_CURRENT_SOURCE_DIR}/third_party/uplot/uPlot.min.css,${CMAKE_CURRENT_SOURCE_DIR}/third_party/uplot/LICENSE,${CMAKE_CURRENT_SOURCE_DIR}/src/report/viewer.js,${CMAKE_CURRENT_SOURCE_DIR}/src/report/viewer.css
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${SPALL_REPORT_ASSET_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding the report page's scripts and styles")
+list(APPEND SPALL_LIB_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.c)
 
 set(SPALL_DEP_TARGETS PkgConfig::FFTW3 PkgConfig::GSL PkgConfig::MATIO PkgConfig::HDF5 PkgConfig::ZLIB PkgConfig::SNDFILE
     PkgConfig::INIH PkgConfig::CJSON PkgConfig::PLPLOT OpenMP::OpenMP_C m)
@@ -178,6 +192,9 @@ if(SPALL_BUILD_TESTS)
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(cli_${name} PROPERTIES TIMEOUT 600)
   endforeach()
+  if(TEST cli_report_browser)
+    set_tests_properties(cli_report_browser PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
 endif()
 
 # ---- libFuzzer targets: every fuzz/fuzz_*.c (SPALL_FUZZ=ON, clang); seed corpora in fuzz/corpus/<target>/

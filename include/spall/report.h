@@ -5,8 +5,10 @@
  * Build a report by adding items in order: sections (headings), paragraphs, key/value
  * rows (consecutive rows form one table), tables, preformatted text, figures with
  * captions, and notes (info, warning, verdict). All text is HTML-escaped. Then write it
- * atomically (a temporary file in the same folder, renamed over the target). See
- * docs/parts/plot.md, "Report layout". */
+ * atomically (a temporary file in the same folder, renamed over the target). A figure
+ * can carry its data (spall_report_figure_plot): the page then shows it as an
+ * interactive plot drawn by the vendored uPlot library, inlined into the page with its
+ * licence. See docs/parts/plot.md, "Report layout" and "Interactive report". */
 #ifndef SPALL_REPORT_H
 #define SPALL_REPORT_H
 
@@ -65,6 +67,64 @@ SPALL_API spall_status spall_report_pre(spall_report *r, const char *caption, co
  * that were written. The page shows the PNG (or else the SVG) and links every format. */
 SPALL_API spall_status spall_report_figure(spall_report *r, const char *base, unsigned formats,
                                            const char *caption);
+
+/* Kinds of interactive plot (spall_report_plot.kind). */
+typedef enum spall_report_plot_kind {
+    SPALL_REPORT_LINES = 0,  /* series y_k(x) over one ascending x: spectra, time histories   */
+    SPALL_REPORT_POINTS = 1, /* (x_i, y_i) pairs: orbits, Poincare maps, bifurcation diagrams */
+    SPALL_REPORT_BANDS = 2   /* rows of adjacent frequency bands coloured by value: kurtogram */
+} spall_report_plot_kind;
+
+/* The data of an interactive plot (zoom, pan, cursor readout, marker layers; see
+ * docs/parts/plot.md, "Interactive report"). Arrays are borrowed for the call only: the
+ * values are copied into the page as float32 (little-endian, base64). Unused fields are 0
+ * or NULL (memset the struct to 0, then fill what the kind needs). */
+typedef struct spall_report_plot {
+    spall_report_plot_kind kind;
+    const char *xlabel, *ylabel; /* axis labels with units                                   */
+    const char *vlabel;          /* BANDS: the colour quantity                               */
+    /* LINES and POINTS */
+    size_t n;                  /* samples per series                                          */
+    const double *x;           /* [n] abscissa; NULL: x0 + i dx (stored exactly, in double)   */
+    double x0, dx;             /* the uniform abscissa when x is NULL                         */
+    size_t nseries;            /* 1..8                                                        */
+    const double *const *y;    /* [nseries][n]; POINTS: series k plots y[k] against x         */
+    const char *const *names;  /* [nseries] series names, or NULL                             */
+    int logy;                  /* LINES: open with a logarithmic amplitude axis               */
+    int path;                  /* POINTS: join consecutive points (orbit, phase trajectory)   */
+    const spall_freqs *freqs;  /* LINES over frequency (Hz): fault-frequency layers, or NULL  */
+    double tol;                /* relative half-width of the tolerance band of each marker    */
+    const char *note;          /* shown under the plot (e.g. what was left out), or NULL      */
+    double view_x0, view_x1;   /* the x range shown first and on reset (equal: all the data)  */
+    /* POINTS of a sweep: group[i] is the sweep point of sample i (0..ngroups-1); a click
+     * on a sample shows its group's label, its samples (y[0] against y[1]) and its
+     * strongest spectral lines (nlines per group, frequency line_f in Hz, amplitude line_a) */
+    const size_t *group;              /* [n] or NULL                                     */
+    size_t ngroups;                   /*                                                  */
+    const char *const *group_label;   /* [ngroups]                                       */
+    size_t nlines;                    /* lines per group (0 = none)                      */
+    const double *line_f, *line_a;    /* [ngroups * nlines]; line_f 0 = no line          */
+    const char *line_label;           /* the amplitude's label with unit                 */
+    /* BANDS: row r holds nbands[r] bands of width fmax / nbands[r], at level levels[r] */
+    size_t nrows;
+    const size_t *nbands;
+    const double *const *rows;
+    const double *levels;
+    double fmax; /* Hz */
+} spall_report_plot;
+
+/* Make the figure added last interactive: the page draws p with the vendored uPlot
+ * library (embedded into the page, no network) and keeps the figure's PNG/SVG for print
+ * and for browsers without JavaScript. At most one plot per figure. */
+SPALL_API spall_status spall_report_figure_plot(spall_report *r, const spall_report_plot *p);
+
+/* The page's encoding of p (the JSON that viewer.js reads; its layout belongs to this
+ * version of spall), for a caller that draws a figure before it builds the report: *json
+ * is owned by the caller (free()). */
+SPALL_API spall_status spall_report_plot_encode(const spall_report_plot *p, char **json);
+
+/* spall_report_figure_plot with p already encoded by spall_report_plot_encode (copied). */
+SPALL_API spall_status spall_report_figure_plot_encoded(spall_report *r, const char *json);
 
 /* A note of the given kind. */
 SPALL_API spall_status spall_report_note(spall_report *r, spall_report_note_kind kind,

@@ -172,6 +172,11 @@ typedef struct spall_sweep_summary {
     double *bif_param;       /* owned, n_bif: first axis value (display unit)           */
     double *bif_value;       /* owned, n_bif x n_outputs                                */
     int *bif_direction;      /* owned, n_bif                                           */
+    size_t *bif_row;         /* owned, n_bif: the row (0..n_rows-1) of each point       */
+    size_t n_freqs;          /* strongest spectral lines kept per point                 */
+    char freq_output[32];    /* the output they are of                                  */
+    char freq_unit[16];      /* its unit                                                */
+    double *freq, *amp;      /* owned, n_rows x n_freqs: Hz and amplitude (0 = none)    */
 } spall_sweep_summary;
 
 /* Assemble dir's tables (sweep.*, bifurcation.*, summary.json) from its manifest and

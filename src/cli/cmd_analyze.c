@@ -158,6 +158,16 @@ int cmd_analyze(int argc, char **argv)
                 cli_fig_begin(&F, &fig, "record", title, "time t (s)", yl);
                 cli_fig_end(&F, "record", spall_plot_time_history(&fig, t, nshow, ys, 1),
                             "The first 0.2 s of the record");
+                spall_report_plot p;
+                memset(&p, 0, sizeof p);
+                p.kind = SPALL_REPORT_LINES;
+                p.xlabel = "time t (s)";
+                p.ylabel = yl;
+                p.n = nshow;
+                p.x = t;
+                p.nseries = 1;
+                p.y = ys;
+                cli_fig_plot(&F, "record", &p);
                 free(t);
             }
         }

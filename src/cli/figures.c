@@ -50,9 +50,118 @@ void cli_fig_end(cli_figs *F, const char *name, spall_status st, const char *cap
     }
 }
 
+/* Every encoded plot is also listed here until the report releases it, so that a run
+ * that fails between its figures and its report exits with the memory still reachable. */
+static char *plots_pending[64];
+
+void cli_fig_plot(cli_figs *F, const char *name, const spall_report_plot *p)
+{
+    if (F->n == 0 || F->n > sizeof F->plot / sizeof F->plot[0] || strcmp(F->name[F->n - 1], name) != 0 ||
+        F->plot[F->n - 1])
+        return;
+    char *json = NULL;
+    if (spall_report_plot_encode(p, &json) != SPALL_OK) return; /* the static figure stays */
+    for (size_t k = 0; k < sizeof plots_pending / sizeof plots_pending[0]; k++)
+        if (!plots_pending[k]) {
+            plots_pending[k] = json;
+            F->plot[F->n - 1] = json;
+            return;
+        }
+    free(json);
+}
+
+static void figs_release(cli_figs *F)
+{
+    for (size_t i = 0; i < sizeof F->plot / sizeof F->plot[0]; i++) {
+        if (!F->plot[i]) continue;
+        for (size_t k = 0; k < sizeof plots_pending / sizeof plots_pending[0]; k++)
+            if (plots_pending[k] == F->plot[i]) plots_pending[k] = NULL;
+        free(F->plot[i]);
+        F->plot[i] = NULL;
+    }
+}
+
 void cli_figs_report(const cli_figs *F, spall_report *r)
 {
-    for (size_t i = 0; r && i < F->n; i++) spall_report_figure(r, F->name[i], F->formats, F->caption[i]);
+    for (size_t i = 0; r && i < F->n; i++) {
+        if (spall_report_figure(r, F->name[i], F->formats, F->caption[i]) != SPALL_OK) continue;
+        if (i < sizeof F->plot / sizeof F->plot[0] && F->plot[i])
+            spall_report_figure_plot_encoded(r, F->plot[i]);
+    }
+}
+
+/* Every k-th sample so that at most `cap` remain (k = 1 below the cap). */
+static size_t keep_stride(size_t n, size_t cap)
+{
+    return n <= cap ? 1 : (n + cap - 1) / cap;
+}
+
+/* Sampled copies (every k-th) of up to 8 columns; *m receives the count. The caller frees
+ * out[0] (one block). */
+static int stride_copy(const double *const *cols, size_t ncol, size_t n, size_t k, double **out, size_t *m)
+{
+    size_t mm = (n + k - 1) / k;
+    double *blk = malloc((ncol ? ncol : 1) * mm * sizeof *blk);
+    if (!blk) return 0;
+    for (size_t c = 0; c < ncol; c++) {
+        out[c] = blk + c * mm;
+        for (size_t i = 0; i < mm; i++) out[c][i] = cols[c][i * k];
+    }
+    *m = mm;
+    return 1;
+}
+
+#define PLOT_POINTS_CAP ((size_t)1 << 18) /* chosen: samples of an orbit kept in the page */
+
+/* A line plot of ys[0..ny-1] against t (time history, contact forces); at most 8 series. */
+static void line_plot(cli_figs *F, const char *name, const char *xl, const char *yl, const double *t, size_t n,
+                      const double *const *ys, size_t ny, const char *const *names)
+{
+    spall_report_plot p;
+    memset(&p, 0, sizeof p);
+    char note[160] = "";
+    p.kind = SPALL_REPORT_LINES;
+    p.xlabel = xl;
+    p.ylabel = yl;
+    p.n = n;
+    p.x = t;
+    p.nseries = ny > 8 ? 8 : ny;
+    p.y = ys;
+    p.names = names;
+    if (ny > 8) {
+        snprintf(note, sizeof note, "The first 8 of the %zu series are shown here; the figure file has all.", ny);
+        p.note = note;
+    }
+    cli_fig_plot(F, name, &p);
+}
+
+/* A point plot of y against x (orbit, phase trajectory: joined; Poincare map: dots). */
+static void point_plot(cli_figs *F, const char *name, const char *xl, const char *yl, const double *x,
+                       const double *y, size_t n, int path)
+{
+    size_t k = keep_stride(n, PLOT_POINTS_CAP), m = 0;
+    double *c[2];
+    const double *src[2] = {x, y};
+    if (!stride_copy(src, 2, n, k, c, &m)) return;
+    spall_report_plot p;
+    memset(&p, 0, sizeof p);
+    char note[160] = "";
+    p.kind = SPALL_REPORT_POINTS;
+    p.xlabel = xl;
+    p.ylabel = yl;
+    p.n = m;
+    p.x = c[0];
+    p.nseries = 1;
+    const double *ys[1] = {c[1]};
+    p.y = ys;
+    p.path = path;
+    if (k > 1) {
+        snprintf(note, sizeof note, "Every %zu%s sample of the %zu is shown here; the figure file has all.", k,
+                 k == 2 ? "nd" : k == 3 ? "rd" : "th", n);
+        p.note = note;
+    }
+    cli_fig_plot(F, name, &p);
+    free(c[0]);
 }
 
 cJSON *cli_diagnosis_json(const spall_diagnosis *dg)
@@ -214,6 +323,31 @@ done:
     return st;
 }
 
+/* A spectrum with the bearing's fault-frequency layers and the diagnosis's tolerance band
+ * (spall_diag_options.tol); opens on 0..fshow like the static figure. */
+static void spectrum_plot(cli_figs *F, const char *name, const char *xl, const char *yl, const double *freq,
+                          const double *amp, size_t nb, const spall_freqs *f, double fshow)
+{
+    spall_diag_options dopt;
+    spall_diag_options_init(&dopt);
+    spall_report_plot p;
+    memset(&p, 0, sizeof p);
+    p.kind = SPALL_REPORT_LINES;
+    p.xlabel = xl;
+    p.ylabel = yl;
+    p.n = nb;
+    p.x = freq;
+    p.nseries = 1;
+    const double *ys[1] = {amp};
+    p.y = ys;
+    p.logy = 1;
+    p.freqs = f;
+    p.tol = dopt.tol;
+    p.view_x0 = 0.0;
+    p.view_x1 = fshow;
+    cli_fig_plot(F, name, &p);
+}
+
 void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, const spall_freqs *f,
                           double fs, const double *freq, const double *amp, size_t nb,
                           const double *sesf, const double *ses, size_t nses, double band_lo,
@@ -234,6 +368,7 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
         spall_plot_marks_bearing(f, SPALL_MARK_ALL, 3, fmx, marks, 256, &nm);
         cli_fig_end(F, "spectrum", spall_plot_spectrum(&fig, freq, amp, nb, marks, nm),
                     "Amplitude spectrum of the record, with the bearing's characteristic frequencies and harmonics");
+        spectrum_plot(F, "spectrum", "frequency f (Hz)", yl, freq, amp, nb, f, fmx);
     }
     if (sesf && ses && nses > 1) {
         double emax = fmin(fs / 2, 4.0 * fmax(f->bpfi, fmax(f->bpfo, f->bsf2)));
@@ -247,11 +382,24 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
         spall_plot_marks_bearing(f, SPALL_MARK_ALL, 3, emax, marks, 256, &nm);
         cli_fig_end(F, "envelope_spectrum", spall_plot_spectrum(&fig, sesf, ses, nses, marks, nm),
                     "Squared-envelope spectrum in the demodulation band, with the fault frequencies marked");
+        spectrum_plot(F, "envelope_spectrum", "frequency f (Hz)", yl, sesf, ses, nses, f, emax);
     }
     if (rows && nrows > 0) {
         cli_fig_begin(F, &fig, "kurtogram", "Fast kurtogram (Antoni 2007)", "frequency f (Hz)", "level k");
         cli_fig_end(F, "kurtogram", spall_plot_kurtogram(&fig, rows, nbands, nrows, levels, fs / 2),
                     "Fast kurtogram: spectral kurtosis per band and level; the band of largest kurtosis is demodulated");
+        spall_report_plot p;
+        memset(&p, 0, sizeof p);
+        p.kind = SPALL_REPORT_BANDS;
+        p.xlabel = "frequency f (Hz)";
+        p.ylabel = "level k";
+        p.vlabel = "spectral kurtosis";
+        p.nrows = nrows;
+        p.nbands = nbands;
+        p.rows = rows;
+        p.levels = levels;
+        p.fmax = fs / 2;
+        cli_fig_plot(F, "kurtogram", &p);
     }
 }
 
@@ -270,17 +418,20 @@ void cli_run_figures(cli_figs *F, const cli_run_data *d)
         fig.names = names;
         cli_fig_end(F, "time_history", spall_plot_time_history(&fig, d->t + first, d->n - first, ys, 2),
                     "Shaft-centre displacement x and y over the last revolutions of the steady state");
+        line_plot(F, "time_history", "time t (s)", yl, d->t + first, d->n - first, ys, 2, names);
         snprintf(xl, sizeof xl, "displacement x (%s)", d->xunit);
         snprintf(yl, sizeof yl, "displacement y (%s)", d->xunit);
         cli_fig_begin(F, &fig, "orbit", "Shaft-centre orbit", xl, yl);
         cli_fig_end(F, "orbit", spall_plot_orbit(&fig, d->x, d->y, d->n),
                     "Shaft-centre orbit (x against y, equal scales) over the kept record");
+        point_plot(F, "orbit", xl, yl, d->x, d->y, d->n, 1);
     }
     if (d->x && d->vx) {
         snprintf(xl, sizeof xl, "displacement x (%s)", d->xunit);
         snprintf(yl, sizeof yl, "velocity vx (%s)", d->vunit);
         cli_fig_begin(F, &fig, "phase", "Phase trajectory", xl, yl);
         cli_fig_end(F, "phase", spall_plot_phase(&fig, d->x, d->vx, d->n), "Phase trajectory (x against its velocity)");
+        point_plot(F, "phase", xl, yl, d->x, d->vx, d->n, 1);
     }
     if (d->np > 0 && d->px && d->py) {
         char title[96];
@@ -290,6 +441,7 @@ void cli_run_figures(cli_figs *F, const cli_run_data *d)
         cli_fig_begin(F, &fig, "poincare", title, xl, yl);
         cli_fig_end(F, "poincare", spall_plot_poincare(&fig, d->px, d->py, d->np),
                     "Poincare map: the state sampled once per period of the primary section");
+        if (d->np >= 2) point_plot(F, "poincare", xl, yl, d->px, d->py, d->np, 0);
     }
     if (d->nq > 0 && d->q) {
         const double **qs = malloc(d->nq * sizeof *qs);
@@ -298,6 +450,14 @@ void cli_run_figures(cli_figs *F, const cli_run_data *d)
             cli_fig_begin(F, &fig, "contact_forces", "Contact force per element", "time t (s)", "contact force Q (N)");
             cli_fig_end(F, "contact_forces", spall_plot_contact_forces(&fig, d->t + first, d->n - first, qs, d->nq),
                         "Contact force of every rolling element against time");
+            char qn[8][8];
+            const char *qnames[8];
+            for (size_t e = 0; e < 8; e++) {
+                snprintf(qn[e], sizeof qn[e], "Q%zu", e + 1);
+                qnames[e] = qn[e];
+            }
+            line_plot(F, "contact_forces", "time t (s)", "contact force Q (N)", d->t + first, d->n - first, qs,
+                      d->nq, qnames);
             free((void *)qs);
         }
     }
@@ -401,7 +561,7 @@ static void report_diagnosis_json(spall_report *r, const cJSON *dg)
                        cells, 1);
 }
 
-spall_status cli_report_from_summary(const char *dir, const cJSON *s, const cli_figs *F)
+spall_status cli_report_from_summary(const char *dir, const cJSON *s, cli_figs *F)
 {
     const char *kind = jstr(s, "spall_result");
     char title[320];
@@ -414,7 +574,10 @@ spall_status cli_report_from_summary(const char *dir, const cJSON *s, const cli_
                  jstro(s, "bearing", "?"), jstro(s, "model", "?"));
     spall_report *r = NULL;
     spall_status st = spall_report_create(title, &r);
-    if (st) return st;
+    if (st) {
+        figs_release(F);
+        return st;
+    }
     if (cJSON_IsTrue(jget(s, "partial")))
         spall_report_note(r, SPALL_NOTE_WARNING, "PARTIAL RESULT: the run was interrupted before its end.");
     if (in) {
@@ -490,5 +653,6 @@ spall_status cli_report_from_summary(const char *dir, const cJSON *s, const cli_
     snprintf(path, sizeof path, "%s/report.html", dir);
     st = spall_report_write(r, path);
     spall_report_free(r);
+    figs_release(F);
     return st;
 }

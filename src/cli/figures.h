@@ -21,6 +21,9 @@ typedef struct cli_figs {
     char name[32][40];    /* their names (file base)                        */
     char caption[32][200];/* and captions                                   */
     char tmp[4096];       /* scratch: temporary path base                   */
+    char *plot[32];       /* owned: each figure's interactive plot, encoded
+                             (cli_fig_plot), or NULL; released by
+                             cli_report_from_summary                         */
 } cli_figs;
 
 /* Prepare fig for figure `name` (temporary path base, size, labels). */
@@ -30,6 +33,10 @@ void cli_fig_begin(cli_figs *F, spall_figure *fig, const char *name, const char 
 /* Finish figure `name`: on success rename the files into place and add it to the report
  * (to be listed by cli_figs_report); on failure count it and remove the temporaries. */
 void cli_fig_end(cli_figs *F, const char *name, spall_status st, const char *caption);
+
+/* Give the figure just finished as `name` its interactive plot in report.html (the data
+ * is encoded now, so p's arrays may go). Nothing happens when that figure failed. */
+void cli_fig_plot(cli_figs *F, const char *name, const spall_report_plot *p);
 
 /* The data of the figures of a simulation run as plain arrays, from memory after a run or
  * read back from a result folder (spall plot). Columns are borrowed. */
@@ -62,8 +69,8 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
                           const double *levels, size_t nrows);
 
 /* Write DIR/report.html from a result's summary JSON (case, bearing frequencies, diagnosis,
- * motion, counters, input) and the figures drawn. */
-spall_status cli_report_from_summary(const char *dir, const cJSON *summary, const cli_figs *F);
+ * motion, counters, input) and the figures drawn; releases the figures' plot data. */
+spall_status cli_report_from_summary(const char *dir, const cJSON *summary, cli_figs *F);
 
 /* Add every figure drawn so far to the report (in drawing order). */
 void cli_figs_report(const cli_figs *F, spall_report *r);

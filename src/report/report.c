@@ -11,7 +11,9 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,6 +22,14 @@
 
 #include "spall/plot.h"
 #include "spall/version.h"
+
+/* The page's scripts and styles, embedded at build time by cmake/embed_text.cmake from
+ * third_party/uplot/ (uPlot, MIT licence) and src/report/viewer.js, viewer.css. */
+#define SPALL_UPLOT_VERSION "1.6.32"
+extern const unsigned char spall_asset_uplot_js[], spall_asset_uplot_css[],
+    spall_asset_uplot_licence[], spall_asset_viewer_js[], spall_asset_viewer_css[];
+extern const size_t spall_asset_uplot_js_len, spall_asset_uplot_css_len,
+    spall_asset_uplot_licence_len, spall_asset_viewer_js_len, spall_asset_viewer_css_len;
 
 /* ---- a growing string ---- */
 
@@ -148,6 +158,7 @@ typedef struct report_fig {
     char *base;
     char *caption;
     unsigned formats;
+    char *plot; /* owned: the interactive plot's JSON (spall_report_figure_plot), or NULL */
 } report_fig;
 
 struct spall_report {
@@ -194,6 +205,7 @@ void spall_report_free(spall_report *r)
     for (size_t i = 0; i < r->nfigs; i++) {
         free(r->figs[i].base);
         free(r->figs[i].caption);
+        free(r->figs[i].plot);
     }
     free(r->figs);
     free(r);
@@ -368,6 +380,7 @@ spall_status spall_report_figure(spall_report *r, const char *base, unsigned for
     f->base = dupstr(base);
     f->caption = dupstr(caption ? caption : "");
     f->formats = formats;
+    f->plot = NULL;
     if (!f->base || !f->caption) {
         free(f->base);
         free(f->caption);
@@ -376,6 +389,283 @@ spall_status spall_report_figure(spall_report *r, const char *base, unsigned for
     sb_printf(&r->body, "\x01%zu\x01", r->nfigs);
     r->nfigs++;
     return status_of(r, "a figure");
+}
+
+/* ---- interactive plots: JSON with float32 arrays in base64 ---- */
+
+/* A JSON string; '<', '>' and '&' are written as \u escapes so that the text can never
+ * close the inline <script> that holds it. */
+static void sb_jstr(sbuf *b, const char *p)
+{
+    static const char hex[] = "0123456789abcdef";
+    sb_puts(b, "\"");
+    for (; p && *p; p++) {
+        unsigned char c = (unsigned char)*p;
+        if (c == '"' || c == '\\') {
+            char e[2] = {'\\', (char)c};
+            sb_add(b, e, 2);
+        } else if (c < 0x20 || c == '<' || c == '>' || c == '&' || c == 0x7f) {
+            char e[6] = {'\\', 'u', '0', '0', hex[c >> 4], hex[c & 15]};
+            sb_add(b, e, 6);
+        } else {
+            sb_add(b, p, 1);
+        }
+    }
+    sb_puts(b, "\"");
+}
+
+/* A JSON number (17 significant digits: the double round-trips); null when not finite. */
+static void sb_jnum(sbuf *b, double v)
+{
+    if (isfinite(v))
+        sb_printf(b, "%.17g", v);
+    else
+        sb_puts(b, "null");
+}
+
+/* n values as little-endian IEEE-754 float32, base64-encoded (RFC 4648 section 4), in
+ * quotes. get(i) reads value i. */
+static void sb_f32_b64(sbuf *b, size_t n, double (*get)(const void *, size_t), const void *src)
+{
+    static const char tab[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    unsigned char q[3];
+    size_t nq = 0;
+    char o[4];
+    sb_puts(b, "\"");
+    for (size_t i = 0; i < n; i++) {
+        float f = (float)get(src, i);
+        uint32_t u;
+        memcpy(&u, &f, 4);
+        for (int k = 0; k < 4; k++) {
+            q[nq++] = (unsigned char)(u >> (8 * k));
+            if (nq == 3) {
+                o[0] = tab[q[0] >> 2];
+                o[1] = tab[((q[0] & 3) << 4) | (q[1] >> 4)];
+                o[2] = tab[((q[1] & 15) << 2) | (q[2] >> 6)];
+                o[3] = tab[q[2] & 63];
+                sb_add(b, o, 4);
+                nq = 0;
+            }
+        }
+    }
+    if (nq) {
+        if (nq == 1) q[1] = 0;
+        q[2] = 0;
+        o[0] = tab[q[0] >> 2];
+        o[1] = tab[((q[0] & 3) << 4) | (q[1] >> 4)];
+        o[2] = nq == 2 ? tab[(q[1] & 15) << 2] : '=';
+        o[3] = '=';
+        sb_add(b, o, 4);
+    }
+    sb_puts(b, "\"");
+}
+
+static double get_dbl(const void *p, size_t i)
+{
+    return ((const double *)p)[i];
+}
+
+static double get_size(const void *p, size_t i)
+{
+    return (double)((const size_t *)p)[i];
+}
+
+/* The plot's JSON (read by src/report/viewer.js). Steps: check the fields the kind needs;
+ * write labels and flags; write x as x0/dx when it is given as NULL or found uniform to
+ * 1e-9 of its span (so bin frequencies stay exact), else as float32; then the series, the
+ * marker frequencies, the sweep groups or the kurtogram rows. */
+static spall_status plot_json(const spall_report_plot *p, sbuf *b)
+{
+    static const char *const kinds[3] = {"lines", "points", "bands"};
+    if ((int)p->kind < 0 || (int)p->kind > 2)
+        return SPALL_ERROR(SPALL_EINVAL,
+                           "report plot: kind = %d: use SPALL_REPORT_LINES, _POINTS or _BANDS",
+                           (int)p->kind);
+    if (p->kind != SPALL_REPORT_BANDS) {
+        if (p->n < 2 || p->nseries < 1 || p->nseries > 8 || !p->y)
+            return SPALL_ERROR(SPALL_EINVAL,
+                               "report plot: n = %zu samples, nseries = %zu: need n >= 2 and 1 <= "
+                               "nseries <= 8 with y set",
+                               p->n, p->nseries);
+        for (size_t k = 0; k < p->nseries; k++)
+            if (!p->y[k]) return SPALL_ERROR(SPALL_EINVAL, "report plot: y[%zu] is NULL", k);
+        if (!p->x && !(p->dx > 0.0 && isfinite(p->dx) && isfinite(p->x0)))
+            return SPALL_ERROR(SPALL_EINVAL,
+                               "report plot: x is NULL and dx = %g: give x or a finite dx > 0",
+                               p->dx);
+        if (p->group && (p->ngroups < 1 || !p->group_label))
+            return SPALL_ERROR(SPALL_EINVAL,
+                               "report plot: group given with ngroups = %zu and %s labels",
+                               p->ngroups, p->group_label ? "" : "no");
+        for (size_t i = 0; p->group && i < p->n; i++)
+            if (p->group[i] >= p->ngroups)
+                return SPALL_ERROR(SPALL_EINVAL, "report plot: group[%zu] = %zu: valid 0..%zu",
+                                   i, p->group[i], p->ngroups - 1);
+        if (p->group && p->nlines && (!p->line_f || !p->line_a))
+            return SPALL_ERROR(SPALL_EINVAL, "report plot: nlines = %zu without line_f/line_a",
+                               p->nlines);
+    } else {
+        if (p->nrows < 1 || !p->nbands || !p->rows || !p->levels || !(p->fmax > 0.0))
+            return SPALL_ERROR(SPALL_EINVAL,
+                               "report plot (bands): nrows = %zu, fmax = %g: need nrows >= 1, "
+                               "fmax > 0 and nbands, rows, levels set",
+                               p->nrows, p->fmax);
+        for (size_t r = 0; r < p->nrows; r++)
+            if (!p->rows[r] || p->nbands[r] < 1)
+                return SPALL_ERROR(SPALL_EINVAL, "report plot (bands): row %zu is empty", r);
+    }
+    sb_printf(b, "{\"kind\":\"%s\",\"xlabel\":", kinds[p->kind]);
+    sb_jstr(b, p->xlabel ? p->xlabel : "");
+    sb_puts(b, ",\"ylabel\":");
+    sb_jstr(b, p->ylabel ? p->ylabel : "");
+    if (p->note) {
+        sb_puts(b, ",\"note\":");
+        sb_jstr(b, p->note);
+    }
+    if (p->kind == SPALL_REPORT_BANDS) {
+        sb_puts(b, ",\"vlabel\":");
+        sb_jstr(b, p->vlabel ? p->vlabel : "");
+        sb_puts(b, ",\"fmax\":");
+        sb_jnum(b, p->fmax);
+        sb_puts(b, ",\"levels\":[");
+        for (size_t r = 0; r < p->nrows; r++) {
+            if (r) sb_puts(b, ",");
+            sb_jnum(b, p->levels[r]);
+        }
+        sb_puts(b, "],\"rows\":[");
+        for (size_t r = 0; r < p->nrows; r++) {
+            if (r) sb_puts(b, ",");
+            sb_f32_b64(b, p->nbands[r], get_dbl, p->rows[r]);
+        }
+        sb_puts(b, "]}");
+        return SPALL_OK;
+    }
+    sb_printf(b, ",\"n\":%zu,\"logy\":%s,\"path\":%s", p->n, p->logy ? "true" : "false",
+              p->path ? "true" : "false");
+    if (p->view_x1 > p->view_x0 && isfinite(p->view_x0) && isfinite(p->view_x1)) {
+        sb_puts(b, ",\"view\":[");
+        sb_jnum(b, p->view_x0);
+        sb_puts(b, ",");
+        sb_jnum(b, p->view_x1);
+        sb_puts(b, "]");
+    }
+    double x0 = p->x0, dx = p->dx;
+    int uniform = p->x == NULL;
+    if (p->x && p->kind == SPALL_REPORT_LINES) {
+        x0 = p->x[0];
+        dx = (p->x[p->n - 1] - p->x[0]) / (double)(p->n - 1);
+        double span = fabs(p->x[p->n - 1] - p->x[0]);
+        uniform = dx > 0.0 && isfinite(dx);
+        for (size_t i = 0; uniform && i < p->n; i++)
+            if (!(fabs(p->x[i] - (x0 + (double)i * dx)) <= 1e-9 * span)) uniform = 0;
+    }
+    if (uniform) {
+        sb_puts(b, ",\"x0\":");
+        sb_jnum(b, x0);
+        sb_puts(b, ",\"dx\":");
+        sb_jnum(b, dx);
+    } else {
+        sb_puts(b, ",\"x\":");
+        sb_f32_b64(b, p->n, get_dbl, p->x);
+    }
+    sb_puts(b, ",\"y\":[");
+    for (size_t k = 0; k < p->nseries; k++) {
+        if (k) sb_puts(b, ",");
+        sb_f32_b64(b, p->n, get_dbl, p->y[k]);
+    }
+    sb_puts(b, "],\"names\":[");
+    for (size_t k = 0; k < p->nseries; k++) {
+        char dflt[32];
+        snprintf(dflt, sizeof dflt, "y%zu", k + 1);
+        if (k) sb_puts(b, ",");
+        sb_jstr(b, p->names && p->names[k] ? p->names[k] : dflt);
+    }
+    sb_puts(b, "]");
+    if (p->freqs) {
+        const spall_freqs *f = p->freqs;
+        const char *nm[6] = {"shaft", "ftf", "bpfo", "bpfi", "bsf", "bsf2"};
+        const double v[6] = {f->shaft, f->ftf, f->bpfo, f->bpfi, f->bsf, f->bsf2};
+        sb_puts(b, ",\"freqs\":{");
+        for (int i = 0; i < 6; i++) {
+            sb_printf(b, "%s\"%s\":", i ? "," : "", nm[i]);
+            sb_jnum(b, v[i]);
+        }
+        sb_puts(b, "},\"tol\":");
+        sb_jnum(b, p->tol > 0.0 ? p->tol : 0.0);
+    }
+    if (p->group) {
+        sb_puts(b, ",\"group\":");
+        sb_f32_b64(b, p->n, get_size, p->group);
+        sb_puts(b, ",\"labels\":[");
+        for (size_t g = 0; g < p->ngroups; g++) {
+            if (g) sb_puts(b, ",");
+            sb_jstr(b, p->group_label[g] ? p->group_label[g] : "");
+        }
+        sb_printf(b, "],\"nlines\":%zu", p->nlines);
+        if (p->nlines) {
+            sb_puts(b, ",\"line_f\":");
+            sb_f32_b64(b, p->ngroups * p->nlines, get_dbl, p->line_f);
+            sb_puts(b, ",\"line_a\":");
+            sb_f32_b64(b, p->ngroups * p->nlines, get_dbl, p->line_a);
+            sb_puts(b, ",\"line_label\":");
+            sb_jstr(b, p->line_label ? p->line_label : "");
+        }
+    }
+    sb_puts(b, "}");
+    return SPALL_OK;
+}
+
+spall_status spall_report_plot_encode(const spall_report_plot *p, char **json)
+{
+    if (!json) return SPALL_ERROR(SPALL_EINVAL, "report plot: json is NULL");
+    *json = NULL;
+    if (!p) return SPALL_ERROR(SPALL_EINVAL, "report plot: spall_report_plot is NULL");
+    sbuf b = {0};
+    spall_status st = plot_json(p, &b);
+    if (st == SPALL_OK && b.failed) st = SPALL_ERROR(SPALL_ENOMEM, "report plot: out of memory");
+    if (st != SPALL_OK) {
+        free(b.s);
+        return st;
+    }
+    *json = b.s;
+    return SPALL_OK;
+}
+
+static spall_status attach_plot(spall_report *r, char *json)
+{
+    if (r->nfigs == 0) {
+        free(json);
+        return SPALL_ERROR(SPALL_EINVAL, "report plot: add its figure first (spall_report_figure)");
+    }
+    report_fig *f = &r->figs[r->nfigs - 1];
+    if (f->plot) {
+        free(json);
+        return SPALL_ERROR(SPALL_EINVAL, "report plot: figure %s already has a plot", f->base);
+    }
+    f->plot = json;
+    return SPALL_OK;
+}
+
+spall_status spall_report_figure_plot(spall_report *r, const spall_report_plot *p)
+{
+    REPORT_CHECK(r, "plot");
+    char *json = NULL;
+    spall_status st = spall_report_plot_encode(p, &json);
+    if (st != SPALL_OK) return st;
+    return attach_plot(r, json);
+}
+
+spall_status spall_report_figure_plot_encoded(spall_report *r, const char *json)
+{
+    REPORT_CHECK(r, "plot");
+    if (!json || json[0] != '{')
+        return SPALL_ERROR(SPALL_EINVAL,
+                           "report plot: not an encoded plot (use spall_report_plot_encode)");
+    if (strstr(json, "</"))
+        return SPALL_ERROR(SPALL_EINVAL, "report plot: the encoded plot contains \"</\"");
+    char *c = dupstr(json);
+    if (!c) return SPALL_ERROR(SPALL_ENOMEM, "report plot: out of memory");
+    return attach_plot(r, c);
 }
 
 /* Rows: name, Hz (7 significant digits), order f / f_shaft (4 decimals; "-" when the shaft
@@ -462,7 +752,7 @@ static int file_exists_near(const char *report_path, const char *rel)
     return stat(full, &st) == 0 && S_ISREG(st.st_mode);
 }
 
-static void render_figure(sbuf *b, const report_fig *f, const char *path)
+static void render_figure(sbuf *b, const report_fig *f, size_t idx, const char *path)
 {
     static const struct {
         unsigned bit;
@@ -472,6 +762,15 @@ static void render_figure(sbuf *b, const report_fig *f, const char *path)
     char rel[4096];
     snprintf(rel, sizeof rel, "%s.%s", f->base, shown);
     sb_puts(b, "<figure>\n");
+    if (f->plot) {
+        /* the interactive plot (drawn by viewer.js from the JSON of script #spall-plot-idx);
+         * the static picture stays below it for print and for pages without JavaScript */
+        sb_printf(b, "<div class=\"iplot\" data-plot=\"%zu\"></div>\n", idx);
+        sb_printf(b, "<script type=\"application/json\" id=\"spall-plot-%zu\">", idx);
+        sb_puts(b, f->plot);
+        sb_puts(b, "</script>\n");
+    }
+    sb_puts(b, "<div class=\"static\">");
     if (file_exists_near(path, rel)) {
         sb_puts(b, "<a href=\"");
         sb_url(b, rel);
@@ -485,7 +784,7 @@ static void render_figure(sbuf *b, const report_fig *f, const char *path)
         sb_esc(b, rel);
         sb_puts(b, "</p>\n");
     }
-    sb_puts(b, "<figcaption>");
+    sb_puts(b, "</div>\n<figcaption>");
     sb_esc(b, f->caption);
     sb_puts(b, " <span class=\"files\">(");
     int first = 1;
@@ -517,7 +816,17 @@ spall_status spall_report_write(const spall_report *r, const char *path)
     sb_esc(&b, r->title);
     sb_puts(&b, "</title>\n<style>\n");
     sb_puts(&b, page_css);
-    sb_puts(&b, "</style>\n</head>\n<body data-images=\"pending\">\n<header><h1>");
+    int live = 0;
+    for (size_t i = 0; i < r->nfigs; i++)
+        if (r->figs[i].plot) live++;
+    if (live) {
+        sb_add(&b, (const char *)spall_asset_uplot_css, spall_asset_uplot_css_len);
+        sb_puts(&b, "\n");
+        sb_add(&b, (const char *)spall_asset_viewer_css, spall_asset_viewer_css_len);
+    }
+    sb_puts(&b, "</style>\n</head>\n<body data-images=\"pending\"");
+    if (live) sb_printf(&b, " data-plots=\"pending\" data-plots-expected=\"%d\"", live);
+    sb_puts(&b, ">\n<header><h1>");
     sb_esc(&b, r->title);
     sb_puts(&b, "</h1><p>spall " SPALL_VERSION_STRING " report</p></header>\n");
     if (r->nheadings) {
@@ -540,7 +849,7 @@ spall_status spall_report_write(const spall_report *r, const char *path)
         sb_add(&b, p, (size_t)(q - p));
         char *end = NULL;
         unsigned long idx = strtoul(q + 1, &end, 10);
-        if (end && *end == '\x01' && idx < r->nfigs) render_figure(&b, &r->figs[idx], path);
+        if (end && *end == '\x01' && idx < r->nfigs) render_figure(&b, &r->figs[idx], (size_t)idx, path);
         p = end && *end == '\x01' ? end + 1 : q + 1;
     }
     if (r->in_kv) sb_puts(&b, "</tbody></table>\n");
@@ -548,6 +857,17 @@ spall_status spall_report_write(const spall_report *r, const char *path)
     sb_puts(&b, "</main>\n<footer>Written by spall " SPALL_VERSION_STRING
                 ". This page needs no network: figures are files next to it.</footer>\n");
     sb_puts(&b, page_script);
+    if (live) {
+        /* uPlot (MIT licence, third_party/uplot/LICENSE, reproduced here as the licence
+         * asks), then the viewer that builds the plots */
+        sb_puts(&b, "<script>\n/* uPlot " SPALL_UPLOT_VERSION "\n");
+        sb_add(&b, (const char *)spall_asset_uplot_licence, spall_asset_uplot_licence_len);
+        sb_puts(&b, "*/\n");
+        sb_add(&b, (const char *)spall_asset_uplot_js, spall_asset_uplot_js_len);
+        sb_puts(&b, "\n</script>\n<script>\n");
+        sb_add(&b, (const char *)spall_asset_viewer_js, spall_asset_viewer_js_len);
+        sb_puts(&b, "\n</script>\n");
+    }
     sb_puts(&b, "</body>\n</html>\n");
     if (b.failed) {
         free(b.s);

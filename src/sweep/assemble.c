@@ -120,6 +120,9 @@ void spall_sweep_summary_free(spall_sweep_summary *s)
     free(s->bif_param);
     free(s->bif_value);
     free(s->bif_direction);
+    free(s->bif_row);
+    free(s->freq);
+    free(s->amp);
     memset(s, 0, sizeof *s);
 }
 
@@ -197,9 +200,12 @@ spall_status spall_sweep_assemble(const char *dir, const char *extra_json, spall
     S.rms = calloc(mf.n_total * no, sizeof *S.rms);
     S.motion = calloc(mf.n_total, sizeof *S.motion);
     S.period = calloc(mf.n_total, sizeof *S.period);
+    S.n_freqs = nf;
+    S.freq = calloc(mf.n_total * (nf ? nf : 1), sizeof *S.freq);
+    S.amp = calloc(mf.n_total * (nf ? nf : 1), sizeof *S.amp);
     row = calloc(64 + 2 * nf + 3 * no, sizeof *row);
     if (!S.output_name || !S.output_unit || !S.param0 || !S.direction || !S.rms || !S.motion ||
-        !S.period || !row) {
+        !S.period || !S.freq || !S.amp || !row) {
         st = SPALL_ERROR(SPALL_ENOMEM, "out of memory");
         goto fail;
     }
@@ -229,6 +235,8 @@ spall_status spall_sweep_assemble(const char *dir, const char *extra_json, spall
         const char *fo = jstr(mf.root, "freq_output");
         for (size_t i = 0; i < no; i++)
             if (strcmp(mf.out_name[i], fo) == 0) fu = mf.out_unit[i];
+        snprintf(S.freq_output, sizeof S.freq_output, "%s", fo ? fo : "");
+        snprintf(S.freq_unit, sizeof S.freq_unit, "%s", fu);
     }
     for (size_t k = 0; k < nf; k++) {
         snprintf(lbl, sizeof lbl, "f%zu_hz", k + 1);
@@ -357,6 +365,10 @@ spall_status spall_sweep_assemble(const char *dir, const char *extra_json, spall
         S.motion[r] = p.motion;
         S.period[r] = p.period;
         memcpy(S.rms + r * no, p.rms, no * sizeof *p.rms);
+        for (size_t k = 0; k < nf && k < p.n_freqs; k++) {
+            S.freq[r * nf + k] = p.freq[k];
+            S.amp[r * nf + k] = p.amp[k];
+        }
         if (p.n_poincare) {
             size_t nb = S.n_bif + p.n_poincare;
             double *bp = realloc(S.bif_param, nb * sizeof *bp);
@@ -365,12 +377,15 @@ spall_status spall_sweep_assemble(const char *dir, const char *extra_json, spall
             if (bv) S.bif_value = bv;
             int *bd = bv ? realloc(S.bif_direction, nb * sizeof *bd) : NULL;
             if (bd) S.bif_direction = bd;
-            if (!bd) {
+            size_t *br = bd ? realloc(S.bif_row, nb * sizeof *br) : NULL;
+            if (br) S.bif_row = br;
+            if (!br) {
                 st = SPALL_ERROR(SPALL_ENOMEM, "out of memory");
             } else {
                 for (size_t k = 0; k < p.n_poincare; k++) {
                     S.bif_param[S.n_bif + k] = pd;
                     S.bif_direction[S.n_bif + k] = p.direction;
+                    S.bif_row[S.n_bif + k] = r;
                 }
                 memcpy(S.bif_value + S.n_bif * no, p.poincare, p.n_poincare * no * sizeof *bv);
                 S.n_bif = nb;

@@ -212,6 +212,78 @@ static void motion_label(int motion, size_t period, char *buf, size_t n)
         snprintf(buf, n, "%s", spall_motion_str((spall_motion)motion));
 }
 
+#define SWEEP_PLOT_CAP ((size_t)1 << 20) /* chosen: Poincare points kept in the page */
+
+/* The interactive bifurcation diagram of report.html: every Poincare point of the first
+ * four outputs against the first axis (one output shown at a time), each tagged with its
+ * sweep point, whose label (axis value, motion type, direction), section (output 1
+ * against output 2) and strongest spectral lines the page shows on a click. A failure
+ * leaves the static figure alone. */
+static void bifurcation_plot(spall_report *rep, const spall_sweep_summary *s, const char *xl)
+{
+    if (!s->bif_row || s->n_bif < 2 || s->n_rows < 1) return;
+    size_t ns = s->n_outputs < 4 ? s->n_outputs : 4;
+    size_t k = s->n_bif <= SWEEP_PLOT_CAP ? 1 : (s->n_bif + SWEEP_PLOT_CAP - 1) / SWEEP_PLOT_CAP;
+    size_t m = (s->n_bif + k - 1) / k;
+    double *blk = malloc((ns + 1) * m * sizeof *blk);
+    size_t *grp = malloc(m * sizeof *grp);
+    char(*lab)[256] = malloc(s->n_rows * sizeof *lab);
+    const char **labp = malloc(s->n_rows * sizeof *labp);
+    char(*names)[64] = malloc(ns * sizeof *names);
+    const char *namep[4];
+    const double *ys[4];
+    if (!blk || !grp || !lab || !labp || !names) goto done;
+    for (size_t i = 0; i < m; i++) {
+        blk[i] = s->bif_param[i * k];
+        grp[i] = s->bif_row[i * k];
+        for (size_t q = 0; q < ns; q++) blk[(q + 1) * m + i] = s->bif_value[i * k * s->n_outputs + q];
+    }
+    for (size_t q = 0; q < ns; q++) {
+        snprintf(names[q], sizeof names[q], "%s (%s)", s->output_name[q], s->output_unit[q]);
+        namep[q] = names[q];
+        ys[q] = blk + (q + 1) * m;
+    }
+    for (size_t r = 0; r < s->n_rows; r++) {
+        char mo[64];
+        motion_label(s->motion[r], s->period[r], mo, sizeof mo);
+        snprintf(lab[r], sizeof lab[r], "%s = %.6g %s: %s%s", s->axis_key[0], s->param0[r],
+                 s->axis_unit[0], mo, s->direction[r] ? " (sweep down)" : "");
+        labp[r] = lab[r];
+    }
+    char note[200] = "", ll[80];
+    if (k > 1) {
+        snprintf(note, sizeof note,
+                 "Every %zu-th of the %zu Poincare points is shown here; bifurcation.csv has all.", k,
+                 s->n_bif);
+    }
+    snprintf(ll, sizeof ll, "amplitude of %s (%s)", s->freq_output, s->freq_unit);
+    spall_report_plot p;
+    memset(&p, 0, sizeof p);
+    p.kind = SPALL_REPORT_POINTS;
+    p.xlabel = xl;
+    p.ylabel = names[0];
+    p.n = m;
+    p.x = blk;
+    p.nseries = ns;
+    p.y = ys;
+    p.names = namep;
+    p.note = note[0] ? note : NULL;
+    p.group = grp;
+    p.ngroups = s->n_rows;
+    p.group_label = labp;
+    p.nlines = s->freq && s->amp ? s->n_freqs : 0;
+    p.line_f = s->freq;
+    p.line_a = s->amp;
+    p.line_label = ll;
+    spall_report_figure_plot(rep, &p);
+done:
+    free(blk);
+    free(grp);
+    free(lab);
+    free(labp);
+    free(names);
+}
+
 spall_status spall_sweep_figures(const char *dir, const spall_sweep_summary *s, const char *title)
 {
     char base[4200], xl[160], yl[160], tl[256];
@@ -327,6 +399,7 @@ spall_status spall_sweep_figures(const char *dir, const spall_sweep_summary *s, 
         snprintf(cap, sizeof cap, "Poincare points of %s against the first axis",
                  s->output_name[q]);
         spall_report_figure(rep, fb, fmts, cap);
+        if (q == 0) bifurcation_plot(rep, s, xl);
     }
     if (have_rms) spall_report_figure(rep, "rms", fmts, "RMS of the first output");
     /* regimes of a 1-D sweep: runs of the same motion */
