@@ -183,8 +183,11 @@ int cmd_plot(int argc, char **argv)
 {
     const char *dir = NULL;
     unsigned formats = SPALL_PLOT_PNG | SPALL_PLOT_SVG;
+    int no_js = 0;
     for (int i = 1; i < argc; i++) {
-        if (cli_is(argv[i], "--formats")) {
+        if (cli_is(argv[i], "--no-js")) {
+            no_js = 1;
+        } else if (cli_is(argv[i], "--formats")) {
             if (i + 1 >= argc) return cli_usage_error("plot", "--formats needs a list, e.g. png,svg,pdf");
             spall_status st = spall_plot_formats_parse(argv[++i], &formats);
             if (st) return cli_fail("plot", st);
@@ -212,7 +215,7 @@ int cmd_plot(int argc, char **argv)
         memset(&sum, 0, sizeof sum);
         spall_status st = spall_sweep_assemble(dir, extra, &sum);
         free(extra);
-        if (!st) st = spall_sweep_figures(dir, &sum, dir);
+        if (!st) st = spall_sweep_figures_ex(dir, &sum, dir, !no_js);
         spall_sweep_summary_free(&sum);
         cJSON_Delete(s);
         if (st) return cli_fail("plot", st);
@@ -228,6 +231,7 @@ int cmd_plot(int argc, char **argv)
     memset(&F, 0, sizeof F);
     F.dir = dir;
     F.formats = formats;
+    F.no_js = no_js;
     if (strcmp(kind, "simulate") == 0) simulate_figures(&F, dir, s);
     analysis_figures(&F, dir, s);
     spall_status st = cli_report_from_summary(dir, s, &F);

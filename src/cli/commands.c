@@ -92,12 +92,15 @@ const cli_command cli_commands[] = {
      "diagnosis{verdict, fault, confident, ranked[...]}}) into DIR (default spall-analysis).\n",
      cmd_analyze},
     {"plot", "re-render the figures and report.html of a result folder",
-     "usage: spall plot DIR [--formats png,svg,pdf|all]\n\n"
+     "usage: spall plot DIR [--formats png,svg,pdf|all] [--no-js]\n\n"
      "Redraws every figure of a result folder written by spall simulate or spall analyze from\n"
      "its saved results (summary.json, timeseries, poincare_*, spectrum, envelope_spectrum,\n"
      "kurtogram) and writes report.html again; for a spall sweep folder, the bifurcation and\n"
      "RMS figures from its point records. Default formats: png,svg. Figures are drawn\n"
-     "with PLplot (PNG and PDF through cairo, SVG with text as text).\n",
+     "with PLplot (PNG and PDF through cairo, SVG with text as text). report.html shows the\n"
+     "spectra, time histories, orbits, Poincare maps, kurtogram and bifurcation diagram as\n"
+     "interactive plots (zoom, cursor readout, fault-frequency layers; uPlot, embedded);\n"
+     "--no-js writes it with the static figures only.\n",
      cmd_plot},
     {"sweep", "parameter sweeps: bifurcation diagrams, RMS, motion type; threads, resume, shards",
      spall_sweep_usage, cmd_sweep},

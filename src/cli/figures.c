@@ -56,7 +56,7 @@ static char *plots_pending[64];
 
 void cli_fig_plot(cli_figs *F, const char *name, const spall_report_plot *p)
 {
-    if (F->n == 0 || F->n > sizeof F->plot / sizeof F->plot[0] || strcmp(F->name[F->n - 1], name) != 0 ||
+    if (F->no_js || F->n == 0 || F->n > sizeof F->plot / sizeof F->plot[0] || strcmp(F->name[F->n - 1], name) != 0 ||
         F->plot[F->n - 1])
         return;
     char *json = NULL;

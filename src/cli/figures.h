@@ -17,6 +17,7 @@ typedef struct cli_figs {
     const char *dir;      /* result folder                                  */
     unsigned formats;     /* SPALL_PLOT_* bits                              */
     int failed;           /* figures that could not be drawn                */
+    int no_js;            /* 1: no interactive plots in the report          */
     size_t n;             /* figures drawn                                  */
     char name[32][40];    /* their names (file base)                        */
     char caption[32][200];/* and captions                                   */

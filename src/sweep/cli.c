@@ -286,6 +286,12 @@ done:
 
 spall_status spall_sweep_figures(const char *dir, const spall_sweep_summary *s, const char *title)
 {
+    return spall_sweep_figures_ex(dir, s, title, 1);
+}
+
+spall_status spall_sweep_figures_ex(const char *dir, const spall_sweep_summary *s, const char *title,
+                                    int interactive)
+{
     char base[4200], xl[160], yl[160], tl[256];
     spall_status st = SPALL_OK;
     unsigned fmts = SPALL_PLOT_PNG | SPALL_PLOT_SVG;
@@ -399,7 +405,7 @@ spall_status spall_sweep_figures(const char *dir, const spall_sweep_summary *s, 
         snprintf(cap, sizeof cap, "Poincare points of %s against the first axis",
                  s->output_name[q]);
         spall_report_figure(rep, fb, fmts, cap);
-        if (q == 0) bifurcation_plot(rep, s, xl);
+        if (q == 0 && interactive) bifurcation_plot(rep, s, xl);
     }
     if (have_rms) spall_report_figure(rep, "rms", fmts, "RMS of the first output");
     /* regimes of a 1-D sweep: runs of the same motion */

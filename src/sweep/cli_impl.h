@@ -29,4 +29,8 @@ extern const char spall_sweep_usage[];
  * svg (1-D sweeps), and report.html into dir, from an assembled summary. */
 spall_status spall_sweep_figures(const char *dir, const spall_sweep_summary *s, const char *title);
 
+/* The same; interactive = 0 leaves the report's figures static (no embedded data). */
+spall_status spall_sweep_figures_ex(const char *dir, const spall_sweep_summary *s, const char *title,
+                                    int interactive);
+
 #endif

@@ -14,6 +14,7 @@ the network switched off, and check the interactive plots like a user would:
   * the log/linear toggle switches the y scale's distribution;
   * a sweep report: the bifurcation diagram zooms, and a click on a point shows that
     point's motion label, its Poincare section and its spectral lines;
+  * print media and a page without JavaScript show the static PNG figures instead;
   * --perf: a 2^20-point spectrum and a 181 x 500-point bifurcation diagram pan in under
     PAN_MS per step.
 
@@ -187,6 +188,12 @@ def main():
         screenshots(b, shots, len(ink), 'after')
         if '--perf' in sys.argv[4:]:
             perf_checks(b)
+        # print: the static pictures, not the canvases
+        b.call('Emulation.setEmulatedMedia', {'media': 'print'})
+        shown = b.eval('''[getComputedStyle(document.querySelector("figure.live .static")).display,
+                           getComputedStyle(document.querySelector("figure.live .iplot")).display]''')
+        b.call('Emulation.setEmulatedMedia', {'media': ''})
+        check('print shows the static figure and hides the plot (display %s)' % shown, shown == ['block', 'none'])
         # console: a probe error must be seen, then nothing else may have been reported
         b.eval('console.error("spall-probe-error")')
         b.pump(0.3)
@@ -210,6 +217,18 @@ def main():
         check('the console probe error was caught (the listener works)', probe)
         check('no console error or exception (got %d: %s)' % (len(errors), errors[:3]), not errors)
         check('no request other than file:// (got %s)' % requests[:3], not requests)
+        # without JavaScript: the static pictures, and no plot host in the way
+        b.call('Emulation.setScriptExecutionDisabled', {'value': True})
+        b.call('Page.reload', {'ignoreCache': True})
+        time.sleep(1.0)
+        nojs = b.eval('''(function () { var f = document.querySelectorAll("figure"), s = 0, l = 0, i = 0, img = 0;
+            for (var k = 0; k < f.length; k++) { var st = f[k].querySelector(".static"), ip = f[k].querySelector(".iplot");
+                if (st && getComputedStyle(st).display !== "none") s++; if (ip) { i++; if (getComputedStyle(ip).display !== "none") l++; } }
+            var im = document.images; for (var j = 0; j < im.length; j++) if (im[j].complete && im[j].naturalWidth > 0) img++;
+            return [f.length, s, i, l, img, im.length]; })()''')
+        check('without JavaScript: %d of %d figures static, %d plot hosts all hidden (%d shown), images %d/%d loaded' % (
+            nojs[1], nojs[0], nojs[2], nojs[3], nojs[4], nojs[5]),
+            nojs[0] > 0 and nojs[1] == nojs[0] and nojs[3] == 0 and nojs[4] == nojs[5])
     finally:
         b.close()
         shutil.rmtree(profile, ignore_errors=True)

@@ -32,5 +32,10 @@ ok "browser checks of the default run's report (exit $rc)" $([ $rc -eq 0 ] && ec
 ok "small speed sweep (exit $rc)" $([ $rc -eq 0 ] && echo 1 || echo 0)
 python3 "$SRC/tests/cli/report_browser.py" "$CHROMIUM" "$tmp/sw/report.html" "$tmp/sw/summary.json" --sweep; rc=$?
 ok "browser checks of the sweep's report (exit $rc)" $([ $rc -eq 0 ] && echo 1 || echo 0)
+# --no-js: the same folder re-rendered with static figures only
+"$SPALL" plot "$tmp/r" --no-js > /dev/null; rc=$?
+nsize=$(stat -c %s "$tmp/r/report.html" 2>/dev/null || echo 0)
+ok "spall plot --no-js (exit $rc): no uPlot, no plot data, $nsize bytes < 100000" $([ $rc -eq 0 ] && \
+  ! grep -q -e 'uPlot' -e 'application/json' "$tmp/r/report.html" && [ "$nsize" -lt 100000 ] && echo 1 || echo 0)
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
