@@ -347,12 +347,52 @@ def spectrum_checks(b, S):
         f, bpfo, onepx / 2 + 1e-9), abs(f - bpfo) <= onepx / 2 + 1e-9)
     check('dragging the cursor did not zoom (range %.6g..%.6g)' % (g4['x'], g4['X']),
           abs(g4['x'] - g0['x']) < 1e-6 * g0['X'] and abs(g4['X'] - g0['X']) < 1e-6 * g0['X'])
+    # pan: shift + drag by a quarter of the plot width moves the range by a quarter of its span
+    b.eval('''(function () { var boxes = spallPlots[%d].host.querySelectorAll("input[type=checkbox]");
+        for (var i = 0; i < boxes.length; i++) if (boxes[i].parentNode.textContent.indexOf("harmonic cursor") >= 0) boxes[i].click();
+        })()''' % k)
+    check('harmonic cursor switched off again', b.eval('spallPlots[%d].hc.on' % k) is False)
+    g5 = plot_geom(b, k)
+    a = g5['left'] + 0.5 * g5['width']
+    y = g5['top'] + 0.5 * g5['height']
+    b.mouse('mouseMoved', a, y, modifiers=8)
+    b.mouse('mousePressed', a, y, clickCount=1, buttons=1, modifiers=8)
+    for i in range(1, 6):
+        b.mouse('mouseMoved', a - 0.25 * g5['width'] * i / 5, y, buttons=1, modifiers=8)
+    b.mouse('mouseReleased', a - 0.25 * g5['width'], y, clickCount=1, modifiers=8)
+    time.sleep(0.15)
+    g6 = plot_geom(b, k)
+    shift = 0.25 * (g5['X'] - g5['x'])
+    check('shift+drag pans: range %.6g..%.6g -> %.6g..%.6g Hz (expected +%.6g Hz)' % (
+        g5['x'], g5['X'], g6['x'], g6['X'], shift),
+        abs((g6['x'] - g5['x']) - shift) < 0.02 * shift and abs((g6['X'] - g6['x']) - (g5['X'] - g5['x'])) < 1e-6 * g5['X'])
+    b.eval('spallPlots[%d].reset()' % k)
+    time.sleep(0.1)
+    # a layer toggle: unticking BPFO removes its red marker pixels
+    red = '''(function () { var c = spallPlots[%d].u.root.querySelector("canvas"), d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data, n = 0;
+        for (var i = 0; i < d.length; i += 4) if (d[i] > 190 && d[i + 1] < 70 && d[i + 2] < 70) n++; return n; })()''' % k
+    r0 = b.eval(red)
+    b.eval('''(function () { var l = spallPlots[%d].host.querySelectorAll(".iplot-layers label");
+        for (var i = 0; i < l.length; i++) if (l[i].textContent.trim() === "BPFO") l[i].querySelector("input").click(); })()''' % k)
+    time.sleep(0.15)
+    r1 = b.eval(red)
+    check('unticking the BPFO layer removes its red markers (%d -> %d red pixels)' % (r0, r1), r0 > 100 and r1 < 0.1 * r0)
     # log/linear toggle
     d0 = b.eval('spallPlots[%d].u.scales.y.distr' % k)
     b.eval('spallPlots[%d].logBox.click()' % k)
     time.sleep(0.15)
     d1 = b.eval('spallPlots[%d].u.scales.y.distr' % k)
     check('log/linear toggle: y distribution %s -> %s (3 = log, 1 = linear)' % (d0, d1), d0 == 3 and d1 == 1)
+    # the kurtogram's readout names the band under the pointer
+    kk = find_plot(b, 'Fast kurtogram')
+    if kk is not None and kk >= 0:
+        scroll_to(b, kk)
+        gk = plot_geom(b, kk)
+        b.mouse('mouseMoved', gk['left'] + 0.3 * gk['width'], gk['top'] + 0.05 * gk['height'])
+        time.sleep(0.1)
+        t = b.eval('spallPlots[%d].readout.textContent' % kk)
+        check('kurtogram readout: level, band in Hz and kurtosis (%s)' % t,
+              t.startswith('level ') and ' Hz ' in t and 'spectral kurtosis = ' in t)
     # the marker layers exist for the families of the bearing
     labs = b.eval('''Array.prototype.map.call(spallPlots[%d].host.querySelectorAll(".iplot-layers label"),
         function (l) { return l.textContent.trim(); })''' % k)
