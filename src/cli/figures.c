@@ -372,7 +372,7 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
     }
     if (sesf && ses && nses > 1) {
         double emax = fmin(fs / 2, 4.0 * fmax(f->bpfi, fmax(f->bpfo, f->bsf2)));
-        snprintf(yl, sizeof yl, "squared envelope (%s^2)", unit);
+        snprintf(yl, sizeof yl, "squared envelope (%s)^2", unit);
         snprintf(title, sizeof title, "Squared-envelope spectrum of %s, band %.0f-%.0f Hz", channel,
                  band_lo, band_hi);
         cli_fig_begin(F, &fig, "envelope_spectrum", title, "frequency f (Hz)", yl);

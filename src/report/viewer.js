@@ -61,12 +61,13 @@
     if (text != null) e.textContent = text;
     return e;
   }
+  // "name (unit)" or "name (unit)^2" -> " unit" / " (unit)^2", and the name
   function unitOf(label) {
-    var m = /\(([^()]*)\)\s*$/.exec(label || '');
-    return m ? ' ' + m[1] : '';
+    var m = /\(([^()]*)\)(\^\d+)?\s*$/.exec(label || '');
+    return m ? (m[2] ? ' (' + m[1] + ')' + m[2] : ' ' + m[1]) : '';
   }
   function nameOf(label) {
-    return (label || '').replace(/\s*\([^()]*\)\s*$/, '');
+    return (label || '').replace(/\s*\([^()]*\)(\^\d+)?\s*$/, '');
   }
   function viridis(t) {
     // 5-stop approximation of matplotlib's viridis (van der Walt & Smith 2015)
