@@ -92,6 +92,7 @@ typedef struct spall_report_plot {
     const char *const *names;  /* [nseries] series names, or NULL                             */
     int logy;                  /* LINES: open with a logarithmic amplitude axis               */
     int path;                  /* POINTS: join consecutive points (orbit, phase trajectory)   */
+    int equal;                 /* POINTS: equal scales on both axes (orbit)                   */
     const spall_freqs *freqs;  /* LINES over frequency (Hz): fault-frequency layers, or NULL  */
     double tol;                /* relative half-width of the tolerance band of each marker    */
     const char *note;          /* shown under the plot (e.g. what was left out), or NULL      */

@@ -137,7 +137,7 @@ static void line_plot(cli_figs *F, const char *name, const char *xl, const char 
 
 /* A point plot of y against x (orbit, phase trajectory: joined; Poincare map: dots). */
 static void point_plot(cli_figs *F, const char *name, const char *xl, const char *yl, const double *x,
-                       const double *y, size_t n, int path)
+                       const double *y, size_t n, int path, int equal)
 {
     size_t k = keep_stride(n, PLOT_POINTS_CAP), m = 0;
     double *c[2];
@@ -155,6 +155,7 @@ static void point_plot(cli_figs *F, const char *name, const char *xl, const char
     const double *ys[1] = {c[1]};
     p.y = ys;
     p.path = path;
+    p.equal = equal;
     if (k > 1) {
         snprintf(note, sizeof note, "Every %zu%s sample of the %zu is shown here; the figure file has all.", k,
                  k == 2 ? "nd" : k == 3 ? "rd" : "th", n);
@@ -424,14 +425,14 @@ void cli_run_figures(cli_figs *F, const cli_run_data *d)
         cli_fig_begin(F, &fig, "orbit", "Shaft-centre orbit", xl, yl);
         cli_fig_end(F, "orbit", spall_plot_orbit(&fig, d->x, d->y, d->n),
                     "Shaft-centre orbit (x against y, equal scales) over the kept record");
-        point_plot(F, "orbit", xl, yl, d->x, d->y, d->n, 1);
+        point_plot(F, "orbit", xl, yl, d->x, d->y, d->n, 1, 1);
     }
     if (d->x && d->vx) {
         snprintf(xl, sizeof xl, "displacement x (%s)", d->xunit);
         snprintf(yl, sizeof yl, "velocity vx (%s)", d->vunit);
         cli_fig_begin(F, &fig, "phase", "Phase trajectory", xl, yl);
         cli_fig_end(F, "phase", spall_plot_phase(&fig, d->x, d->vx, d->n), "Phase trajectory (x against its velocity)");
-        point_plot(F, "phase", xl, yl, d->x, d->vx, d->n, 1);
+        point_plot(F, "phase", xl, yl, d->x, d->vx, d->n, 1, 0);
     }
     if (d->np > 0 && d->px && d->py) {
         char title[96];
@@ -441,7 +442,7 @@ void cli_run_figures(cli_figs *F, const cli_run_data *d)
         cli_fig_begin(F, &fig, "poincare", title, xl, yl);
         cli_fig_end(F, "poincare", spall_plot_poincare(&fig, d->px, d->py, d->np),
                     "Poincare map: the state sampled once per period of the primary section");
-        if (d->np >= 2) point_plot(F, "poincare", xl, yl, d->px, d->py, d->np, 0);
+        if (d->np >= 2) point_plot(F, "poincare", xl, yl, d->px, d->py, d->np, 0, 0);
     }
     if (d->nq > 0 && d->q) {
         const double **qs = malloc(d->nq * sizeof *qs);

@@ -540,8 +540,9 @@ static spall_status plot_json(const spall_report_plot *p, sbuf *b)
         sb_puts(b, "]}");
         return SPALL_OK;
     }
-    sb_printf(b, ",\"n\":%zu,\"logy\":%s,\"path\":%s", p->n, p->logy ? "true" : "false",
-              p->path ? "true" : "false");
+    sb_printf(b, ",\"n\":%zu,\"logy\":%s,\"path\":%s,\"equal\":%s", p->n,
+              p->logy ? "true" : "false", p->path ? "true" : "false",
+              p->equal && p->kind == SPALL_REPORT_POINTS ? "true" : "false");
     if (p->view_x1 > p->view_x0 && isfinite(p->view_x0) && isfinite(p->view_x1)) {
         sb_puts(b, ",\"view\":[");
         sb_jnum(b, p->view_x0);

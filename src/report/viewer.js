@@ -265,6 +265,13 @@
       }
     };
     P.u = new uPlot(o, data, P.box);
+    if (s.equal && !keep) {
+      // once uPlot has sized its axes: widen the narrower axis, and make that the home view
+      setTimeout(function () {
+        var eq = P.equalRanges(P.view.x, P.view.y);
+        if (eq) { P.home = { x: eq.x.slice(), y: eq.y.slice() }; P.setView(eq.x, eq.y); }
+      }, 0);
+    }
     P.guard = true;
     P.u.batch(function () {
       P.u.setScale('x', { min: xr[0], max: xr[1] });
@@ -279,6 +286,11 @@
     var sc = u.scales[key];
     if (key === 'x') P.view.x = [sc.min, sc.max];
     else P.view.y = [sc.min, sc.max];
+    if (P.spec.equal && !P.guard && !P.eqPending) {
+      // equal scales: after any zoom or pan, widen the narrower axis about its centre
+      P.eqPending = true;
+      Promise.resolve().then(function () { P.eqPending = false; P.enforceEqual(); });
+    }
     if (P.guard || key !== 'x' || P.kind !== 'lines') return;
     // re-decimate the new visible range; the y axis then follows the visible data
     P.guard = true;
@@ -286,6 +298,21 @@
     u.setData(P.decimate(a, b), false);
     u.setScale('x', { min: a, max: b });
     P.guard = false;
+  };
+
+  Plot.prototype.equalRanges = function (x, y) {
+    var u = this.u, w = u.bbox.width, h = u.bbox.height, ux = (x[1] - x[0]) / w, uy = (y[1] - y[0]) / h;
+    if (!(ux > 0 && uy > 0)) return null;
+    if (Math.abs(ux / uy - 1) < 1e-3) return null;
+    var c;
+    if (ux > uy) { c = 0.5 * (y[0] + y[1]); return { x: x, y: [c - 0.5 * ux * h, c + 0.5 * ux * h] }; }
+    c = 0.5 * (x[0] + x[1]);
+    return { x: [c - 0.5 * uy * w, c + 0.5 * uy * w], y: y };
+  };
+
+  Plot.prototype.enforceEqual = function () {
+    var r = this.equalRanges(this.view.x, this.view.y);
+    if (r) this.setView(r.x, r.y);
   };
 
   Plot.prototype.setView = function (x, y) {

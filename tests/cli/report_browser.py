@@ -383,6 +383,24 @@ def spectrum_checks(b, S):
     time.sleep(0.15)
     d1 = b.eval('spallPlots[%d].u.scales.y.distr' % k)
     check('log/linear toggle: y distribution %s -> %s (3 = log, 1 = linear)' % (d0, d1), d0 == 3 and d1 == 1)
+    # the orbit keeps equal scales, also after a box zoom of a flat box
+    ko = find_plot(b, 'Shaft-centre orbit')
+    if ko is not None and ko >= 0:
+        scroll_to(b, ko)
+        def aspect():
+            g = plot_geom(b, ko)
+            return ((g['X'] - g['x']) / g['width']) / ((g['Y'] - g['y']) / g['height']), g
+        r0, g = aspect()
+        a, c = g['left'] + 0.3 * g['width'], g['top'] + 0.4 * g['height']
+        b.mouse('mouseMoved', a, c)
+        b.mouse('mousePressed', a, c, clickCount=1, buttons=1)
+        for i in range(1, 6):
+            b.mouse('mouseMoved', a + 0.4 * g['width'] * i / 5, c + 0.1 * g['height'] * i / 5, buttons=1)
+        b.mouse('mouseReleased', a + 0.4 * g['width'], c + 0.1 * g['height'], clickCount=1)
+        time.sleep(0.2)
+        r1, g1 = aspect()
+        check('orbit: equal scales (m per pixel x / y = %.4f at first, %.4f after a 4:1 box zoom)' % (r0, r1),
+              abs(r0 - 1) < 0.01 and abs(r1 - 1) < 0.01 and g1['X'] - g1['x'] < 0.6 * (g['X'] - g['x']))
     # the kurtogram's readout names the band under the pointer
     kk = find_plot(b, 'Fast kurtogram')
     if kk is not None and kk >= 0:
