@@ -45,8 +45,8 @@ static size_t b64_floats(const char *p, float *out, size_t cap)
             bytes[nb++] = (unsigned char)(acc >> bits);
             acc &= (1u << bits) - 1u;
             if (nb == 4) {
-                uint32_t u = (uint32_t)bytes[0] | (uint32_t)bytes[1] << 8 | (uint32_t)bytes[2] << 16 |
-                             (uint32_t)bytes[3] << 24;
+                uint32_t u = (uint32_t)bytes[0] | (uint32_t)bytes[1] << 8 |
+                             (uint32_t)bytes[2] << 16 | (uint32_t)bytes[3] << 24;
                 if (nf < cap) memcpy(&out[nf], &u, 4);
                 nf++;
                 nb = 0;
@@ -72,7 +72,8 @@ static size_t same_floats(const char *json, const char *key, size_t idx, const d
     if (!p) return 0;
     /* the opening quote of item idx: the (2 idx + 1)-th quote (base64 has none inside) */
     p = strchr(p, '"');
-    for (size_t i = 0; i < 2 * idx && p; i++) p = strchr(p + 1, '"');
+    for (size_t i = 0; i < 2 * idx && p; i++)
+        p = strchr(p + 1, '"');
     if (!p) return 0;
     float *f = malloc((n + 4) * sizeof *f);
     size_t m = b64_floats(p + 1, f, n + 4), same = 0;
@@ -133,7 +134,8 @@ int main(void)
     size_t same = same_floats(js, "y", 0, a, N);
     printf("series 1: %zu of %d values equal (float)a[i] bit for bit\n", same, N);
     CHECK_INT("series 1 decodes to the float32 of every amplitude", N, (long)same);
-    CHECK_INT("series 2 decodes to the float32 of every value", N, (long)same_floats(js, "y", 1, y2, N));
+    CHECK_INT("series 2 decodes to the float32 of every value", N,
+              (long)same_floats(js, "y", 1, y2, N));
     q = after(js, "bpfo");
     printf("bpfo: expected %.17g, got %.17g\n", fr.bpfo, q ? strtod(q, NULL) : NAN);
     CHECK_TRUE("BPFO round-trips as a double", q && strtod(q, NULL) == fr.bpfo, NULL);
@@ -144,8 +146,10 @@ int main(void)
     q = after(js, "view");
     CHECK_TRUE("first view 0..4329.57", q && strncmp(q, "[0,4329.5699999999997]", 22) == 0, q);
     CHECK_TRUE("text cannot close the script: no \"</\"", strstr(js, "</") == NULL, NULL);
-    CHECK_TRUE("'<' written as \\u003c", strstr(js, "amp \\u003c/script\\u003e\\u003cb\\u003e") != NULL, NULL);
-    CHECK_TRUE("'&' written as \\u0026", strstr(js, "(m/s^2) \\u0026 \\u003cmore\\u003e") != NULL, NULL);
+    CHECK_TRUE("'<' written as \\u003c",
+               strstr(js, "amp \\u003c/script\\u003e\\u003cb\\u003e") != NULL, NULL);
+    CHECK_TRUE("'&' written as \\u0026", strstr(js, "(m/s^2) \\u0026 \\u003cmore\\u003e") != NULL,
+               NULL);
     /* base64 length: 4 characters per 3 bytes, padded */
     q = after(js, "y");
     const char *e = q ? strchr(q + 2, '"') : NULL;
@@ -160,7 +164,8 @@ int main(void)
     st = spall_report_plot_encode(&p, &js);
     CHECK_INT("encode a non-uniform abscissa", SPALL_OK, st);
     CHECK_TRUE("no dx for x = 1e-6 i^2 + 0.5", js && after(js, "dx") == NULL, NULL);
-    CHECK_INT("x decodes to the float32 of every abscissa", N, js ? (long)same_floats(js, "x", 0, xq, N) : 0);
+    CHECK_INT("x decodes to the float32 of every abscissa", N,
+              js ? (long)same_floats(js, "x", 0, xq, N) : 0);
     CHECK_TRUE("no freqs when none given", js && after(js, "freqs") == NULL, NULL);
     free(js);
 
@@ -171,7 +176,8 @@ int main(void)
     size_t grp[M] = {0, 0, 1, 1, 1, 2, 2};
     double gd[M] = {0, 0, 1, 1, 1, 2, 2};
     const char *labels[3] = {"7000 rpm: period-1", "7050 rpm: period-3", "7100 rpm: chaotic"};
-    double lf[6] = {116.7, 233.3, 117.5, 39.2, 118.3, 236.7}, la[6] = {1e-6, 2e-7, 9e-7, 3e-7, 8e-7, 4e-7};
+    double lf[6] = {116.7, 233.3, 117.5, 39.2, 118.3, 236.7},
+           la[6] = {1e-6, 2e-7, 9e-7, 3e-7, 8e-7, 4e-7};
     const double *bys[1] = {by};
     spall_report_plot b;
     memset(&b, 0, sizeof b);
@@ -193,9 +199,13 @@ int main(void)
     CHECK_INT("encode sweep points", SPALL_OK, st);
     if (js) {
         CHECK_INT("points: x decodes", M, (long)same_floats(js, "x", 0, bx, M));
-        CHECK_INT("points: groups decode to their indices", M, (long)same_floats(js, "group", 0, gd, M));
+        CHECK_INT("points: groups decode to their indices", M,
+                  (long)same_floats(js, "group", 0, gd, M));
         CHECK_INT("points: line frequencies decode", 6, (long)same_floats(js, "line_f", 0, lf, 6));
-        CHECK_TRUE("points: labels", strstr(js, "\"labels\":[\"7000 rpm: period-1\",\"7050 rpm: period-3\",\"7100 rpm: chaotic\"]") != NULL, NULL);
+        CHECK_TRUE("points: labels",
+                   strstr(js, "\"labels\":[\"7000 rpm: period-1\",\"7050 rpm: period-3\",\"7100 "
+                              "rpm: chaotic\"]") != NULL,
+                   NULL);
         CHECK_TRUE("points: nlines 2", strstr(js, "\"nlines\":2") != NULL, NULL);
     }
     free(js);
@@ -217,7 +227,8 @@ int main(void)
     CHECK_INT("encode kurtogram bands", SPALL_OK, st);
     if (js) {
         CHECK_INT("bands: row 2 decodes", 3, (long)same_floats(js, "rows", 1, r1, 3));
-        CHECK_TRUE("bands: levels and fmax", strstr(js, "\"fmax\":6000,\"levels\":[0,1.585]") != NULL, js);
+        CHECK_TRUE("bands: levels and fmax",
+                   strstr(js, "\"fmax\":6000,\"levels\":[0,1.585]") != NULL, js);
     }
     free(js);
 
@@ -230,8 +241,10 @@ int main(void)
     bad = b;
     size_t g2[M] = {0, 0, 1, 7, 1, 2, 2};
     bad.group = g2;
-    CHECK_INT("group index out of range refused", SPALL_EINVAL, spall_report_plot_encode(&bad, &js));
-    CHECK_CONTAINS("  message names the sample and the range", spall_last_error(), "group[3] = 7: valid 0..2");
+    CHECK_INT("group index out of range refused", SPALL_EINVAL,
+              spall_report_plot_encode(&bad, &js));
+    CHECK_CONTAINS("  message names the sample and the range", spall_last_error(),
+                   "group[3] = 7: valid 0..2");
     bad = b;
     bad.x = NULL;
     CHECK_INT("no x and dx = 0 refused", SPALL_EINVAL, spall_report_plot_encode(&bad, &js));
@@ -264,7 +277,8 @@ int main(void)
     p.x = f;
     p.freqs = &fr;
     CHECK_INT("attach the spectrum", SPALL_OK, spall_report_figure_plot(r, &p));
-    CHECK_INT("a second plot on the same figure refused", SPALL_EINVAL, spall_report_figure_plot(r, &p));
+    CHECK_INT("a second plot on the same figure refused", SPALL_EINVAL,
+              spall_report_figure_plot(r, &p));
     spall_report_figure(r, "orbit", SPALL_PLOT_PNG, "an orbit");
     CHECK_INT("an encoded plot with \"</\" refused", SPALL_EINVAL,
               spall_report_figure_plot_encoded(r, "{\"kind\":\"</script>\"}"));
@@ -274,15 +288,26 @@ int main(void)
     size_t n = 0;
     char *h = tp_read_file(path, &n);
     if (h) {
-        CHECK_TRUE("page: one plot expected", strstr(h, "data-plots=\"pending\" data-plots-expected=\"1\"") != NULL, NULL);
+        CHECK_TRUE("page: one plot expected",
+                   strstr(h, "data-plots=\"pending\" data-plots-expected=\"1\"") != NULL, NULL);
         CHECK_INT("page: one JSON script", 1, tp_count(h, "<script type=\"application/json\""));
-        CHECK_TRUE("page: the plot's host", strstr(h, "<div class=\"iplot\" data-plot=\"0\"></div>") != NULL, NULL);
-        CHECK_TRUE("page: uPlot 1.6.32 embedded", strstr(h, "var uPlot=function()") != NULL && strstr(h, "uPlot 1.6.32") != NULL, NULL);
-        CHECK_TRUE("page: uPlot's MIT licence", strstr(h, "Copyright (c) 2022 Leon Sorokin") != NULL &&
-                   strstr(h, "Permission is hereby granted, free of charge") != NULL, NULL);
+        CHECK_TRUE("page: the plot's host",
+                   strstr(h, "<div class=\"iplot\" data-plot=\"0\"></div>") != NULL, NULL);
+        CHECK_TRUE("page: uPlot 1.6.32 embedded",
+                   strstr(h, "var uPlot=function()") != NULL && strstr(h, "uPlot 1.6.32") != NULL,
+                   NULL);
+        CHECK_TRUE("page: uPlot's MIT licence",
+                   strstr(h, "Copyright (c) 2022 Leon Sorokin") != NULL &&
+                       strstr(h, "Permission is hereby granted, free of charge") != NULL,
+                   NULL);
         CHECK_TRUE("page: the viewer", strstr(h, "window.spallPlots = plots") != NULL, NULL);
-        CHECK_TRUE("page: the static picture stays", strstr(h, "<div class=\"static\"><a href=\"spectrum.png\"><img src=\"spectrum.png\"") != NULL, NULL);
-        CHECK_TRUE("page: no src/href to the network", strstr(h, "src=\"http") == NULL && strstr(h, "href=\"http") == NULL, NULL);
+        CHECK_TRUE(
+            "page: the static picture stays",
+            strstr(h, "<div class=\"static\"><a href=\"spectrum.png\"><img src=\"spectrum.png\"") !=
+                NULL,
+            NULL);
+        CHECK_TRUE("page: no src/href to the network",
+                   strstr(h, "src=\"http") == NULL && strstr(h, "href=\"http") == NULL, NULL);
         CHECK_TRUE("page: no <script src", strstr(h, "<script src") == NULL, NULL);
     }
     free(h);
@@ -292,7 +317,8 @@ int main(void)
     spall_report_write(r, path);
     spall_report_free(r);
     h = tp_read_file(path, &n);
-    CHECK_TRUE("page without plots: no uPlot, no viewer", h && strstr(h, "uPlot") == NULL && strstr(h, "spallPlots") == NULL, NULL);
+    CHECK_TRUE("page without plots: no uPlot, no viewer",
+               h && strstr(h, "uPlot") == NULL && strstr(h, "spallPlots") == NULL, NULL);
     printf("page without plots: %zu bytes\n", n);
     CHECK_TRUE("page without plots stays small (< 16 kB)", h && n < 16384, NULL);
     free(h);

@@ -84,28 +84,28 @@ typedef struct spall_report_plot {
     const char *xlabel, *ylabel; /* axis labels with units                                   */
     const char *vlabel;          /* BANDS: the colour quantity                               */
     /* LINES and POINTS */
-    size_t n;                  /* samples per series                                          */
-    const double *x;           /* [n] abscissa; NULL: x0 + i dx (stored exactly, in double)   */
-    double x0, dx;             /* the uniform abscissa when x is NULL                         */
-    size_t nseries;            /* 1..8                                                        */
-    const double *const *y;    /* [nseries][n]; POINTS: series k plots y[k] against x         */
-    const char *const *names;  /* [nseries] series names, or NULL                             */
-    int logy;                  /* LINES: open with a logarithmic amplitude axis               */
-    int path;                  /* POINTS: join consecutive points (orbit, phase trajectory)   */
-    int equal;                 /* POINTS: equal scales on both axes (orbit)                   */
-    const spall_freqs *freqs;  /* LINES over frequency (Hz): fault-frequency layers, or NULL  */
-    double tol;                /* relative half-width of the tolerance band of each marker    */
-    const char *note;          /* shown under the plot (e.g. what was left out), or NULL      */
-    double view_x0, view_x1;   /* the x range shown first and on reset (equal: all the data)  */
+    size_t n;                 /* samples per series                                          */
+    const double *x;          /* [n] abscissa; NULL: x0 + i dx (stored exactly, in double)   */
+    double x0, dx;            /* the uniform abscissa when x is NULL                         */
+    size_t nseries;           /* 1..8                                                        */
+    const double *const *y;   /* [nseries][n]; POINTS: series k plots y[k] against x         */
+    const char *const *names; /* [nseries] series names, or NULL                             */
+    int logy;                 /* LINES: open with a logarithmic amplitude axis               */
+    int path;                 /* POINTS: join consecutive points (orbit, phase trajectory)   */
+    int equal;                /* POINTS: equal scales on both axes (orbit)                   */
+    const spall_freqs *freqs; /* LINES over frequency (Hz): fault-frequency layers, or NULL  */
+    double tol;               /* relative half-width of the tolerance band of each marker    */
+    const char *note;         /* shown under the plot (e.g. what was left out), or NULL      */
+    double view_x0, view_x1;  /* the x range shown first and on reset (equal: all the data)  */
     /* POINTS of a sweep: group[i] is the sweep point of sample i (0..ngroups-1); a click
      * on a sample shows its group's label, its samples (y[0] against y[1]) and its
      * strongest spectral lines (nlines per group, frequency line_f in Hz, amplitude line_a) */
-    const size_t *group;              /* [n] or NULL                                     */
-    size_t ngroups;                   /*                                                  */
-    const char *const *group_label;   /* [ngroups]                                       */
-    size_t nlines;                    /* lines per group (0 = none)                      */
-    const double *line_f, *line_a;    /* [ngroups * nlines]; line_f 0 = no line          */
-    const char *line_label;           /* the amplitude's label with unit                 */
+    const size_t *group;            /* [n] or NULL                                     */
+    size_t ngroups;                 /* sweep points (groups)                            */
+    const char *const *group_label; /* [ngroups]                                       */
+    size_t nlines;                  /* lines per group (0 = none)                      */
+    const double *line_f, *line_a;  /* [ngroups * nlines]; line_f 0 = no line          */
+    const char *line_label;         /* the amplitude's label with unit                 */
     /* BANDS: row r holds nbands[r] bands of width fmax / nbands[r], at level levels[r] */
     size_t nrows;
     const size_t *nbands;

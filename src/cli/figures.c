@@ -56,8 +56,8 @@ static char *plots_pending[64];
 
 void cli_fig_plot(cli_figs *F, const char *name, const spall_report_plot *p)
 {
-    if (F->no_js || F->n == 0 || F->n > sizeof F->plot / sizeof F->plot[0] || strcmp(F->name[F->n - 1], name) != 0 ||
-        F->plot[F->n - 1])
+    if (F->no_js || F->n == 0 || F->n > sizeof F->plot / sizeof F->plot[0] ||
+        strcmp(F->name[F->n - 1], name) != 0 || F->plot[F->n - 1])
         return;
     char *json = NULL;
     if (spall_report_plot_encode(p, &json) != SPALL_OK) return; /* the static figure stays */
@@ -98,14 +98,16 @@ static size_t keep_stride(size_t n, size_t cap)
 
 /* Sampled copies (every k-th) of up to 8 columns; *m receives the count. The caller frees
  * out[0] (one block). */
-static int stride_copy(const double *const *cols, size_t ncol, size_t n, size_t k, double **out, size_t *m)
+static int stride_copy(const double *const *cols, size_t ncol, size_t n, size_t k, double **out,
+                       size_t *m)
 {
     size_t mm = (n + k - 1) / k;
     double *blk = malloc((ncol ? ncol : 1) * mm * sizeof *blk);
     if (!blk) return 0;
     for (size_t c = 0; c < ncol; c++) {
         out[c] = blk + c * mm;
-        for (size_t i = 0; i < mm; i++) out[c][i] = cols[c][i * k];
+        for (size_t i = 0; i < mm; i++)
+            out[c][i] = cols[c][i * k];
     }
     *m = mm;
     return 1;
@@ -114,8 +116,9 @@ static int stride_copy(const double *const *cols, size_t ncol, size_t n, size_t 
 #define PLOT_POINTS_CAP ((size_t)1 << 18) /* chosen: samples of an orbit kept in the page */
 
 /* A line plot of ys[0..ny-1] against t (time history, contact forces); at most 8 series. */
-static void line_plot(cli_figs *F, const char *name, const char *xl, const char *yl, const double *t, size_t n,
-                      const double *const *ys, size_t ny, const char *const *names)
+static void line_plot(cli_figs *F, const char *name, const char *xl, const char *yl,
+                      const double *t, size_t n, const double *const *ys, size_t ny,
+                      const char *const *names)
 {
     spall_report_plot p;
     memset(&p, 0, sizeof p);
@@ -129,15 +132,16 @@ static void line_plot(cli_figs *F, const char *name, const char *xl, const char 
     p.y = ys;
     p.names = names;
     if (ny > 8) {
-        snprintf(note, sizeof note, "The first 8 of the %zu series are shown here; the figure file has all.", ny);
+        snprintf(note, sizeof note,
+                 "The first 8 of the %zu series are shown here; the figure file has all.", ny);
         p.note = note;
     }
     cli_fig_plot(F, name, &p);
 }
 
 /* A point plot of y against x (orbit, phase trajectory: joined; Poincare map: dots). */
-static void point_plot(cli_figs *F, const char *name, const char *xl, const char *yl, const double *x,
-                       const double *y, size_t n, int path, int equal)
+static void point_plot(cli_figs *F, const char *name, const char *xl, const char *yl,
+                       const double *x, const double *y, size_t n, int path, int equal)
 {
     size_t k = keep_stride(n, PLOT_POINTS_CAP), m = 0;
     double *c[2];
@@ -157,8 +161,12 @@ static void point_plot(cli_figs *F, const char *name, const char *xl, const char
     p.path = path;
     p.equal = equal;
     if (k > 1) {
-        snprintf(note, sizeof note, "Every %zu%s sample of the %zu is shown here; the figure file has all.", k,
-                 k == 2 ? "nd" : k == 3 ? "rd" : "th", n);
+        snprintf(note, sizeof note,
+                 "Every %zu%s sample of the %zu is shown here; the figure file has all.", k,
+                 k == 2   ? "nd"
+                 : k == 3 ? "rd"
+                          : "th",
+                 n);
         p.note = note;
     }
     cli_fig_plot(F, name, &p);
@@ -326,8 +334,9 @@ done:
 
 /* A spectrum with the bearing's fault-frequency layers and the diagnosis's tolerance band
  * (spall_diag_options.tol); opens on 0..fshow like the static figure. */
-static void spectrum_plot(cli_figs *F, const char *name, const char *xl, const char *yl, const double *freq,
-                          const double *amp, size_t nb, const spall_freqs *f, double fshow)
+static void spectrum_plot(cli_figs *F, const char *name, const char *xl, const char *yl,
+                          const double *freq, const double *amp, size_t nb, const spall_freqs *f,
+                          double fshow)
 {
     spall_diag_options dopt;
     spall_diag_options_init(&dopt);
@@ -457,8 +466,8 @@ void cli_run_figures(cli_figs *F, const cli_run_data *d)
                 snprintf(qn[e], sizeof qn[e], "Q%zu", e + 1);
                 qnames[e] = qn[e];
             }
-            line_plot(F, "contact_forces", "time t (s)", "contact force Q (N)", d->t + first, d->n - first, qs,
-                      d->nq, qnames);
+            line_plot(F, "contact_forces", "time t (s)", "contact force Q (N)", d->t + first,
+                      d->n - first, qs, d->nq, qnames);
             free((void *)qs);
         }
     }

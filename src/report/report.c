@@ -499,8 +499,8 @@ static spall_status plot_json(const spall_report_plot *p, sbuf *b)
                                p->ngroups, p->group_label ? "" : "no");
         for (size_t i = 0; p->group && i < p->n; i++)
             if (p->group[i] >= p->ngroups)
-                return SPALL_ERROR(SPALL_EINVAL, "report plot: group[%zu] = %zu: valid 0..%zu",
-                                   i, p->group[i], p->ngroups - 1);
+                return SPALL_ERROR(SPALL_EINVAL, "report plot: group[%zu] = %zu: valid 0..%zu", i,
+                                   p->group[i], p->ngroups - 1);
         if (p->group && p->nlines && (!p->line_f || !p->line_a))
             return SPALL_ERROR(SPALL_EINVAL, "report plot: nlines = %zu without line_f/line_a",
                                p->nlines);
@@ -850,7 +850,8 @@ spall_status spall_report_write(const spall_report *r, const char *path)
         sb_add(&b, p, (size_t)(q - p));
         char *end = NULL;
         unsigned long idx = strtoul(q + 1, &end, 10);
-        if (end && *end == '\x01' && idx < r->nfigs) render_figure(&b, &r->figs[idx], (size_t)idx, path);
+        if (end && *end == '\x01' && idx < r->nfigs)
+            render_figure(&b, &r->figs[idx], (size_t)idx, path);
         p = end && *end == '\x01' ? end + 1 : q + 1;
     }
     if (r->in_kv) sb_puts(&b, "</tbody></table>\n");

@@ -236,7 +236,8 @@ static void bifurcation_plot(spall_report *rep, const spall_sweep_summary *s, co
     for (size_t i = 0; i < m; i++) {
         blk[i] = s->bif_param[i * k];
         grp[i] = s->bif_row[i * k];
-        for (size_t q = 0; q < ns; q++) blk[(q + 1) * m + i] = s->bif_value[i * k * s->n_outputs + q];
+        for (size_t q = 0; q < ns; q++)
+            blk[(q + 1) * m + i] = s->bif_value[i * k * s->n_outputs + q];
     }
     for (size_t q = 0; q < ns; q++) {
         snprintf(names[q], sizeof names[q], "%s (%s)", s->output_name[q], s->output_unit[q]);
@@ -253,8 +254,8 @@ static void bifurcation_plot(spall_report *rep, const spall_sweep_summary *s, co
     char note[200] = "", ll[80];
     if (k > 1) {
         snprintf(note, sizeof note,
-                 "Every %zu-th of the %zu Poincare points is shown here; bifurcation.csv has all.", k,
-                 s->n_bif);
+                 "Every %zu-th of the %zu Poincare points is shown here; bifurcation.csv has all.",
+                 k, s->n_bif);
     }
     snprintf(ll, sizeof ll, "amplitude of %s (%s)", s->freq_output, s->freq_unit);
     spall_report_plot p;
@@ -289,8 +290,8 @@ spall_status spall_sweep_figures(const char *dir, const spall_sweep_summary *s, 
     return spall_sweep_figures_ex(dir, s, title, 1);
 }
 
-spall_status spall_sweep_figures_ex(const char *dir, const spall_sweep_summary *s, const char *title,
-                                    int interactive)
+spall_status spall_sweep_figures_ex(const char *dir, const spall_sweep_summary *s,
+                                    const char *title, int interactive)
 {
     char base[4200], xl[160], yl[160], tl[256];
     spall_status st = SPALL_OK;
