@@ -664,6 +664,8 @@
       P.showGroup(P.group[best]);
     };
     P.showGroup = function (g) {
+      [P.sub1, P.sub2].forEach(function (q) { if (q && q.u) q.u.destroy(); });
+      P.sub1 = P.sub2 = null;
       P.sel = g;
       P.u.redraw(false);
       P.panel.textContent = '';
@@ -708,9 +710,6 @@
   Plot.prototype.decode = function () {
     if (this.opts.raw) {
       var r = this.opts.raw;
-      this.spec.x = '';
-      this.spec.y = [];
-      var enc = function (a) { return a; };
       this.x = Float64Array.from(r.x);
       this.y = r.y.map(function (a) { return Float64Array.from(a); });
       var xs = this.x, ys = this.y[0], xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
@@ -720,7 +719,6 @@
       if (this.spec.stems) ymin = Math.min(0, ymin);
       this.active = 0;
       this.full = { x: [xmin - 0.05 * (xmax - xmin), xmax + 0.05 * (xmax - xmin)], y: [ymin - 0.05 * (ymax - ymin), ymax + 0.05 * (ymax - ymin)] };
-      void enc;
       return;
     }
     decode0.call(this);

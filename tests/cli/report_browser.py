@@ -512,6 +512,18 @@ def sweep_checks(b, S):
         return k; })''' % k)
     check('the panel draws its Poincare section and spectral lines (series-coloured pixels per canvas: %s)' % sub,
           len(sub) == 2 and all(v > 20 for v in sub))
+    # a second click, on the first sweep point, replaces the panel
+    gx, gy = b.eval('''(function () { var p = spallPlots[%d];
+        for (var i = 0; i < p.x.length; i++) if (p.group[i] === 0) return [p.x[i], p.y[0][i]]; })()''' % k)
+    px, py = to_px(b, k, gx, gy)
+    b.mouse('mouseMoved', px, py)
+    b.mouse('mousePressed', px, py, clickCount=1, buttons=1)
+    b.mouse('mouseReleased', px, py, clickCount=1)
+    time.sleep(0.3)
+    shown = b.eval('spallPlots[%d].panel.dataset.group' % k)
+    n2 = b.eval('spallPlots[%d].panel.querySelectorAll("canvas").length' % k)
+    check('a second click shows the first sweep point instead (group %s, %d canvases)' % (shown, n2),
+          shown == '0' and n2 == 2)
 
 
 if __name__ == '__main__':
