@@ -6,7 +6,9 @@
  * the output path, which files exist. The page is one file: inline CSS, no external
  * resources, and a five-line inline script that records on <body> whether every image
  * loaded (data-images="ok", data-images-loaded="k/n"), which tests read back through
- * headless Chromium. */
+ * headless Chromium. A figure with a plot (spall_report_figure_plot) also gets its data as
+ * JSON with float32 base64 arrays; a page with any plot then inlines uPlot (with its MIT
+ * licence) and src/report/viewer.js, which draw the plots above the static pictures. */
 #include "spall/report.h"
 
 #include <errno.h>
@@ -857,7 +859,11 @@ spall_status spall_report_write(const spall_report *r, const char *path)
     if (r->in_kv) sb_puts(&b, "</tbody></table>\n");
     if (r->in_section) sb_puts(&b, "</section>\n");
     sb_puts(&b, "</main>\n<footer>Written by spall " SPALL_VERSION_STRING
-                ". This page needs no network: figures are files next to it.</footer>\n");
+                ". This page needs no network: figures are files next to it");
+    if (live)
+        sb_puts(&b, "; the interactive plots are drawn by uPlot " SPALL_UPLOT_VERSION
+                    " (MIT licence), inside this page");
+    sb_puts(&b, ".</footer>\n");
     sb_puts(&b, page_script);
     if (live) {
         /* uPlot (MIT licence, third_party/uplot/LICENSE, reproduced here as the licence
