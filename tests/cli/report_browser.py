@@ -351,6 +351,25 @@ def spectrum_checks(b, S):
         f, bpfo, onepx / 2 + 1e-9), abs(f - bpfo) <= onepx / 2 + 1e-9)
     check('dragging the cursor did not zoom (range %.6g..%.6g)' % (g4['x'], g4['X']),
           abs(g4['x'] - g0['x']) < 1e-6 * g0['X'] and abs(g4['X'] - g0['X']) < 1e-6 * g0['X'])
+    # sideband cursor: switch it on (spacing 0.6 shaft), drag the upper sideband of the 3rd
+    # harmonic to 3 f + shaft: the spacing becomes the shaft frequency
+    fs_ = S['frequencies']['shaft_hz']
+    b.eval('''(function () { var p = spallPlots[%d], hc = p.hc; hc.s = %r;
+        var boxes = p.host.querySelectorAll("input[type=checkbox]");
+        for (var i = 0; i < boxes.length; i++) if (boxes[i].parentNode.textContent.indexOf("sideband cursor") >= 0) boxes[i].click();
+        })()''' % (k, 0.6 * fs_))
+    f = b.eval('spallPlots[%d].hc.f' % k)
+    a, y = to_px(b, k, 3 * f + 0.6 * fs_)
+    z, _ = to_px(b, k, 3 * f + fs_)
+    b.mouse('mouseMoved', a, y)
+    b.mouse('mousePressed', a, y, clickCount=1, buttons=1)
+    for i in range(1, 6):
+        b.mouse('mouseMoved', a + (z - a) * i / 5, y, buttons=1)
+    b.mouse('mouseReleased', z, y, clickCount=1)
+    time.sleep(0.15)
+    sp = b.eval('spallPlots[%d].hc.s' % k)
+    check('sideband cursor dragged: spacing %.6g Hz, shaft %.6g Hz (+- one pixel = %.3g Hz)' % (sp, fs_, onepx),
+          b.eval('spallPlots[%d].hc.sbOn' % k) is True and abs(sp - fs_) <= onepx)
     # pan: shift + drag by a quarter of the plot width moves the range by a quarter of its span
     b.eval('''(function () { var boxes = spallPlots[%d].host.querySelectorAll("input[type=checkbox]");
         for (var i = 0; i < boxes.length; i++) if (boxes[i].parentNode.textContent.indexOf("harmonic cursor") >= 0) boxes[i].click();
