@@ -858,6 +858,28 @@ spall_status spall_case_set_arg(spall_case *c, const char *assignment, const cha
     if (l >= sizeof key) return SPALL_ERROR(SPALL_EPARSE, "%s: key too long", origin);
     memcpy(key, assignment, l);
     key[l] = '\0';
+    /* A bare number on the command line would be read in SI (9000 -> 9000 rad/s for a
+     * speed) where the key's natural unit is another one (rpm): require the unit there.
+     * Zero is the same in every unit of these dimensions and stays allowed. */
+    const spall_case_key *k = spall_case_key_find(key, NULL);
+    if (k && (k->type == SPALL_CASE_DOUBLE || k->type == SPALL_CASE_ANGLES) && k->unit &&
+        strcmp(k->unit, spall_dim_si_unit(k->dim)) != 0) {
+        const char *v = eq + 1;
+        int letters = 0;
+        for (const char *p = v; *p; p++)
+            if (isalpha((unsigned char)*p) && *p != 'e' && *p != 'E') letters = 1;
+        char *end = NULL;
+        double x = strtod(v, &end);
+        while (end && isspace((unsigned char)*end)) end++;
+        int zero = end && end != v && *end == '\0' && x == 0.0;
+        while (isspace((unsigned char)*v)) v++;
+        if (!letters && *v && !zero && !strchr(v, '%'))
+            return SPALL_ERROR(SPALL_EUNITS,
+                               "%s %s: give the unit; a bare number would be read in SI (%s %s), "
+                               "not in %s: e.g. %s=%s%s (units: %s)",
+                               origin, assignment, v, spall_dim_si_unit(k->dim), k->unit, key, v, k->unit,
+                               spall_dim_units(k->dim));
+    }
     return spall_case_set(c, key, eq + 1, origin);
 }
 

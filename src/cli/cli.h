@@ -15,6 +15,11 @@ typedef struct cli_command {
     const char *name;
     const char *summary;
     const char *usage; /* full --help text */
+    /* The options, space-separated: "--out|-o=" is an option with a value and an alias,
+     * "--set=*" one that may repeat, "--json" a switch. main() checks argv against it
+     * (unknown option, missing value, value given twice) and splits --opt=value, so a
+     * command sees only "--opt value". The man page and bash completion come from it. */
+    const char *opts;
     int (*run)(int argc, char **argv);
 } cli_command;
 
@@ -59,6 +64,15 @@ int cmd_plot(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_merge(int argc, char **argv);
 int cmd_list(int argc, char **argv);
+
+/* Check argv (argv[0] = the command name) against cmd->opts and rewrite it into *out
+ * (a new array, free with free(); the strings are argv's or point into them): every
+ * "--opt=value" becomes "--opt" "value". Returns 0, or prints the error and returns 2. */
+int cli_normalize_args(const cli_command *cmd, int argc, char **argv, char ***out);
+
+/* Write the man page (roff) or the bash completion script for every subcommand. */
+void cli_write_man(FILE *f);
+void cli_write_bash_completion(FILE *f);
 
 /* The table of subcommands (src/cli/commands.c). */
 extern const cli_command cli_commands[];

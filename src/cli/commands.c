@@ -9,6 +9,7 @@ const cli_command cli_commands[] = {
      "Lists every catalogue bearing: kind, rows, elements, element and pitch diameter, contact\n"
      "angle and the source of its internal geometry. Values that were inferred or chosen rather\n"
      "than published are flagged; --json gives them in \"notes\".\n",
+     "--json",
      cmd_bearings},
     {"freq", "characteristic frequencies (FTF, BPFO, BPFI, BSF, 2xBSF)",
      "usage: spall freq [--bearing NAME] --rpm N [--outer-rpm N] [--contact-angle DEG] [--json]\n"
@@ -18,6 +19,7 @@ const cli_command cli_commands[] = {
      "v / (2 pi R). --bearing defaults to 6002.\n\n"
      "JSON keys: bearing, contact_angle_deg, shaft_hz, outer_hz, ftf_hz, bpfo_hz, bpfi_hz,\n"
      "bsf_hz, bsf2_hz, orders{ftf,bpfo,bpfi,bsf,bsf2} (multiples of the relative shaft rate).\n",
+     "--bearing= --rpm= --outer-rpm= --contact-angle= --train-speed= --wheel-radius= --json",
      cmd_freq},
     {"stiffness", "Hertz / line-contact stiffness, contact size and pressure",
      "usage: spall stiffness [--bearing NAME] [--law NAME] [--contact-angle DEG] [--load N] [--json]\n\n"
@@ -30,6 +32,7 @@ const cli_command cli_commands[] = {
      "k_inner, k_outer, k, k_unit, inner{...}, outer{...} (gamma, sum_rho_per_m, f_rho, rx_m, ry_m,\n"
      "kappa, ellip_K, ellip_E, delta_star, a_star, b_star, k_n_per_m1_5, and with --load: load_n,\n"
      "a_m, b_m, p_max_pa, deflection_m), load_n, total_deflection_m.\n",
+     "--bearing= --law= --contact-angle= --load= --json",
      cmd_stiffness},
     {"static", "quasi-static load distribution (element loads, load zone)",
      "usage: spall static [--bearing NAME] --radial N [--axial N] [--load-angle DEG]\n"
@@ -43,12 +46,14 @@ const cli_command cli_commands[] = {
      "q_max_n, q_max_element, loaded_elements, load_zone_half_angle_deg,\n"
      "stribeck_ratio_z_qmax_over_fr, elements[{index,row,azimuth_deg,deflection_m,load_n,\n"
      "contact_angle_deg}].\n",
+     "--bearing= --radial= --axial= --load-angle= --clearance= --stiffness= --phase= --json",
      cmd_static},
     {"list", "the registries: models, integrators, contact laws, profiles, ...",
      "usage: spall list [models|integrators|contact-laws|profiles|drops|traction|windows|plots] [--json]\n\n"
      "Lists what can be chosen by name in a case file: [rotor] model, [solver] integrator,\n"
      "[bearing] contact_law, [defect] profile and drop, traction curves, spectral windows and\n"
      "plot types. JSON: an array of {kind, name, doc}.\n",
+     "--json",
      cmd_list},
     {"case", "case-file keys, the default case, and checks",
      "usage: spall case --explain | --markdown | --default | --check FILE [--set k=v ...]\n"
@@ -58,6 +63,7 @@ const cli_command cli_commands[] = {
      "--default   the built-in default case (seed 000 SKF 6002 at 12000 rpm, 1 mm outer defect)\n"
      "--check     parse and validate FILE (bearing, model and solver set-up included)\n"
      "--echo      print the effective case (every key, in SI, with its unit)\n",
+     "--explain --markdown --default --check= --echo= --set=*",
      cmd_case},
     {"simulate", "simulate a case: time series, summary.json, plots, report.html",
      "usage: spall simulate [CASE.ini] [--set section.key=value ...] [--out DIR] [--force]\n"
@@ -73,6 +79,7 @@ const cli_command cli_commands[] = {
      "file is written (exit 2); a run that fails leaves no files (exit 1). SIGINT/SIGTERM stop\n"
      "cleanly with a result marked \"partial\": true (exit 1). --json prints summary.json.\n"
      "Keys: spall case --explain; format: docs/case-format.md.\n",
+     "--set=* --out|-o= --force --no-plots --json --quiet|-q",
      cmd_simulate},
     {"analyze", "envelope analysis and fault diagnosis of a record",
      "usage: spall analyze INPUT --bearing NAME [--rpm N] [--fs HZ] [--channel VAR] [--out DIR]\n"
@@ -90,6 +97,7 @@ const cli_command cli_commands[] = {
      "Writes spectrum.csv, envelope_spectrum.csv, kurtogram.csv, figures, report.html and\n"
      "summary.json (keys: input, bearing, frequencies, analysis{statistics, demodulation_band,\n"
      "diagnosis{verdict, fault, confident, ranked[...]}}) into DIR (default spall-analysis).\n",
+     "--bearing= --rpm= --fs= --channel= --out|-o= --band= --tolerance= --no-prewhiten --force --no-plots --json --quiet|-q",
      cmd_analyze},
     {"plot", "re-render the figures and report.html of a result folder",
      "usage: spall plot DIR [--formats png,svg,pdf|all]\n\n"
@@ -98,11 +106,14 @@ const cli_command cli_commands[] = {
      "kurtogram) and writes report.html again; for a spall sweep folder, the bifurcation and\n"
      "RMS figures from its point records. Default formats: png,svg. Figures are drawn\n"
      "with PLplot (PNG and PDF through cairo, SVG with text as text).\n",
+     "--formats=",
      cmd_plot},
     {"sweep", "parameter sweeps: bifurcation diagrams, RMS, motion type; threads, resume, shards",
-     spall_sweep_usage, cmd_sweep},
+     spall_sweep_usage, "--param=* --set=* --out|-o= --section= --freq-output= --freqs= --threads= --shard= --lyapunov-periods= --continuation --lyapunov --resume --force --no-plots --quiet|-q",
+     cmd_sweep},
     {"merge", "merge the shard folders of one sweep into one result",
-     "usage: spall merge DIR1 DIR2 ... --out DIR [--force] [--no-plots] [--quiet]\n", cmd_merge},
+     "usage: spall merge DIR1 DIR2 ... --out DIR [--force] [--no-plots] [--quiet]\n", "--out|-o= --force --no-plots --quiet|-q",
+     cmd_merge},
 };
 
 const size_t cli_n_commands = sizeof cli_commands / sizeof cli_commands[0];

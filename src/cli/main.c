@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
+#include "spall/units.h"
 #include "spall/version.h"
 
 
@@ -29,6 +30,20 @@ int cli_usage_error(const char *cmd, const char *fmt, ...)
     return 2;
 }
 
+/* The dimension of a flag's unit, so that a value may carry another unit of it
+ * ("--rpm 30Hz", "--fs 12kHz"); SPALL_DIM_N when the unit is not one the units parser
+ * knows (the value is then a bare number). */
+static spall_dim flag_dim(const char *unit)
+{
+    static const struct { const char *u; spall_dim d; } map[] = {
+        {"rpm", SPALL_DIM_ANGULAR_SPEED}, {"Hz", SPALL_DIM_FREQUENCY}, {"deg", SPALL_DIM_ANGLE},
+        {"km/h", SPALL_DIM_SPEED},        {"m", SPALL_DIM_LENGTH},     {"um", SPALL_DIM_LENGTH},
+        {"mm", SPALL_DIM_LENGTH},         {"N", SPALL_DIM_FORCE},      {"s", SPALL_DIM_TIME}};
+    for (size_t i = 0; unit && i < sizeof map / sizeof map[0]; i++)
+        if (strcmp(unit, map[i].u) == 0) return map[i].d;
+    return SPALL_DIM_N;
+}
+
 spall_status cli_parse_double(const char *flag, const char *text, double lo, double hi,
                               const char *unit, double *out)
 {
@@ -36,9 +51,24 @@ spall_status cli_parse_double(const char *flag, const char *text, double lo, dou
     if (!text || !*text) return SPALL_ERROR(SPALL_EINVAL, "%s needs a value (%s)", flag, unit);
     double v = strtod(text, &end);
     while (end && (*end == ' ')) end++;
-    if (end == text || (end && *end))
+    if (end == text)
         return SPALL_ERROR(SPALL_EPARSE, "%s: '%s' is not a number; expected a value in [%g, %g] %s",
                            flag, text, lo, hi, unit);
+    if (end && *end && strcmp(end, unit) != 0) {
+        /* another unit of the same dimension: convert (the flag's own unit needs none) */
+        spall_dim dim = flag_dim(unit);
+        double f_given = 0, f_flag = 0;
+        if (dim == SPALL_DIM_N)
+            return SPALL_ERROR(SPALL_EPARSE, "%s: '%s' is not a number; expected a value in [%g, %g] %s",
+                               flag, text, lo, hi, unit);
+        if (spall_units_factor(end, dim, &f_given) || spall_units_factor(unit, dim, &f_flag))
+            return SPALL_ERROR(SPALL_EUNITS,
+                               "%s: '%s': '%s' is not a unit of %s; expected a value in [%g, %g] %s "
+                               "or another unit of %s (%s)",
+                               flag, text, end, spall_dim_name(dim), lo, hi, unit, spall_dim_name(dim),
+                               spall_dim_units(dim));
+        v = v * f_given / f_flag;
+    }
     if (!isfinite(v) || v < lo || v > hi)
         return SPALL_ERROR(SPALL_ERANGE, "%s: %g is outside the valid range [%g, %g] %s", flag, v,
                            lo, hi, unit);
@@ -108,13 +138,26 @@ int main(int argc, char **argv)
         usage(stdout);
         return 0;
     }
+    if (cli_is(argv[1], "--man")) { /* the man page, spall.1 (installed by cmake --install) */
+        cli_write_man(stdout);
+        return 0;
+    }
+    if (cli_is(argv[1], "--bash-completion")) {
+        cli_write_bash_completion(stdout);
+        return 0;
+    }
     for (size_t i = 0; i < cli_n_commands; i++) {
         if (strcmp(argv[1], cli_commands[i].name) == 0) {
             if (cli_wants_help(argc - 1, argv + 1)) {
                 fputs(cli_commands[i].usage, stdout);
                 return 0;
             }
-            return cli_commands[i].run(argc - 1, argv + 1);
+            char **args = NULL;
+            int n = cli_normalize_args(&cli_commands[i], argc - 1, argv + 1, &args);
+            if (!args) return n;
+            int rc = cli_commands[i].run(n, args);
+            free(args);
+            return rc;
         }
     }
     fprintf(stderr, "spall: error: unknown command '%s'\n\n", argv[1]);
