@@ -106,6 +106,8 @@ foreach(t spall_static spall_shared)
   target_link_options(${t} PUBLIC ${SPALL_SAN_FLAGS})
 endforeach()
 set_target_properties(spall_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# exported as spall::spall (the shared library), spall::spall_static and spall::cli
+set_target_properties(spall_shared PROPERTIES EXPORT_NAME spall)
 add_library(spall::spall ALIAS spall_shared)
 
 # ---- the command-line tool
@@ -114,6 +116,17 @@ target_include_directories(spall PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(spall PRIVATE ${SPALL_WARN} ${SPALL_FP} ${SPALL_SAN_FLAGS})
 target_compile_definitions(spall PRIVATE _XOPEN_SOURCE=700 _DEFAULT_SOURCE)
 target_link_libraries(spall PRIVATE spall_static)
+set_target_properties(spall PROPERTIES EXPORT_NAME cli)
+add_executable(spall::cli ALIAS spall)
+# the man page and the bash completion, from the same option lists and help texts
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/spall.1 ${CMAKE_CURRENT_BINARY_DIR}/spall.bash-completion
+  COMMAND sh -c "\"$1\" --man > spall.1 && \"$1\" --bash-completion > spall.bash-completion" sh $<TARGET_FILE:spall>
+  DEPENDS spall WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} VERBATIM)
+add_custom_target(spall_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/spall.1 ${CMAKE_CURRENT_BINARY_DIR}/spall.bash-completion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/spall.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/spall.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+  RENAME spall)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # ---- the MPI sweep driver (src/mpi/, only with -DSPALL_MPI=ON)
 if(SPALL_MPI)

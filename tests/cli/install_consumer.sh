@@ -37,12 +37,24 @@ cmake_minimum_required(VERSION 3.18)
 project(use_spall C)
 find_package(spall REQUIRED)
 add_executable(use_cm ../use.c)
-target_link_libraries(use_cm PRIVATE spall::spall_shared)
+target_link_libraries(use_cm PRIVATE spall::spall)
+if(NOT TARGET spall::cli OR NOT TARGET spall::spall_static)
+  message(FATAL_ERROR "the package lacks spall::cli or spall::spall_static")
+endif()
+get_target_property(kind spall::spall TYPE)
+if(NOT kind STREQUAL "SHARED_LIBRARY")
+  message(FATAL_ERROR "spall::spall is ${kind}, not the shared library")
+endif()
 CM
 cmake -S "$tmp/cm" -B "$tmp/cm/build" -DCMAKE_PREFIX_PATH="$tmp/prefix" > "$tmp/cm.log" 2>&1 && cmake --build "$tmp/cm/build" >> "$tmp/cm.log" 2>&1
-ok "build with find_package(spall)" $([ $? -eq 0 ] && echo 1 || echo 0) "$(tail -5 "$tmp/cm.log")"
+ok "build with find_package(spall), linking spall::spall (the library; the tool is spall::cli)" $([ $? -eq 0 ] && echo 1 || echo 0) "$(tail -5 "$tmp/cm.log")"
 got=$(LD_LIBRARY_PATH="$LIBDIR" "$tmp/cm/build/use_cm" 2>&1)
 ok "find_package program: BPFO expected 717.606, got $got" $([ "$got" = "717.606" ] && echo 1 || echo 0)
+man=$(find "$tmp/prefix" -name spall.1 | head -1)
+ok "man page installed (share/man/man1/spall.1, a section per command)" $([ -n "$man" ] && [ "$(grep -c '^\.SS ' "$man")" -ge 11 ] && echo 1 || echo 0) "$man"
+comp="$tmp/prefix/share/bash-completion/completions/spall"
+ok "bash completion installed and parses" $([ -f "$comp" ] && bash -n "$comp" && echo 1 || echo 0)
+ok "LICENSE installed" $([ -n "$(find "$tmp/prefix" -name LICENSE)" ] && echo 1 || echo 0)
 # the shared library exports only spall_ symbols (hidden visibility, SPALL_API)
 bad=$(nm -D --defined-only "$LIBDIR"/libspall.so | awk '$2 ~ /[TDRB]/ {print $3}' | grep -v '^spall_' | grep -v '^_' | grep -v '^\.gomp_critical_user_spall' | head -5)
 ok "libspall.so exports only spall_* symbols (and OpenMP named critical sections .gomp_critical_user_spall_*)" $([ -z "$bad" ] && echo 1 || echo 0) "$bad"
