@@ -7,7 +7,7 @@
  *   housing_envelope CASE.ini OUT_PREFIX [section.key=value ...]
  *
  * What it reproduces: seed 003 Figs. 19 and 21 (envelope spectra of outer- and inner-race
- * defects: BPFO; BPFI with shaft sidebands) and the reference's sideband rules (section 3:
+ * defects: BPFO; BPFI with shaft sidebands) and the usual sideband rules (Randall & Antoni 2011:
  * inner +-f_s, element +-FTF). */
 #include <math.h>
 #include <stdio.h>

@@ -29,7 +29,7 @@ static const entry catalogue[] = {
       .description = "SKF 6002 deep-groove ball bearing (seed S0)",
       .source = "Zhao, Yin, Wang, J. Mech. Sci. Technol. 33(6) (2019) 2511, Table 1 (S0): Z = 9, "
                 "groove radii 9.369/14.131 mm read as d_m = 23.5 mm, D = 4.7625 mm (3/16 in), "
-                "u = 20 um (reference.md 1.6)",
+                "u = 20 um",
       .notes = "D and d_m inferred: S0 prints 'race diameters' 9.369 and 14.131 mm, which are "
                "groove-bottom radii (sum = d_m, difference = D). f_i = f_o = 0.52 chosen (f = "
                "0.5213 reproduces the seed's K = 7.055e9 N/m^1.5). Steel chosen.",
@@ -104,7 +104,7 @@ static const entry catalogue[] = {
     {{.name = "h7018c",
       .description = "H7018C high-speed angular-contact ball bearing (seed S3), geometry inferred",
       .source = "Niu, Cao, He, Li, J. Manuf. Sci. Eng. 136 (2014) 041015 (S3): BPFI 1473.9 Hz at "
-                "6000 rpm, alpha = 15 deg; Z, D, d_m inferred in reference.md 3.1",
+                "6000 rpm, alpha = 15 deg; Z, D, d_m inferred from that BPFI (docs/models.md)",
       .notes =
           "INFERRED: Z = 27, D = 11.1125 mm (7/16 in), d_m = 116.96 mm reverse-engineered from "
           "the seed's BPFI (Z <= 26 cannot fit on the pitch circle). f_i = f_o = 0.52 chosen; "
@@ -133,7 +133,7 @@ static const entry catalogue[] = {
       .source =
           "Ma, Liu, Yang, Liao, Wang, Machines 10 (2022) 1024 (S2): Z = 17 per row, D = 26.5 "
           "mm, D_m = 185 mm, alpha_o = 10, alpha_i = 7.5, alpha_f = 14 deg, l = 45 mm, radial "
-          "clearance h = 50 um, E = 2.06e5 N/mm^2 (reference.md 2.2, 5.5)",
+          "clearance h = 50 um, E = 2.06e5 N/mm^2",
       .notes = "clearance: S2's h = 50 um is the total radial play (h_i = (h/2)(1 - cos theta) is "
                "the gap around a ring resting at theta = 0), so the centred gap per roller stored "
                "here is h/2 = 25 um. Density 7850 kg/m^3 chosen.",
@@ -159,7 +159,7 @@ static const entry catalogue[] = {
       .description = "Harris's 209 deep-groove ball bearing (textbook example)",
       .source = "T.A. Harris, Rolling Bearing Analysis (4th ed. 2001; Harris & Kotzalas 5th ed. "
                 "2006), worked example: D = 12.7 mm, d_m = 65 mm, f = 0.52, Z = 9, E = 207.5 GPa "
-                "(as recalled in reference.md 1.5)",
+                "(as recalled; its printed curvature sums match)",
       .notes = "Geometry as recalled from the textbook, checked against its printed curvature sums "
                "(0.2018/0.9399/0.1378/0.9120). Clearance 0 chosen; density 7850 kg/m^3 chosen.",
       .kind = SPALL_BEARING_DEEP_GROOVE_BALL,

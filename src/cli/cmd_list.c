@@ -48,8 +48,8 @@ static void list(const char *what, int json, cJSON *arr)
             ROW(spall_defect_profile_get(i)->name, spall_defect_profile_get(i)->doc);
     if (!strcmp(what, "drops")) {
         static const char *const doc[] = {"(D/2)(1 - cos(W/D)), seed 000 eq. (15)", "D/2 - sqrt(D^2/4 - W^2/4), flat race",
-                                          "chord corrected for the race curvature (reference 4.1)",
-                                          "finite element size: smooth entry, impact at the trailing edge (reference 4.2)"};
+                                          "chord corrected for the race curvature (geometry derived, docs/models.md)",
+                                          "finite element size: smooth entry, impact at the trailing edge (Moazen Ahmadi, Petersen & Howard 2015)"};
         for (int i = 0; i < 4; i++) ROW(spall_drop_model_name((spall_drop_model)i), doc[i]);
     }
     if (!strcmp(what, "traction"))

@@ -14,7 +14,8 @@ const cli_command cli_commands[] = {
     {"freq", "characteristic frequencies (FTF, BPFO, BPFI, BSF, 2xBSF)",
      "usage: spall freq [--bearing NAME] --rpm N [--outer-rpm N] [--contact-angle DEG] [--json]\n"
      "       spall freq [--bearing NAME] --train-speed KMH --wheel-radius M [--json]\n\n"
-     "Pure-rolling frequencies (reference.md section 3) for an inner ring at --rpm and an outer\n"
+     "Pure-rolling frequencies (Harris & Kotzalas, Rolling Bearing Analysis, 5th ed. 2006) for an\n"
+     "inner ring at --rpm and an outer\n"
      "ring at --outer-rpm (default 0), or the railway form with the axle frequency\n"
      "v / (2 pi R). --bearing defaults to 6002.\n\n"
      "JSON keys: bearing, contact_angle_deg, shaft_hz, outer_hz, ftf_hz, bpfo_hz, bpfi_hz,\n"
@@ -23,7 +24,8 @@ const cli_command cli_commands[] = {
      cmd_freq},
     {"stiffness", "Hertz / line-contact stiffness, contact size and pressure",
      "usage: spall stiffness [--bearing NAME] [--law NAME] [--contact-angle DEG] [--load N] [--json]\n\n"
-     "Contact constants from the bearing geometry (reference.md sections 1-2): per-race K_i,\n"
+     "Contact constants from the bearing geometry (Hertz theory as in Harris & Kotzalas 2006 ch. 6;\n"
+     "Brewe & Hamrock 1977; Hamrock & Brewe 1983; Palmgren 1959 for line contact): per-race K_i,\n"
      "K_o and the combined K (Q = K delta^n), with the curvature sums, ellipticity and elliptic\n"
      "integrals; with --load, the semi-axes, maximum pressure and deflection at that element\n"
      "load. Laws: hertz (exact, default for balls), hamrock-brewe-1983, brewe-hamrock-1977,\n"

@@ -12,11 +12,11 @@
  *   (b) A = -0.05, B = 3.45218, C = 28.15602, D = 0.05: peak mu = 0.080 at s = 0.050. */
 static const spall_traction_curve curves[] = {
     {"illustrative-a",
-     "four-parameter curve, CONSTRUCTED set (a) of reference.md 6.2 (not Niu's values): "
+     "four-parameter curve, CONSTRUCTED set (a), chosen (not Niu's published values): "
      "peak 0.070 at s = 0.03",
      -0.04, 5.17833, 44.89238, 0.04, 1},
     {"illustrative-b",
-     "four-parameter curve, CONSTRUCTED set (b) of reference.md 6.2 (not Niu's values): "
+     "four-parameter curve, CONSTRUCTED set (b), chosen (not Niu's published values): "
      "peak 0.080 at s = 0.05",
      -0.05, 3.45218, 28.15602, 0.05, 1},
     {"none", "frictionless contact, mu = 0", 0.0, 0.0, 0.0, 0.0, 0},
