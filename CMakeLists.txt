@@ -191,6 +191,8 @@ if(SPALL_BUILD_TESTS)
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(cli_${name} PROPERTIES TIMEOUT 600)
   endforeach()
+  # needs python3-jsonschema (scripts/install-deps.sh); 77 = SKIP when it is missing
+  set_tests_properties(cli_json_schema PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # ---- libFuzzer targets: every fuzz/fuzz_*.c (SPALL_FUZZ=ON, clang); seed corpora in fuzz/corpus/<target>/

@@ -8,7 +8,8 @@ PKGS=(
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
   libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev valgrind clang-format
-  python3 python3-numpy
+  python3 python3-numpy python3-jsonschema python3-pytest python3-setuptools python3-pip python3-matplotlib
+  octave liboctave-dev
   chromium
 )
 SUDO=""

@@ -8,6 +8,7 @@
 
 #include "cli/cli.h"
 #include "cli/figures.h"
+#include "spall/version.h"
 #include "spall/io.h"
 #include "spall/kinematics.h"
 #include "spall/record.h"
@@ -168,6 +169,8 @@ int cmd_analyze(int argc, char **argv)
     if (st) goto fail;
     root = cJSON_CreateObject();
     cJSON_AddStringToObject(root, "spall_result", "analyze");
+    cJSON_AddStringToObject(root, "spall_version", SPALL_VERSION_STRING);
+    cJSON_AddNumberToObject(root, "schema", SPALL_SCHEMA_VERSION);
     cJSON_AddBoolToObject(root, "partial", 0);
     cJSON *in = cJSON_AddObjectToObject(root, "input");
     cJSON_AddStringToObject(in, "path", input);

@@ -22,6 +22,7 @@
 #include "cli/cli.h"
 #include "cli/run_output.h"
 #include "cli/figures.h"
+#include "spall/version.h"
 #include "spall/io.h"
 #include "spall/json.h"
 #include "spall/quasistatic.h"
@@ -396,6 +397,8 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
 
     root = cJSON_CreateObject();
     cJSON_AddStringToObject(root, "spall_result", "simulate");
+    cJSON_AddStringToObject(root, "spall_version", SPALL_VERSION_STRING);
+    cJSON_AddNumberToObject(root, "schema", SPALL_SCHEMA_VERSION);
     cJSON_AddBoolToObject(root, "partial", r.partial);
     cJSON_AddStringToObject(root, "case_source", o->case_label);
     char *echo = NULL;

@@ -22,6 +22,7 @@
 
 #include <cJSON.h>
 
+#include "spall/version.h"
 #include "spall/io.h"
 #include "spall/json.h"
 #include "spall/nonlinear.h"
@@ -262,6 +263,8 @@ spall_status spall_sweep_assemble(const char *dir, const char *extra_json, spall
 
     root = cJSON_CreateObject();
     cJSON_AddStringToObject(root, "spall_result", "sweep");
+    cJSON_AddStringToObject(root, "spall_version", SPALL_VERSION_STRING);
+    cJSON_AddNumberToObject(root, "schema", SPALL_SCHEMA_VERSION);
     cJSON_AddStringToObject(root, "hash", mf.hash);
     cJSON_AddStringToObject(root, "model", jstr(mf.root, "model"));
     cJSON_AddStringToObject(root, "case_source", jstr(mf.root, "case_source"));
