@@ -492,6 +492,12 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
     st = spall_outdir_close(d);
     d = NULL;
     if (st) goto fail;
+    if (!o->quiet && r.n_samples > ((size_t)1 << 20))
+        fprintf(stderr,
+                "spall simulate: note: %zu samples (> 2^20 rows): %s/timeseries.mat is MATLAB v7.3 (HDF5).\n"
+                "  MATLAB and Octave load it; in Python read it with h5py (scipy.io.loadmat reads only v4-v7),\n"
+                "  or use timeseries.csv.\n",
+                r.n_samples, o->out_dir);
     if (!o->quiet && !o->json) {
         printf("spall simulate: %s%s -> %s\n", o->case_label, r.partial ? " (PARTIAL: interrupted)" : "",
                o->out_dir);
