@@ -118,6 +118,17 @@ target_compile_definitions(spall PRIVATE _XOPEN_SOURCE=700 _DEFAULT_SOURCE)
 target_link_libraries(spall PRIVATE spall_static)
 set_target_properties(spall PROPERTIES EXPORT_NAME cli)
 add_executable(spall::cli ALIAS spall)
+# the same commands as a shared library, libspall-cli (include/spall/cli.h): what the Python
+# package (python/) and the MEX interface (matlab/) call
+set(SPALL_CLI_LIB_SOURCES ${SPALL_CLI_SOURCES})
+list(FILTER SPALL_CLI_LIB_SOURCES EXCLUDE REGEX "/src/cli/tool\\.c$")
+add_library(spall_cli SHARED ${SPALL_CLI_LIB_SOURCES})
+set_target_properties(spall_cli PROPERTIES OUTPUT_NAME spall-cli EXPORT_NAME cli_library
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} C_VISIBILITY_PRESET hidden)
+target_include_directories(spall_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(spall_cli PRIVATE ${SPALL_WARN} ${SPALL_FP} ${SPALL_SAN_FLAGS})
+target_compile_definitions(spall_cli PRIVATE _XOPEN_SOURCE=700 _DEFAULT_SOURCE)
+target_link_libraries(spall_cli PRIVATE spall_static)
 # the man page and the bash completion, from the same option lists and help texts
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/spall.1 ${CMAKE_CURRENT_BINARY_DIR}/spall.bash-completion
   COMMAND sh -c "\"$1\" --man > spall.1 && \"$1\" --bash-completion > spall.bash-completion" sh $<TARGET_FILE:spall>
@@ -142,7 +153,7 @@ endif()
 add_subdirectory(bench)
 
 # ---- install: library, headers, pkg-config file, CMake package config
-install(TARGETS spall spall_static spall_shared EXPORT spallTargets
+install(TARGETS spall spall_static spall_shared spall_cli EXPORT spallTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

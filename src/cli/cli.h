@@ -74,6 +74,14 @@ int cli_normalize_args(const cli_command *cmd, int argc, char **argv, char ***ou
 void cli_write_man(FILE *f);
 void cli_write_bash_completion(FILE *f);
 
+/* The tool's entry point (src/cli/tool.c calls it; libspall-cli's spall_cli_run too). */
+int cli_main(int argc, char **argv);
+
+/* Optional progress hook of an embedding program (spall_cli_set_progress): when set,
+ * spall simulate reports its progress to it instead of the terminal. */
+extern void (*cli_progress_hook)(double t, double t_end, void *user);
+extern void *cli_progress_user;
+
 /* The table of subcommands (src/cli/commands.c). */
 extern const cli_command cli_commands[];
 extern const size_t cli_n_commands;

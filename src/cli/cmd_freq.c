@@ -10,6 +10,7 @@ int cmd_freq(int argc, char **argv)
 {
     const char *name = "6002";
     double rpm = NAN, outer_rpm = 0.0, alpha_deg = NAN, v_kmh = NAN, radius = NAN;
+    double z = NAN, d_mm = NAN, dm_mm = NAN; /* a user's own geometry */
     int json = 0;
     spall_status st;
     for (int i = 1; i < argc; i++) {
@@ -28,6 +29,13 @@ int cmd_freq(int argc, char **argv)
             if ((st = cli_parse_double("--outer-rpm", v, -1e6, 1e6, "rpm", &outer_rpm))) return cli_fail("freq", st);
         } else if (cli_is(a, "--contact-angle")) {
             if ((st = cli_parse_double("--contact-angle", v, 0.0, 89.9, "deg", &alpha_deg))) return cli_fail("freq", st);
+        } else if (cli_is(a, "--elements")) {
+            if ((st = cli_parse_double("--elements", v, 1, 1000, "per row", &z))) return cli_fail("freq", st);
+            if (z != floor(z)) return cli_usage_error("freq", "--elements %s: a whole number of rolling elements", v);
+        } else if (cli_is(a, "--element-diameter")) {
+            if ((st = cli_parse_double("--element-diameter", v, 0.01, 1e4, "mm", &d_mm))) return cli_fail("freq", st);
+        } else if (cli_is(a, "--pitch-diameter")) {
+            if ((st = cli_parse_double("--pitch-diameter", v, 0.01, 1e5, "mm", &dm_mm))) return cli_fail("freq", st);
         } else if (cli_is(a, "--train-speed")) {
             if ((st = cli_parse_double("--train-speed", v, 0.0, 1000.0, "km/h", &v_kmh))) return cli_fail("freq", st);
         } else if (cli_is(a, "--wheel-radius")) {
@@ -38,6 +46,20 @@ int cmd_freq(int argc, char **argv)
     }
     spall_bearing b;
     if ((st = cli_bearing(name, &b))) return cli_fail("freq", st);
+    if (!isnan(z) || !isnan(d_mm) || !isnan(dm_mm)) {
+        if (isnan(z) || isnan(d_mm) || isnan(dm_mm))
+            return cli_usage_error("freq", "your own geometry needs all of --elements, --element-diameter and "
+                                           "--pitch-diameter (and --contact-angle when it is not 0)");
+        if (d_mm >= dm_mm)
+            return cli_usage_error("freq", "--element-diameter %g mm must be smaller than --pitch-diameter %g mm", d_mm,
+                                   dm_mm);
+        snprintf(b.name, sizeof b.name, "custom");
+        snprintf(b.description, sizeof b.description, "user geometry: Z = %g, D = %g mm, d_m = %g mm", z, d_mm, dm_mm);
+        b.z = (int)z;
+        b.d = d_mm * 1e-3;
+        b.dm = dm_mm * 1e-3;
+        if (isnan(alpha_deg)) b.alpha = 0.0;
+    }
     spall_freqs f;
     double alpha = isnan(alpha_deg) ? b.alpha : alpha_deg * M_PI / 180.0;
     if (!isnan(v_kmh) || !isnan(radius)) {

@@ -114,18 +114,25 @@ int cmd_simulate(int argc, char **argv)
         snprintf(label + L, sizeof label - L, "%s%s", k ? ", " : " with --set ", sets[k]);
     }
     ro.case_label = label;
-    struct sigaction sa;
+    struct sigaction sa, old_int, old_term;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    stop_requested = 0; /* a fresh run (the tool can be embedded: libspall-cli) */
+    stop_flag = 0;
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
     ro.stop_flag = &stop_flag;
     progress_state ps = {now_s(), 0};
-    if (!quiet && isatty(STDERR_FILENO)) {
+    if (cli_progress_hook) {
+        ro.progress = cli_progress_hook;
+        ro.progress_user = cli_progress_user;
+    } else if (!quiet && isatty(STDERR_FILENO)) {
         ro.progress = progress;
         ro.progress_user = &ps;
     }
     rc = run_output_simulate(c, &ro);
+    sigaction(SIGINT, &old_int, NULL);
+    sigaction(SIGTERM, &old_term, NULL);
 done:
     free(sets);
     free(c);

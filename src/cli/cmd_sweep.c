@@ -50,13 +50,23 @@ static void progress(size_t done, size_t total, size_t computed, void *user)
     if (done >= total) fprintf(stderr, "\n");
 }
 
+static struct sigaction old_int, old_term;
+
 static void install_signals(void)
 {
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    stop_flag = 0; /* a fresh run (the tool can be embedded: libspall-cli) */
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+}
+
+/* The handlers from before install_signals (for an embedding program). */
+static void restore_signals(void)
+{
+    sigaction(SIGINT, &old_int, NULL);
+    sigaction(SIGTERM, &old_term, NULL);
 }
 
 static void print_regimes(const spall_sweep_summary *s)
@@ -107,6 +117,7 @@ int cmd_sweep(int argc, char **argv)
     }
     size_t computed = 0;
     st = spall_sweep_run(a.c, &a.o, a.out, a.resume, a.force, &computed);
+    restore_signals();
     if (st) {
         int rc = cli_fail("sweep", st);
         spall_sweep_cli_free(&a);

@@ -13,14 +13,17 @@ const cli_command cli_commands[] = {
      cmd_bearings},
     {"freq", "characteristic frequencies (FTF, BPFO, BPFI, BSF, 2xBSF)",
      "usage: spall freq [--bearing NAME] --rpm N [--outer-rpm N] [--contact-angle DEG] [--json]\n"
+     "       spall freq --elements Z --element-diameter MM --pitch-diameter MM [--contact-angle DEG]\n"
+     "                  --rpm N [--outer-rpm N] [--json]\n"
      "       spall freq [--bearing NAME] --train-speed KMH --wheel-radius M [--json]\n\n"
      "Pure-rolling frequencies (Harris & Kotzalas, Rolling Bearing Analysis, 5th ed. 2006) for an\n"
      "inner ring at --rpm and an outer\n"
      "ring at --outer-rpm (default 0), or the railway form with the axle frequency\n"
-     "v / (2 pi R). --bearing defaults to 6002.\n\n"
+     "v / (2 pi R). --bearing defaults to 6002; --elements, --element-diameter and --pitch-diameter\n"
+     "give your own geometry instead (contact angle 0 unless --contact-angle).\n\n"
      "JSON keys: bearing, contact_angle_deg, shaft_hz, outer_hz, ftf_hz, bpfo_hz, bpfi_hz,\n"
      "bsf_hz, bsf2_hz, orders{ftf,bpfo,bpfi,bsf,bsf2} (multiples of the relative shaft rate).\n",
-     "--bearing= --rpm= --outer-rpm= --contact-angle= --train-speed= --wheel-radius= --json",
+     "--bearing= --rpm= --outer-rpm= --contact-angle= --elements= --element-diameter= --pitch-diameter= --train-speed= --wheel-radius= --json",
      cmd_freq},
     {"stiffness", "Hertz / line-contact stiffness, contact size and pressure",
      "usage: spall stiffness [--bearing NAME] [--law NAME] [--contact-angle DEG] [--load N] [--json]\n\n"

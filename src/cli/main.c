@@ -124,7 +124,7 @@ static void usage(FILE *f)
                "docs: README.md, docs/ (architecture, models, case-format, validation, performance)\n");
 }
 
-int main(int argc, char **argv)
+int cli_main(int argc, char **argv)
 {
     if (argc < 2) {
         usage(stderr);
