@@ -204,6 +204,13 @@ if(SPALL_BUILD_TESTS)
   endforeach()
   # needs python3-jsonschema (scripts/install-deps.sh); 77 = SKIP when it is missing
   set_tests_properties(cli_json_schema PROPERTIES SKIP_RETURN_CODE 77)
+  # the Python package (python/) against the CLI; not in sanitizer builds (an instrumented
+  # libspall-cli cannot be loaded into an uninstrumented python3)
+  if(NOT SPALL_SAN_FLAGS)
+    add_test(NAME python_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/python/run_pytest.sh
+      $<TARGET_FILE:spall> $<TARGET_FILE:spall_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(python_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
 endif()
 
 # ---- libFuzzer targets: every fuzz/fuzz_*.c (SPALL_FUZZ=ON, clang); seed corpora in fuzz/corpus/<target>/
