@@ -210,6 +210,10 @@ if(SPALL_BUILD_TESTS)
     add_test(NAME python_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/python/run_pytest.sh
       $<TARGET_FILE:spall> $<TARGET_FILE:spall_cli> ${CMAKE_CURRENT_SOURCE_DIR})
     set_tests_properties(python_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+    # the MEX interface (matlab/), built with Octave's mkoctfile --mex and run in Octave
+    add_test(NAME octave_mex COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/octave/run_octave.sh
+      $<TARGET_FILE:spall> ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(octave_mex PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endif()
 endif()
 
