@@ -64,6 +64,23 @@ static const char *unit_suffix(const char *text)
     return end;
 }
 
+/* A bare number for this key would be read in SI, but its natural unit is another one
+ * (rpm, mm, deg): the sweep asks for the unit, as --set does (spall_case_set_arg). */
+static int needs_unit(const spall_case_key *k, const char *text)
+{
+    if (k->type != SPALL_CASE_DOUBLE || !k->unit || !strcmp(k->unit, spall_dim_si_unit(k->dim))) return 0;
+    return is_bare_number(text) && strtod(text, NULL) != 0.0;
+}
+
+static spall_status unit_needed(const spall_case_key *k, const char *arg, const char *text)
+{
+    return SPALL_ERROR(SPALL_EUNITS,
+                       FLAG " %s: give the unit; a bare %s would be read in SI (%s), not in %s: e.g. "
+                            "%s.%s=7000%s:16000%s:50%s (units: %s)",
+                       arg, text, spall_dim_si_unit(k->dim), k->unit, k->section, k->key, k->unit, k->unit,
+                       k->unit, spall_dim_units(k->dim));
+}
+
 static spall_status add_value(spall_sweep_axis *ax, size_t cap, double v, const char *text)
 {
     if (ax->n >= cap) return SPALL_ERROR(SPALL_EINTERNAL, "sweep axis: capacity exceeded");
@@ -130,6 +147,11 @@ static spall_status parse_range(const spall_case_key *k, const char *arg, const 
         }
     } else {
         const char *u = unit_suffix(part[2]);
+        for (int i = 0; i < 3 && !*u; i++)
+            if (needs_unit(k, part[i])) {
+                st = unit_needed(k, arg, part[i]);
+                goto done;
+            }
         for (int i = 0; i < 3; i++) {
             char buf[160];
             const char *text = part[i];
@@ -213,6 +235,11 @@ static spall_status parse_list(const spall_case_key *k, const char *arg, const c
                                arg, i + 1);
         }
         double v = (double)i;
+        if (!last_unit[0] && needs_unit(k, item)) {
+            st = unit_needed(k, arg, item);
+            free(item);
+            return st;
+        }
         if (k->type == SPALL_CASE_DOUBLE && last_unit[0] && is_bare_number(item)) {
             char *u = malloc(strlen(item) + strlen(last_unit) + 2);
             if (!u) {

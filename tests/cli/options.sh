@@ -52,5 +52,8 @@ expect "--set bare width needs mm" 2 "defect.width=2: give the unit" -- case --c
 grep -q "^speed = 942.477796076938 rad/s" "$tmp/echo"; ok "--set operating.speed=9000rpm = 942.4778 rad/s; --set solver.periods=400 (a count) bare" $([ $? -eq 0 ] && echo 1 || echo 0) "$(grep speed "$tmp/echo" | head -2)"
 "$SPALL" case --echo "$tmp/def.ini" --set=defect1.angle=0 --set defect1.width=1mm >/dev/null 2>"$tmp/err"
 ok "--set= form and a bare 0 angle are accepted" $([ $? -eq 0 ] && echo 1 || echo 0) "$(cat "$tmp/err")"
+expect "--param bare speed range needs rpm" 2 "operating.speed=7000:8000:500: give the unit; a bare 7000 would be read in SI (rad/s), not in rpm" -- sweep --param operating.speed=7000:8000:500 --out sw1
+expect "--param bare speed list needs rpm" 2 "give the unit; a bare 7000 would be read in SI" -- sweep --param operating.speed=7000,8000 --out sw2
+ok "refused sweeps left no folder" $([ ! -e "$tmp/sw1" ] && [ ! -e "$tmp/sw2" ] && echo 1 || echo 0)
 echo "options: $pass passed, $fail failed"
 [ $fail -eq 0 ]
