@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall from MATLAB and Octave: one MEX source, built four times under the names of its
  * functions (the name picks the command, mexFunctionName):
  *

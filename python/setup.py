@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Build step of the spall Python package: find libspall-cli (or build it) and copy it
 into the package (spall/_lib/), so that the installed package needs no environment
 variables. Searched, in order: $SPALL_LIBRARY; pkg-config's libdir of spall (an installed

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: dynamic model of a high-speed angular-contact (or deep-groove) ball bearing with
  * ball degrees of freedom (seed S3, Niu, Cao, He, Li, J. Manuf. Sci. Eng. 136 (2014)
  * 041015; reference.md sections 1, 4.2, 4.4, 5.4, 6.2). Registry name "ballbearing".

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: the bearing value type, the built-in catalogue and geometric validation.
  *
  * All quantities are SI (m, rad, Pa, kg). A spall_bearing is a plain value: copy it

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: case files. A run is described by an INI file (parsed with inih) with the
  * sections [bearing], [rotor], [operating], [defect] (repeatable), [housing] (the
  * housing model), [solver] and [output]. One descriptor table (spall_case_key_get) drives parsing, validation,

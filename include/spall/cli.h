@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: the command-line tool as a library (libspall-cli), for programs that embed it:
  * the Python package (python/) and the MATLAB/Octave MEX interface (matlab/).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: Hertz point contact (ball bearings), Palmgren line contact (rollers), the seed S2
  * tapered-row constant, and the registry of contact laws chosen by name.
  *

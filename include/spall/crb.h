@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: dynamic model of a cylindrical roller bearing with a roller defect (seed 001,
  * Niu, Cao, Hou, Wu, Lan & Xiong, MSSP c. 2020; only its introduction and conclusions
  * survive, so the model is built from what they state it includes). See docs/models.md,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: localized defects — depth profiles (a registry chosen by name) and the drop of
  * a rolling element's centre as it passes over a defect (reference.md sections 4.1, 4.2).
  *

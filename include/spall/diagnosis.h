@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: bearing fault diagnosis by envelope analysis and fault-frequency matching.
  *
  * Procedure (Randall & Antoni 2011, MSSP 25:485-520, sec. 4 and fig. 27): optional cepstral

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: symbol visibility. The library is built with -fvisibility=hidden; only
  * declarations marked SPALL_API are exported from the shared library. */
 #ifndef SPALL_EXPORT_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: shaft, bearing, housing (pedestal) and a high-frequency resonator, in the style
  * of Sawalhi & Randall (2008, MSSP 22:1924-1951; reference.md 5.3), with the pedestal of
  * seed 003 (k_p = 15e6 N/m, f_el about 593 Hz; reference.md 5.4). See docs/models.md,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: ODE systems, one-step integrators chosen by name, and the driver.
  *
  * Layers (after GSL ode-initval2): a system (spall_ode: right-hand side and its

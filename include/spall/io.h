@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: safe output. A result folder (spall_outdir), atomic files inside it
  * (spall_afile), and streaming writers for time series and 2-D tables, to CSV and
  * MATLAB .mat (via matio).

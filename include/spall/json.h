@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: thin helpers on cJSON for summary.json: write atomically into a result folder
  * (refusing NaN and Inf, which JSON cannot hold, naming the key), and read back. */
 #ifndef SPALL_JSON_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: the model plug-in interface and the model registry.
  *
  * A model is a const table of functions (spall_model_type), listed once in the registry

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: nonlinear-dynamics analysis of simulated or measured series: Poincare sections
  * (stroboscopic and plane crossing), period detection, the largest Lyapunov exponent
  * (Benettin from any spall_ode, Rosenstein from a series), the line structure of a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: figures drawn with PLplot (cairo PNG/PDF drivers and PLplot's own SVG driver).
  *
  * A figure is described by a spall_figure (output path base, formats, size, title, axis

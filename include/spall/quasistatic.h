@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: quasi-static load distribution of a rolling-element bearing under radial and axial
  * load (no speed effects): ring displacement, and each element's deflection, load and contact
  * angle; load-zone extent and the largest element load.

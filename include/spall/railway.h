@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: the railway axle-box bearing of seed 002 (Ma, Liu, Yang, Liao & Wang, Machines 10
  * (2022) 1024) — a double-row tapered roller bearing (back to back) coupled through forces
  * with a high-speed vehicle (1 carbody, 2 bogie frames, 4 wheelsets, 8 axle boxes), driven

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: reading one channel of a measured or simulated signal ("a record") from CSV,
  * WAV (and every format libsndfile reads), MATLAB .mat (matio) or a spall result folder.
  *

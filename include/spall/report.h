@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: a one-page HTML report (report.html) that opens from disk with no server and no
  * network: one file with its CSS inline, no external scripts or fonts; figures are
  * referenced by relative path (PNG or SVG through <img>).

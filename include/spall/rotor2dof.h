@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: the 2-DOF ball-bearing rotor of seed 000 (Zhao, Yin & Wang 2019, after
  * Rafsanjani et al. 2009), which with support stiffness and damping is also seed 004's
  * model (Nan et al. 2016). See docs/models.md, "2-DOF rotor".

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: the measurement stage of a simulated sensor channel — anti-alias filtering,
  * decimation to the sensor's sample rate, and additive measurement noise at a chosen SNR.
  *

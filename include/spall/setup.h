@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: from a case to the objects that run it — the bearing (catalogue entry plus the
  * case's overrides), the model (from the registry) and the simulation options (the
  * seed 000 protocol: steps per period, N_t periods, transient N_q, Poincaré sections). */

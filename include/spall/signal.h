@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: signal analysis — windows, amplitude spectrum, Welch PSD, zero-phase band-pass,
  * analytic signal / envelope / squared-envelope spectrum, cepstral pre-whitening,
  * Antoni's fast kurtogram and waveform statistics.

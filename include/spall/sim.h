@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: the simulation driver — a model, an integrator, a protocol.
  *
  * spall_sim_run integrates a model from its initial state (or a given state) over

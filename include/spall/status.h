@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: the one list of status codes and the one error-reporting funnel.
  *
  * Every fallible public function returns a spall_status. Details (what, where, the

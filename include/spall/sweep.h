@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: parameter sweeps and bifurcation diagrams (seeds 000 and 004).
  *
  * A sweep runs one case at every point of a grid of case-key values: each axis is a

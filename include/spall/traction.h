@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: lubricant traction curves mu(s) chosen by name.
  *
  * The four-parameter (Kragelskii-type) curve of seeds S1 and S3, reference.md 6.2:

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: physical quantities with units, parsed into SI.
  *
  * A quantity is a number followed by an optional unit expression: "12 mm", "12mm",

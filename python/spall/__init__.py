@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """spall from Python: bearing frequencies, simulations, envelope analysis and sweeps as
 numpy arrays and plain dicts.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Loading libspall-cli and running spall commands in-process (see spall/__init__.py)."""
 import ctypes
 import ctypes.util

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The Python package against the spall CLI on the same cases (bit for bit), plus the
 package's own behaviour: errors, GIL release, Ctrl-C, progress.
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall CLI: the option conventions shared by every subcommand, from each command's
  * option list (cli_command.opts):
  *   --opt value and --opt=value are the same;

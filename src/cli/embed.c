@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libspall-cli: the tool's commands, callable in-process with their output captured
  * (include/spall/cli.h). */
 #define _GNU_SOURCE
