@@ -165,7 +165,7 @@ const spall_case_key spall_case_keys_[] = {
      0, 1e7, 0, NULL, NULL, "viscous damping along (and across) each loaded ball-race contact", "chosen: about 5e-6 s times the contact stiffness at the H7018C test load"},
     {"ballbearing", "traction", S, NODIM, OFF(ballbearing.traction), "illustrative-a", 0, 0, 0, NULL, NULL,
      "traction curve mu(s) by name (illustrative-a, illustrative-b, none)",
-     "constructed sets of reference 6.2, NOT Niu's published coefficients"},
+     "constructed sets, chosen: NOT Niu's published coefficients"},
     {"ballbearing", "entrainment_floor", D, SPALL_DIM_SPEED, OFF(ballbearing.entrainment_floor), "0.5 m/s",
      0, 1e3, MINO, NULL, NULL, "floor on the rolling (entrainment) speed in the slide-to-roll ratio",
      "chosen: keeps the traction finite at rest"},
@@ -216,11 +216,11 @@ const spall_case_key spall_case_keys_[] = {
     {"defect", "seed", I, CNT, DOFF(seed), "1", 0, 2147483647.0, 0, NULL, NULL,
      "random spacing: seed of the generator (same seed, same angles)", "chosen"},
     {"defect", "profile", E, NODIM, DOFF(profile), "rectangular", 0, 0, 0, profile_names, NULL,
-     "depth profile along the race (reference 4.2); other than rectangular needs drop = finite-size",
+     "depth profile along the race (Moazen Ahmadi, Petersen & Howard 2015); other than rectangular needs drop = finite-size",
      NULL},
     {"defect", "drop", E, NODIM, DOFF(drop), "seed000", 0, 0, 0, drop_names, NULL,
      "how the element's drop is computed: seed000 = (D/2)(1-cos(W/D)) (eq. 15), chord = flat race, "
-     "curvature = race-curvature corrected (reference 4.1), finite-size = profile envelope (4.2)",
+     "curvature = race-curvature corrected (geometry derived), finite-size = profile envelope (Moazen Ahmadi et al. 2015)",
      NULL},
 
     /* ---- [housing] (rotor.model = housing; the shaft is rotor.mass, rotor.damping is the
@@ -236,7 +236,7 @@ const spall_case_key spall_case_keys_[] = {
      "15e6 N/m", 0, 1e13, MINO, NULL, NULL, "pedestal stiffness to ground k_p along y", "seed 003: k_pz = 15e6 N/m"},
     {"housing", "pedestal_damping_ratio", D, NODIM, OFF(housing.pedestal_damping_ratio), "0.05", 0, 10, 0,
      NULL, NULL, "pedestal damping c_p = 2 zeta sqrt(k_p m_p)",
-     "chosen (seed 003 gives no pedestal damping; reference 5.3 placeholder 2-5 %)"},
+     "chosen (seed 003 gives no pedestal damping; a placeholder in the usual 2-5 % range)"},
     {"housing", "sensor_frequency", D, SPALL_DIM_FREQUENCY, OFF(housing.sensor_frequency), "4624 Hz", 0,
      1e7, MINO, NULL, "kHz", "frequency of the high-frequency resonator (sensor/structure mode) on a rigid base",
      "chosen: the dominant line of seed 003's measured spectrum (4624 Hz)"},
@@ -244,7 +244,7 @@ const spall_case_key spall_case_keys_[] = {
      NULL, "resonator mass m_r (k_r = m_r (2 pi f_r)^2)",
      "chosen (Sawalhi & Randall's unit mass was not retrieved; lighter keeps f_r near its nominal value)"},
     {"housing", "sensor_damping_ratio", D, NODIM, OFF(housing.sensor_damping_ratio), "0.05", 0, 10, 0,
-     NULL, NULL, "resonator damping ratio", "chosen (reference 5.3 placeholder zeta = 0.05)"},
+     NULL, NULL, "resonator damping ratio", "chosen (placeholder zeta = 0.05; Sawalhi & Randall 2008 give no value)"},
     {"housing", "slip", D, NODIM, OFF(housing.slip), "0", 0, 0.2, 0, NULL, NULL,
      "random slip: standard deviation of each element's arrival, as a fraction of the element spacing "
      "(redrawn every cage revolution, uniform)",
@@ -328,14 +328,14 @@ const spall_case_key spall_case_keys_[] = {
      "mass of the high-frequency resonator sprung from the housing (x and y)", "chosen"},
     {"crb", "resonator_frequency", D, SPALL_DIM_FREQUENCY, OFF(crb.resonator_frequency), "6 kHz", 0, 1e6, MINO,
      NULL, "kHz", "natural frequency of the resonator on the fixed housing",
-     "chosen (Sawalhi & Randall 2008 use a kHz-range mode; reference 5.3)"},
+     "chosen (Sawalhi & Randall 2008 use a kHz-range mode)"},
     {"crb", "resonator_damping_ratio", D, NODIM, OFF(crb.resonator_damping_ratio), "0.05", 0, 10, 0, NULL, NULL,
      "damping ratio of the resonator", "chosen"},
     {"crb", "contact_damping", D, SPALL_DIM_DAMPING, OFF(crb.contact_damping), "200 N*s/m", 0, 1e8, 0, NULL, NULL,
      "normal damping of each roller-race contact while in contact", "chosen"},
     {"crb", "traction", S, NODIM, OFF(crb.traction), "illustrative-a", 0, 0, 0, NULL, NULL,
      "traction curve mu(s) by name (traction.h; s = slide-to-roll ratio); none = frictionless",
-     "the illustrative sets of reference 6.2 are constructed, not Niu's"},
+     "the illustrative sets are constructed (chosen), not Niu's"},
     {"crb", "traction_scale", D, NODIM, OFF(crb.traction_scale), "1", 0, 1e6, 0, NULL, NULL,
      "factor on mu (large = nearly infinite traction)", "chosen"},
     {"crb", "cage", B, NODIM, OFF(crb.cage), "true", 0, 0, 0, NULL, NULL,
@@ -361,26 +361,26 @@ const spall_case_key spall_case_keys_[] = {
      "axle box carrying the detailed TRB (1 = front wheelset, left; 2 = front right; ...)",
      "the other seven are simple bodies on linear bearing springs"},
     {"vehicle", "roller_release", E, NODIM, OFF(vehicle.roller_release), "derived", 0, 0, 0, release_names,
-     NULL, "roller-defect release: derived = roller sag +- race sag (reference 4.3), ring = seed 002's ring sag",
-     "reference 4.3"},
+     NULL, "roller-defect release: derived = roller sag +- race sag (geometry derived), ring = seed 002's ring sag",
+     "derived geometry (seed 002 gives the ring form only)"},
     {"track", "irregularity", E, NODIM, OFF(track.irregularity), "none", 0, 0, 0, irregularity_names, NULL,
      "track irregularity spectrum (vertical, alignment, cross-level, gauge; both rails)",
      "seed 002 uses german-high"},
     {"track", "method", E, NODIM, OFF(track.method), "fft", 0, 0, 0, track_method_names, NULL,
-     "synthesis: inverse FFT (FFTW) or random-phase cosine sum (reference 7.1)", NULL},
+     "synthesis: inverse FFT (FFTW) or random-phase cosine sum (Zhai, Vehicle-Track Coupled Dynamics)", NULL},
     {"track", "seed", I, CNT, OFF(track.seed), "1", 0, 2147483647.0, 0, NULL, NULL,
      "seed of the random phases (same seed, same track)", "chosen"},
     {"track", "lambda_min", D, SPALL_DIM_LENGTH, OFF(track.lambda_min), "1 m", 0.01, 1000, 0, NULL, NULL,
-     "shortest irregularity wavelength kept", "chosen (reference 7.1 band 1-80 m)"},
+     "shortest irregularity wavelength kept", "chosen (band 1-80 m)"},
     {"track", "lambda_max", D, SPALL_DIM_LENGTH, OFF(track.lambda_max), "80 m", 0.02, 10000, 0, NULL, NULL,
-     "longest irregularity wavelength kept", "chosen (reference 7.1 band 1-80 m)"},
+     "longest irregularity wavelength kept", "chosen (band 1-80 m)"},
     {"track", "dx", D, SPALL_DIM_LENGTH, OFF(track.dx), "0.05 m", 0.001, 10, 0, NULL, NULL,
      "spacing of the synthesised track grid (linear interpolation between points)", "chosen"},
     {"track", "flexible", B, NODIM, OFF(track.flexible), "false", 0, 0, 0, NULL, NULL,
      "false: rigid track; true: a 200 kg rail mass on 1.5e8 N/m, 1.2e5 N s/m pad/ballast springs under each wheel",
      "chosen (no track data in seed 002)"},
     {"wheel", "flat", E, NODIM, OFF(wheel.flat), "none", 0, 0, 0, flat_names, NULL,
-     "wheel flat on the detailed box's wheel: none, new (chord), old (worn, cosine) (reference 7.2)", NULL},
+     "wheel flat on the detailed box's wheel: none, new (chord), old (worn, cosine) (Wu & Thompson, J. Sound Vib. 251 (2002) 115)", NULL},
     {"wheel", "flat_depth", D, SPALL_DIM_LENGTH, OFF(wheel.flat_depth), "0.1 mm", 0, 0.01, MINO, NULL, "mm",
      "wheel-flat depth d", "seed 002: 0.1 mm"},
     {"wheel", "flat_length", D, SPALL_DIM_LENGTH, OFF(wheel.flat_length), "90 mm", 0, 1, MINO, NULL, "mm",
@@ -398,9 +398,9 @@ const char spall_case_default_text_[] =
     "; Parameters: seed 000 Table 1 (= Rafsanjani et al. 2009); see docs/case-format.md.\n"
     "\n"
     "[bearing]\n"
-    "name = 6002                       ; Z = 9, D = 4.7625 mm, d_m = 23.5 mm (reference 1.6)\n"
+    "name = 6002                       ; Z = 9, D = 4.7625 mm, d_m = 23.5 mm\n"
     "clearance = 20 um                 ; u, Table 1\n"
-    "contact_stiffness = 7.055e9 N/m^1.5 ; K, Table 1 (f = 0.52 gives 7.206e9: reference 1.6)\n"
+    "contact_stiffness = 7.055e9 N/m^1.5 ; K, Table 1 (f = 0.52 gives 7.206e9 by Hertz theory)\n"
     "\n"
     "[rotor]\n"
     "mass = 0.6 kg                     ; M, Table 1\n"
