@@ -119,9 +119,13 @@ static void usage(FILE *f)
                "commands:\n", SPALL_VERSION_STRING);
     for (size_t i = 0; i < cli_n_commands; i++)
         fprintf(f, "  %-11s %s\n", cli_commands[i].name, cli_commands[i].summary);
-    fprintf(f, "\noptions:\n  --version   print the version\n  --help      this text\n\n"
+    fprintf(f, "\noptions:\n  --version   print the version\n  --help      this text\n"
+               "  --man       the man page (roff; installed as spall.1)\n"
+               "  --bash-completion  the bash completion script (installed by cmake --install)\n\n"
+               "Every option takes its value as --opt value or --opt=value; numbers may carry units\n"
+               "(--rpm 1797rpm, --fs 12kHz).\n\n"
                "exit codes: 0 success, 1 run-time failure, 2 bad input\n"
-               "docs: README.md, docs/ (architecture, models, case-format, validation, performance)\n");
+               "docs: README.md, docs/ (architecture, models, case-format, validation, performance, python, matlab)\n");
 }
 
 int cli_main(int argc, char **argv)
