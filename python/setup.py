@@ -9,7 +9,7 @@ import shutil
 import subprocess
 import sys
 
-from setuptools import setup
+from setuptools import Distribution, setup
 from setuptools.command.build_py import build_py
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -64,4 +64,11 @@ class BuildWithLib(build_py):
         print(f"spall: packaged {lib}")
 
 
-setup(cmdclass={"build_py": BuildWithLib})
+class BinaryDistribution(Distribution):
+    """The package carries a compiled library: a platform wheel, not py3-none-any."""
+
+    def has_ext_modules(self):
+        return True
+
+
+setup(cmdclass={"build_py": BuildWithLib}, distclass=BinaryDistribution)
