@@ -120,6 +120,8 @@ foreach(t spall_static spall_shared)
   target_link_options(${t} PUBLIC ${SPALL_SAN_FLAGS})
 endforeach()
 set_target_properties(spall_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# exported as spall::spall (the shared library), spall::spall_static and spall::cli
+set_target_properties(spall_shared PROPERTIES EXPORT_NAME spall)
 add_library(spall::spall ALIAS spall_shared)
 
 # ---- the command-line tool
@@ -128,6 +130,28 @@ target_include_directories(spall PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(spall PRIVATE ${SPALL_WARN} ${SPALL_FP} ${SPALL_SAN_FLAGS})
 target_compile_definitions(spall PRIVATE _XOPEN_SOURCE=700 _DEFAULT_SOURCE)
 target_link_libraries(spall PRIVATE spall_static)
+set_target_properties(spall PROPERTIES EXPORT_NAME cli)
+add_executable(spall::cli ALIAS spall)
+# the same commands as a shared library, libspall-cli (include/spall/cli.h): what the Python
+# package (python/) and the MEX interface (matlab/) call
+set(SPALL_CLI_LIB_SOURCES ${SPALL_CLI_SOURCES})
+list(FILTER SPALL_CLI_LIB_SOURCES EXCLUDE REGEX "/src/cli/tool\\.c$")
+add_library(spall_cli SHARED ${SPALL_CLI_LIB_SOURCES})
+set_target_properties(spall_cli PROPERTIES OUTPUT_NAME spall-cli EXPORT_NAME cli_library
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} C_VISIBILITY_PRESET hidden)
+target_include_directories(spall_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(spall_cli PRIVATE ${SPALL_WARN} ${SPALL_FP} ${SPALL_SAN_FLAGS})
+target_compile_definitions(spall_cli PRIVATE _XOPEN_SOURCE=700 _DEFAULT_SOURCE)
+target_link_libraries(spall_cli PRIVATE spall_static)
+# the man page and the bash completion, from the same option lists and help texts
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/spall.1 ${CMAKE_CURRENT_BINARY_DIR}/spall.bash-completion
+  COMMAND sh -c "\"$1\" --man > spall.1 && \"$1\" --bash-completion > spall.bash-completion" sh $<TARGET_FILE:spall>
+  DEPENDS spall WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} VERBATIM)
+add_custom_target(spall_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/spall.1 ${CMAKE_CURRENT_BINARY_DIR}/spall.bash-completion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/spall.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/spall.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+  RENAME spall)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # ---- the MPI sweep driver (src/mpi/, only with -DSPALL_MPI=ON)
 if(SPALL_MPI)
@@ -143,7 +167,7 @@ endif()
 add_subdirectory(bench)
 
 # ---- install: library, headers, pkg-config file, CMake package config
-install(TARGETS spall spall_static spall_shared EXPORT spallTargets
+install(TARGETS spall spall_static spall_shared spall_cli EXPORT spallTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -194,6 +218,19 @@ if(SPALL_BUILD_TESTS)
   endforeach()
   if(TEST cli_report_browser)
     set_tests_properties(cli_report_browser PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+  # needs python3-jsonschema (scripts/install-deps.sh); 77 = SKIP when it is missing
+  set_tests_properties(cli_json_schema PROPERTIES SKIP_RETURN_CODE 77)
+  # the Python package (python/) against the CLI; not in sanitizer builds (an instrumented
+  # libspall-cli cannot be loaded into an uninstrumented python3)
+  if(NOT SPALL_SAN_FLAGS)
+    add_test(NAME python_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/python/run_pytest.sh
+      $<TARGET_FILE:spall> $<TARGET_FILE:spall_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(python_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+    # the MEX interface (matlab/), built with Octave's mkoctfile --mex and run in Octave
+    add_test(NAME octave_mex COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/octave/run_octave.sh
+      $<TARGET_FILE:spall> ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(octave_mex PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endif()
 endif()
 

@@ -22,6 +22,7 @@
 #include "cli/cli.h"
 #include "cli/run_output.h"
 #include "cli/figures.h"
+#include "spall/version.h"
 #include "spall/io.h"
 #include "spall/json.h"
 #include "spall/quasistatic.h"
@@ -396,6 +397,8 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
 
     root = cJSON_CreateObject();
     cJSON_AddStringToObject(root, "spall_result", "simulate");
+    cJSON_AddStringToObject(root, "spall_version", SPALL_VERSION_STRING);
+    cJSON_AddNumberToObject(root, "schema", SPALL_SCHEMA_VERSION);
     cJSON_AddBoolToObject(root, "partial", r.partial);
     cJSON_AddStringToObject(root, "case_source", o->case_label);
     char *echo = NULL;
@@ -489,6 +492,12 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
     st = spall_outdir_close(d);
     d = NULL;
     if (st) goto fail;
+    if (!o->quiet && r.n_samples > ((size_t)1 << 20))
+        fprintf(stderr,
+                "spall simulate: note: %zu samples (> 2^20 rows): %s/timeseries.mat is MATLAB v7.3 (HDF5).\n"
+                "  MATLAB and Octave load it; in Python read it with h5py (scipy.io.loadmat reads only v4-v7),\n"
+                "  or use timeseries.csv.\n",
+                r.n_samples, o->out_dir);
     if (!o->quiet && !o->json) {
         printf("spall simulate: %s%s -> %s\n", o->case_label, r.partial ? " (PARTIAL: interrupted)" : "",
                o->out_dir);
