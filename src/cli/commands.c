@@ -95,13 +95,23 @@ const cli_command cli_commands[] = {
      "bearing.gs with the rate in bearing.sr), or a spall result folder (timeseries.csv; the\n"
      "bearing and speed are taken from its summary.json). --rpm defaults to the file's own\n"
      "speed (CWRU X<nnn>RPM) when it has one; --fs to the file's rate.\n\n"
-     "Procedure (Randall & Antoni 2011): cepstral pre-whitening, a high-pass below the fault\n"
-     "bands, the demodulation band from Antoni's fast kurtogram (or --band), the squared-\n"
-     "envelope spectrum, and a search for FTF, BPFO, BPFI (with shaft sidebands) and 2xBSF\n"
-     "(with cage sidebands) lines within --tolerance (default 2 %) of the kinematic values.\n"
+     "Procedure: the three methods of Smith & Randall's CWRU benchmark (MSSP 64-65, 2015),\n"
+     "each a squared-envelope spectrum above a high-pass at 5 x the largest fault frequency:\n"
+     "'kurtogram' (band of Antoni's fast kurtogram, or --band), 'cpw' (cepstral pre-whitening,\n"
+     "whole band; --no-prewhiten leaves it out) and 'benchmark' (the parts periodic at the\n"
+     "shaft, cage and ball-pass periods and every other discrete line removed first, then the\n"
+     "kurtogram band). In each, FTF, BPFO, BPFI (with shaft sidebands) and 2xBSF (with BSF and\n"
+     "cage sidebands) lines are searched within --tolerance (default 2 %) of the kinematic\n"
+     "values; a family's lines are pooled into the probability that noise alone gives them\n"
+     "(Fisher's method over CFAR line tests) and graded clear (p < 1e-4, the lines found,\n"
+     "modulation depth >= 0.05), weak (p < 0.01) or absent. The benchmark method decides; a\n"
+     "family clear only before the periodic parts are removed is reported periodic, not fault\n"
+     "evidence. 'confident': clear in >= 2 methods and no rival. A cage-rate (FTF) family\n"
+     "points to a rolling element unless an FTF line stands in the raw spectrum.\n"
      "Writes spectrum.csv, envelope_spectrum.csv, kurtogram.csv, figures, report.html and\n"
      "summary.json (keys: input, bearing, frequencies, analysis{statistics, demodulation_band,\n"
-     "diagnosis{verdict, fault, confident, ranked[...]}}) into DIR (default spall-analysis).\n",
+     "methods[...], diagnosis{verdict, fault, confident, evidence, ranked[{level, p_family,\n"
+     "modulation_depth, clear_in, weak_in, periodic, ...}]}}) into DIR (default spall-analysis).\n",
      "--bearing= --rpm= --fs= --channel= --out|-o= --band= --tolerance= --no-prewhiten --force --no-plots --json --quiet|-q",
      cmd_analyze},
     {"plot", "re-render the figures and report.html of a result folder",
