@@ -248,6 +248,9 @@ typedef struct spall_case_solver {
     int period;                           /* spall_case_period               ballpass */
     int max_steps;                        /* 0 = no limit                           0 */
     int stop_at_discontinuities;          /* bool                                   0 */
+    double min_step;                      /* adaptive: smallest step / period    1e-12 */
+    double max_steps_per_period;          /* adaptive: step budget per period      1e6 */
+    double max_wall;                      /* s, wall-time budget, 0 = none          0 */
 } spall_case_solver;
 
 typedef struct spall_case_output {

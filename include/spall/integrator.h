@@ -146,7 +146,25 @@ typedef struct spall_integrator_opts {
                           as the seeds do. Adaptive methods always stop.  default 0 */
     size_t max_events; /* capacity for state events (sys->n_events must not exceed it;
                           the workspace is sized at create)             default 32 */
+    /* The guard of long runs (spall_integrate checks it between steps, and at least every
+     * SPALL_GUARD_CHUNK steps of a model's fused kernel): */
+    long step_budget;  /* limit on accepted+rejected steps over the workspace's counters
+                          (since create or spall_integrator_reset_counters), all
+                          integrate calls together; reached: SPALL_ESTEP.  0 = none  default 0 */
+    double step_budget_rate; /* more steps allowed per second of simulated time: at time t the
+                          limit is step_budget + step_budget_rate (t - t_s), t_s the start of
+                          the first integrate call since the counters were reset.
+                          0 = none                                      default 0 */
+    double max_wall_s; /* limit on the wall time of spall_integrate over the workspace's
+                          counters (counters.wall_s), s; reached: SPALL_ESTEP.
+                          0 = none                                      default 0 */
+    volatile int *stop_flag; /* borrowed, or NULL: once *stop_flag is non-zero (a SIGINT/
+                          SIGTERM handler sets it) spall_integrate returns
+                          SPALL_EINTERRUPTED, t and y at the last step taken  default NULL */
 } spall_integrator_opts;
+
+/* The most steps a model's fused kernel takes between two checks of the guard. */
+#define SPALL_GUARD_CHUNK 4096
 
 SPALL_API spall_integrator_opts spall_integrator_opts_default(void);
 

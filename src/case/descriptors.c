@@ -301,6 +301,17 @@ const spall_case_key spall_case_keys_[] = {
      0, NULL, NULL,
      "fixed-step integrators also step onto defect edges (adaptive ones always do)",
      "seed 000 integrates across them"},
+    {"solver", "min_step", D, NODIM, OFF(solver.min_step), "1e-12", 0, 1e-3, MINO, NULL, NULL,
+     "adaptive integrators: smallest step the controller may choose, as a fraction of solver.period; "
+     "below it the run ends (exit 1)",
+     "chosen: 3600x below the smallest step measured in converging runs (3.6e-9 periods)"},
+    {"solver", "max_steps_per_period", D, NODIM, OFF(solver.max_steps_per_period), "1e5", 1, 1e12, 0, NULL,
+     NULL,
+     "adaptive integrators: step budget (accepted + rejected) per period; at time t the run may have "
+     "taken max_steps_per_period x (t / period + 10) steps, and ends (exit 1) when it has used them",
+     "chosen: 50x the most steps per period of the examples (about 1700)"},
+    {"solver", "max_wall", D, SPALL_DIM_TIME, OFF(solver.max_wall), "0", 0, 1e9, 0, NULL, NULL,
+     "wall-time budget of the integration; spent, the run ends (exit 1); 0 = none", NULL},
 
     /* ---- [output] */
     {"output", "timeseries", B, NODIM, OFF(output.timeseries), "true", 0, 0, 0, NULL, NULL,

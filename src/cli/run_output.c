@@ -379,6 +379,12 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
     if (st) goto fail;
     spall_sim_sink sink = {sink_sample, &ss, sink_point};
     st = spall_sim_run(&m, &so, &sink, &r);
+    if (st == SPALL_ESTEP) { /* the guard of long runs: name its case keys */
+        char why[1024];
+        snprintf(why, sizeof why, "%s", spall_last_error());
+        st = SPALL_ERROR(SPALL_ESTEP, "%s [guard: solver.min_step, solver.max_steps_per_period, solver.max_wall]",
+                         why);
+    }
     if (st) goto fail;
     if (ss.w) {
         st = r.partial ? spall_table_writer_commit_partial(ss.w) : spall_table_writer_commit(ss.w);
@@ -413,6 +419,10 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
     cli_json_num(run, "transient_s", so.t_transient);
     cli_json_num(run, "sample_interval_s", so.dt_out);
     cli_json_num(run, "t_final_s", r.t_final);
+    cli_json_num(run, "min_step_s", so.iopts.h_min);
+    cli_json_num(run, "step_budget", (double)so.iopts.step_budget);
+    cli_json_num(run, "step_budget_per_s", so.iopts.step_budget_rate);
+    cli_json_num(run, "max_wall_s", so.iopts.max_wall_s);
     cJSON_AddNumberToObject(run, "samples", (double)r.n_samples);
     cJSON_AddItemToObject(root, "counters", counters_json(&r.counters));
     cJSON_AddItemToObject(root, "statistics", stats_json(&m, &r));

@@ -19,6 +19,38 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* The guard of long runs (opts.stop_flag, step_budget, max_wall_s), checked between
+ * steps: a stop request is SPALL_EINTERRUPTED, a spent budget SPALL_ESTEP naming the
+ * time, the last step and the counts, so that a controller that cannot meet its
+ * tolerance (a stiff problem, an error estimate that does not shrink with h) ends the run
+ * with a message instead of running for ever. The clock is read every 256 checks. */
+static spall_status guard(spall_integrator *w, double t, double t1, double wall0, unsigned *tick)
+{
+    const spall_integrator_opts *o = &w->opts;
+    if (o->stop_flag && *o->stop_flag)
+        return SPALL_ERROR(SPALL_EINTERRUPTED, "stopped on request (SIGINT/SIGTERM) at t = %.12g s", t);
+    if (o->step_budget > 0 || o->step_budget_rate > 0.0) {
+        const double used = (double)(w->c.steps + w->c.rejected);
+        const double budget = (double)o->step_budget + o->step_budget_rate * (t - w->t_budget0);
+        if (used >= budget)
+            return SPALL_ERROR(SPALL_ESTEP,
+                               "step budget of %.0f steps spent at t = %.12g s, before t1 = %.12g s (%ld accepted, "
+                               "%ld rejected, last step %.3g s): the step-size controller cannot meet the "
+                               "tolerance here (a stiff problem, or an error estimate that does not shrink "
+                               "with h)",
+                               budget, t, t1, w->c.steps, w->c.rejected, w->h_last);
+    }
+    if (o->max_wall_s > 0.0 && ((*tick)++ & 255u) == 0) {
+        const double used = w->c.wall_s + (now_s() - wall0);
+        if (used > o->max_wall_s)
+            return SPALL_ERROR(SPALL_ESTEP,
+                               "wall-time budget of %g s spent at t = %.12g s, before t1 = %.12g s (%ld accepted "
+                               "steps, %ld rejected, last step %.3g s)",
+                               o->max_wall_s, t, t1, w->c.steps, w->c.rejected, w->h_last);
+    }
+    return SPALL_OK;
+}
+
 /* g_k(t) on the dense output of the last step. */
 static double event_at(spall_integrator *w, const spall_ode *sys, size_t k, double t)
 {
@@ -105,9 +137,12 @@ static spall_status fused_steps(spall_integrator *w, const spall_ode *sys, doubl
 {
     const size_t n = w->n;
     const double h = w->opts.h;
+    const long work0 = *work;
     for (;;) {
         long room = w->opts.max_steps > 0 ? w->opts.max_steps - *work : LONG_MAX;
-        if (room <= 0) return SPALL_OK;
+        /* back to the guard after SPALL_GUARD_CHUNK steps */
+        if (room > SPALL_GUARD_CHUNK - (*work - work0)) room = SPALL_GUARD_CHUNK - (*work - work0);
+        if (room <= 0) break;
         double t_before = dt_out > 0.0 ? t0 + (double)*k_out * dt_out : INFINITY;
         long nf = sys->rk4_fused(sys->ctx, t, y, w->k[0], h, t1, t_before, room);
         count_fused(w, nf, work);
@@ -143,6 +178,7 @@ static void dopri5_fused_steps(spall_integrator *w, const spall_ode *sys, double
 {
     long room = w->opts.max_steps > 0 ? w->opts.max_steps - *work : LONG_MAX;
     if (room <= 0) return;
+    if (room > SPALL_GUARD_CHUNK) room = SPALL_GUARD_CHUNK; /* back to the guard */
     spall_adaptive_ctl ctl;
     memset(&ctl, 0, sizeof ctl);
     ctl.h_next = w->h_next;
@@ -214,11 +250,13 @@ spall_status spall_integrate(spall_integrator *w, const spall_ode *sys, double t
                            t0, t1, (t1 - t0) / dt_out, SPALL_MAX_GRID_STEPS);
 
     const double wall0 = now_s();
+    if (isnan(w->t_budget0)) w->t_budget0 = t0;
     spall_status s = SPALL_OK;
     const int sampling = sample && dt_out > 0.0;
     const int do_events = sys->n_events > 0 && (w->st->type.adaptive || w->opts.stop_at_discontinuities);
     const size_t ne = sys->n_events;
     long k_out = 0, work = 0;
+    unsigned tick = 0;
     double t = t0;
     /* a cached derivative is kept only for the same (t, y): the step compares y with its
      * copy, so a state changed by hand between calls is seen */
@@ -244,6 +282,8 @@ spall_status spall_integrate(spall_integrator *w, const spall_ode *sys, double t
     const int fusable5 = sys->dopri5_fused && w->st == &spall_stepper_dopri5 && !w->fused_off &&
                          !do_events && !sys->next_discontinuity;
     while (t < t1) {
+        s = guard(w, t, t1, wall0, &tick);
+        if (s != SPALL_OK) goto done;
         if (fusable5 && w->f_valid && !w->after_edge && w->h_next > 0.0 && t == w->t_cur &&
             memcmp(y, w->ycur, w->n * sizeof *y) == 0) {
             dopri5_fused_steps(w, sys, &t, y, t1, sampling ? t0 + (double)k_out * dt_out : INFINITY,

@@ -73,6 +73,9 @@ struct spall_integrator {
     double kink_h[SPALL_KINK_KINDS];         /* per kind: the step proposed after the first
                                                 step past the last such kink, 0 = none  */
     spall_counters c;
+    double t_budget0;                        /* where the step budget's rate part starts: t0 of
+                                                the first spall_integrate since the counters
+                                                were reset (NAN before)                   */
 };
 
 #if defined(__GNUC__)

@@ -36,6 +36,10 @@ spall_integrator_opts spall_integrator_opts_default(void)
     o.max_steps = 0;
     o.stop_at_discontinuities = 0;
     o.max_events = 32;
+    o.step_budget = 0;
+    o.step_budget_rate = 0.0;
+    o.max_wall_s = 0.0;
+    o.stop_flag = NULL;
     return o;
 }
 
@@ -108,6 +112,13 @@ static spall_status validate(const spall_stepper *st, size_t n, const spall_inte
     if (!isfinite(o->h_max) || o->h_max < 0.0 || o->h_max > SPALL_H_MAX_ABSURD)
         return SPALL_ERROR(SPALL_EINVAL, "h_max = %g s: must be in [0, %g] (0 = none)", o->h_max,
                            SPALL_H_MAX_ABSURD);
+    if (o->step_budget < 0)
+        return SPALL_ERROR(SPALL_EINVAL, "step_budget = %ld steps: must be >= 0 (0 = none)", o->step_budget);
+    if (!isfinite(o->step_budget_rate) || o->step_budget_rate < 0.0)
+        return SPALL_ERROR(SPALL_EINVAL, "step_budget_rate = %g steps/s: must be finite and >= 0 (0 = none)",
+                           o->step_budget_rate);
+    if (!isfinite(o->max_wall_s) || o->max_wall_s < 0.0)
+        return SPALL_ERROR(SPALL_EINVAL, "max_wall_s = %g s: must be finite and >= 0 (0 = none)", o->max_wall_s);
     if (o->h_max > 0.0 && o->h_min > o->h_max)
         return SPALL_ERROR(SPALL_EINVAL, "h_min = %g s exceeds h_max = %g s", o->h_min, o->h_max);
     if (st->type.adaptive && o->h > 0.0) {
@@ -201,6 +212,7 @@ spall_status spall_integrator_create(const char *name, size_t n, const spall_int
     const char *km = getenv("SPALL_KINK_MEMORY");
     w->kink_mem_off = km && strcmp(km, "0") == 0;
     spall_integrator_reset(w);
+    w->t_budget0 = NAN;
     *out = w;
     return SPALL_OK;
 }
@@ -241,7 +253,9 @@ spall_counters spall_integrator_counters(const spall_integrator *w)
 
 void spall_integrator_reset_counters(spall_integrator *w)
 {
-    if (w) memset(&w->c, 0, sizeof w->c);
+    if (!w) return;
+    memset(&w->c, 0, sizeof w->c);
+    w->t_budget0 = NAN;
 }
 
 double spall_integrator_time(const spall_integrator *w)

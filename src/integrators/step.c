@@ -168,6 +168,7 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
         if (!(h > 0.0)) {
             spall_status s = initial_step(w, sys, t0, y, t_target - t0, hmax, &h);
             if (s != SPALL_OK) return s;
+            if (w->opts.h_min > 0.0 && h < w->opts.h_min) h = fmin(w->opts.h_min, hmax); /* a guess */
         }
         h = fmin(h, hmax);
     } else {
@@ -254,6 +255,14 @@ SPALL_ALWAYS_INLINE spall_status step_body(spall_integrator *w, const spall_ode 
                                    h, hmin, t0, err);
             continue;
         }
+        /* an accepted step of the controller's choice below h_min: the controller is
+         * held there (by stability, not accuracy) and would crawl; a landing step may be
+         * as short as its target is near */
+        if (adaptive && !landing && h < hmin)
+            return SPALL_ERROR(SPALL_ESTEP,
+                               "step size %g s is below h_min = %g s at t = %.17g s (accepted): the problem "
+                               "is too stiff for an explicit integrator at this tolerance",
+                               h, hmin, t0);
 
         /* physical bounds */
         if (sys->bound) {

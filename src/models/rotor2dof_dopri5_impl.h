@@ -162,6 +162,7 @@ R2_ATTR static long R2_NAME(dopri5_fused)(void *ctx, spall_adaptive_ctl *ctl, do
             if (h < hmin) goto out; /* the stepper reports it */
         }
         if (!done) goto out;
+        if (!landing && h < hmin) goto out; /* the stepper reports it */
         for (int c = 0; c < NSTATE; c++)
             if (fabs(Yn[c]) > m->bound[c]) goto out; /* the stepper reports it */
         const double t_new = landing ? tt : t0 + h;

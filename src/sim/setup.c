@@ -6,6 +6,8 @@
 #include "spall/integrator.h"
 #include "spall/setup.h"
 
+#define SPALL_BUDGET_WINDOW 10.0 /* chosen: periods of start-up allowance of the step budget */
+
 /* Re-report an input error of the set-up with where its inputs came from: the keys of
  * the given sections ("bearing", "rotor,operating,defect") that were set, with their
  * origin, e.g. "[from run.ini: bearing.elements at run.ini:2]". The bearing, model and
@@ -149,6 +151,17 @@ static spall_status setup_sim(const spall_case *c, const spall_model *m, spall_s
         o->iopts.h = h;
     }
     o->iopts.max_steps = s->max_steps;
+    /* the guard of long runs (docs/case-format.md): an adaptive controller that cannot
+     * meet its tolerance ends the run (exit 1) instead of running for ever */
+    if (it->adaptive) {
+        o->iopts.h_min = s->min_step * T;
+        /* max_steps_per_period over the run so far, and the same over a first window of
+         * SPALL_BUDGET_WINDOW periods (the transient's start-up) */
+        double budget = ceil(s->max_steps_per_period * SPALL_BUDGET_WINDOW);
+        o->iopts.step_budget = budget < 9e18 ? (long)budget : 0;
+        o->iopts.step_budget_rate = s->max_steps_per_period / T;
+    }
+    o->iopts.max_wall_s = s->max_wall;
     o->iopts.stop_at_discontinuities = s->stop_at_discontinuities;
     o->t_end = s->duration > 0 ? s->duration : s->periods * T;
     /* time mode (duration given): the transient is solver.transient (default 0);

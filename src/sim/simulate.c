@@ -139,6 +139,19 @@ static void window_unroll(spall_sim_result *r, size_t sec, size_t window)
     reverse_rows(r->points[sec], 0, cnt, r->n_state);
 }
 
+/* A run stopped inside a chunk by o->stop_flag (the integrator's guard): the state is
+ * the last step's, at its time; the result is partial, not a failure. */
+static int stopped(spall_status *st, const spall_sim_opts *o, const spall_integrator *w, double *t,
+                   spall_sim_result *r)
+{
+    if (!(*st == SPALL_EINTERRUPTED && o->stop_flag && *o->stop_flag)) return 0;
+    spall_clear_error();
+    *st = SPALL_OK;
+    *t = spall_integrator_time(w);
+    r->partial = 1;
+    return 1;
+}
+
 spall_status spall_sim_run(spall_model *m, const spall_sim_opts *o, const spall_sim_sink *sink,
                            spall_sim_result *r)
 {
@@ -188,6 +201,8 @@ spall_status spall_sim_run(spall_model *m, const spall_sim_opts *o, const spall_
     /* room for the model's state events (ballbearing: one per ball and defect) */
     spall_integrator_opts iopts = o->iopts;
     if (m->ode.n_events > iopts.max_events) iopts.max_events = m->ode.n_events;
+    /* a stop request is honoured between any two steps, not only between chunks */
+    if (!iopts.stop_flag) iopts.stop_flag = o->stop_flag;
     st = spall_integrator_create(o->integrator, n, &iopts, &w);
     if (st) goto done;
     c.m = m;
@@ -237,6 +252,7 @@ spall_status spall_sim_run(spall_model *m, const spall_sim_opts *o, const spall_
         double tg = ceil(t / o->dt_out - 1e-9) * o->dt_out;
         if (tg > t + 1e-6 * o->dt_out && tg < t1) {
             st = spall_integrate(w, &m->ode, t, y, tg, 0.0, NULL, NULL);
+            if (stopped(&st, o, w, &t, r)) break;
             if (st) break;
             for (size_t k = 0; k < o->n_sections && hgrid > 0; k++) {
                 double tp = kidx[k] * o->section_period[k];
@@ -263,6 +279,7 @@ spall_status spall_sim_run(spall_model *m, const spall_sim_opts *o, const spall_
             st = spall_integrate(w, &m->ode, t, y, t1, on_grid ? o->dt_out : 0.0,
                                  on_grid ? on_sample : NULL, &c);
             if (st == SPALL_EINTERRUPTED && c.sink_status) st = c.sink_status;
+            if (stopped(&st, o, w, &t, r)) break;
             if (st) break;
             t = t1;
         }
