@@ -155,6 +155,28 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/spallConfig.cmake ${CMAKE_CURRENT_BINA
 # ---- tests: every tests/test_*.c is one executable and one CTest test
 if(SPALL_BUILD_TESTS)
   enable_testing()
+  # Per-test time-outs (s) that fit each test, so that a hung test fails in minutes, not
+  # after 10: unloaded, every test but those listed runs in under 3 s, the listed ones in
+  # under 10 s; the limits leave room for a loaded 2-core machine (measured: 5x slower)
+  # and the sanitizer build (SPALL_SANITIZE, x4).
+  set(SPALL_TEST_TIMEOUT 60)
+  set(SPALL_TEST_TIMEOUT_SLOW 240)
+  set(SPALL_SLOW_TESTS test_crb_envelope test_crb test_railway_sim test_housing_impulses test_ballbearing
+      test_report_chromium cli_bad_inputs cli_plot_report cli_signals cli_examples cli_guard cli_analyze_cwru
+      cli_sweep_mpi cli_sweep_resume_kill cli_install_consumer)
+  set(SPALL_TEST_TIMEOUT_SCALE 1)
+  if(SPALL_SANITIZE)
+    set(SPALL_TEST_TIMEOUT_SCALE 4)
+  endif()
+  # every test: exit 77 = skipped (tests/check.h CHECK_SKIP_EXIT, the shell tests' skips)
+  function(spall_test_properties name)
+    set(t ${SPALL_TEST_TIMEOUT})
+    if(name IN_LIST SPALL_SLOW_TESTS)
+      set(t ${SPALL_TEST_TIMEOUT_SLOW})
+    endif()
+    math(EXPR t "${t} * ${SPALL_TEST_TIMEOUT_SCALE}")
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${t} SKIP_RETURN_CODE 77)
+  endfunction()
   file(GLOB SPALL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.c)
   foreach(src ${SPALL_TEST_SOURCES})
     get_filename_component(name ${src} NAME_WE)
@@ -168,7 +190,7 @@ if(SPALL_BUILD_TESTS)
     target_link_libraries(${name} PRIVATE spall_static)
     add_dependencies(${name} spall)
     add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+    spall_test_properties(${name})
   endforeach()
   # shell-level tests of the CLI: tests/cli/*.sh, run with the built spall on PATH
   file(GLOB SPALL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/*.sh)
@@ -176,7 +198,7 @@ if(SPALL_BUILD_TESTS)
     get_filename_component(name ${sh} NAME_WE)
     add_test(NAME cli_${name} COMMAND bash ${sh} $<TARGET_FILE:spall> ${CMAKE_CURRENT_SOURCE_DIR}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties(cli_${name} PROPERTIES TIMEOUT 600)
+    spall_test_properties(cli_${name})
   endforeach()
 endif()
 

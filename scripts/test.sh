@@ -39,9 +39,12 @@ job() { # job NAME COMMAND...: run one job, time it
 }
 
 # the MPI sweep driver is one more executable on the same library: build it when Open MPI
-# is there (tests/cli/sweep_mpi.sh runs it with mpirun -np 2, and skips without it)
+# is there (tests/cli/sweep_mpi.sh runs it with mpirun -np 2, and skips without it, but
+# fails with CI=true)
 MPI_FLAG=-DSPALL_MPI=OFF
 if command -v mpicc >/dev/null && command -v mpirun >/dev/null; then MPI_FLAG=-DSPALL_MPI=ON; fi
+# in CI it is always built (install-deps.sh installs Open MPI): configure fails without it
+if [ "${CI:-}" = true ]; then MPI_FLAG=-DSPALL_MPI=ON; fi
 
 normal() {
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSPALL_WERROR=ON "$MPI_FLAG" >/dev/null
@@ -57,7 +60,7 @@ sanitize() {
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1 \
   LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir "$b" --output-on-failure -j "$JOBS"
+    ctest --test-dir "$b" --output-on-failure -j "$JOBS" -E '^cli_sweep_mpi$' # MPI: the normal job's
 }
 
 valgrind_job() {

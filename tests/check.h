@@ -1,6 +1,8 @@
 /* spall test harness: every check prints what it expected and what it got, at full
  * precision, and the program ends with "N passed, N failed". Exit status is non-zero
- * when any check failed. Header-only so that each tests/test_*.c is one executable. */
+ * when any check failed (or none ran); 77 when every check was skipped. Every check line
+ * is flushed as it is printed (ctest pipes stdout), so a test that crashes keeps them.
+ * Header-only so that each tests/test_*.c is one executable. */
 #ifndef SPALL_TEST_CHECK_H
 #define SPALL_TEST_CHECK_H
 
@@ -20,6 +22,7 @@ static inline int check_close_(const char *what, double expected, double got, do
     printf("%s %s: expected %.12g, got %.12g (rel err %.3g, tol rel %.3g abs %.3g)  [%s:%d]\n",
            ok ? "PASS" : "FAIL", what, expected, got,
            expected != 0.0 ? err / fabs(expected) : err, rtol, atol, file, line);
+    fflush(stdout);
     if (ok)
         check_passed_++;
     else
@@ -32,6 +35,7 @@ static inline int check_true_(const char *what, int cond, const char *detail, co
 {
     printf("%s %s%s%s  [%s:%d]\n", cond ? "PASS" : "FAIL", what, detail ? ": " : "",
            detail ? detail : "", file, line);
+    fflush(stdout);
     if (cond)
         check_passed_++;
     else
@@ -44,6 +48,7 @@ static inline int check_int_(const char *what, long expected, long got, const ch
     int ok = expected == got;
     printf("%s %s: expected %ld, got %ld  [%s:%d]\n", ok ? "PASS" : "FAIL", what, expected, got,
            file, line);
+    fflush(stdout);
     if (ok)
         check_passed_++;
     else
@@ -57,6 +62,7 @@ static inline int check_str_contains_(const char *what, const char *haystack, co
     int ok = haystack && needle && strstr(haystack, needle) != NULL;
     printf("%s %s: expected text containing \"%s\", got \"%s\"  [%s:%d]\n", ok ? "PASS" : "FAIL",
            what, needle ? needle : "(null)", haystack ? haystack : "(null)", file, line);
+    fflush(stdout);
     if (ok)
         check_passed_++;
     else
@@ -75,17 +81,29 @@ static inline int check_str_contains_(const char *what, const char *haystack, co
 #define CHECK_SKIP(what, why)                                                                      \
     do {                                                                                           \
         printf("SKIP %s: %s\n", (what), (why));                                                    \
+        fflush(stdout);                                                                            \
         check_skipped_++;                                                                          \
     } while (0)
 
-/* Print the closing line and return the exit status for main(). */
+/* Exit status of a test whose every check was skipped (CMakeLists.txt gives it to ctest
+ * as SKIP_RETURN_CODE, so that the summary says "Skipped", not "Passed"). */
+#define CHECK_SKIP_EXIT 77
+
+/* Print the closing line and return the exit status for main(): 1 when a check failed,
+ * CHECK_SKIP_EXIT when nothing ran but skips, else 0. */
 static inline int check_summary(void)
 {
     if (check_skipped_)
         printf("%d passed, %d failed, %d skipped\n", check_passed_, check_failed_, check_skipped_);
     else
         printf("%d passed, %d failed\n", check_passed_, check_failed_);
-    return check_failed_ ? 1 : 0;
+    if (check_failed_) return 1;
+    if (check_skipped_ && !check_passed_) return CHECK_SKIP_EXIT;
+    if (!check_passed_) {
+        printf("FAIL no check ran\n");
+        return 1;
+    }
+    return 0;
 }
 
 #endif

@@ -116,7 +116,11 @@ static void test_kinks(void)
     spall_model m;
     spall_rotor2dof_create(&p, &m);
     const double T = 1.0 / m.freqs.bpfo;
-    CHECK_TRUE("rotor2dof offers next_kink (n = 3/2)", m.ode.next_kink != NULL, "");
+    if (!CHECK_TRUE("rotor2dof offers next_kink (n = 3/2)", m.ode.next_kink != NULL, "")) {
+        printf("  the next_kink checks cannot run: the model has no next_kink (the check above failed)\n");
+        spall_model_destroy(&m);
+        return;
+    }
     /* 1. predictions along the steady orbit (after 50 T), horizon T/20: every one that
      * falls inside the horizon against the crossing of fine RK4 steps (T/20000, linear
      * interpolation: error ~1e-9 T) */

@@ -10,7 +10,7 @@ DATA=${SPALL_SHARED_DIR:-$SRC/../shared}/data/cwru
 if [ ! -d "$DATA" ]; then
   echo "SKIP analyze_cwru: no measured data at $DATA"
   echo "0 passed, 0 failed, 1 skipped"
-  exit 0
+  exit 77
 fi
 pass=0; fail=0
 tmp=$(mktemp -d)

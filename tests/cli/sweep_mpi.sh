@@ -1,20 +1,17 @@
 #!/usr/bin/env bash
 # spall-sweep-mpi: 2 MPI ranks on loopback give tables byte-identical to one `spall sweep`
-# process. Skips (with a message, exit 0) when the MPI driver was not built
-# (-DSPALL_MPI=ON puts spall-sweep-mpi next to spall) or mpirun is missing.
+# process. Skips (with a message, exit 77: ctest shows "Skipped") when the MPI driver was not built
+# (-DSPALL_MPI=ON puts spall-sweep-mpi next to spall) or mpirun is missing; with CI=true
+# those two are failures.
 # Usage: sweep_mpi.sh SPALL_EXE SOURCE_DIR
 set -u
 SPALL=$1
 SRC=$2
 MPI_EXE=${SPALL_MPI_EXE:-$(dirname "$SPALL")/spall-sweep-mpi}
-if [ ! -x "$MPI_EXE" ]; then
-  echo "SKIP MPI identity: $MPI_EXE not built (configure with -DSPALL_MPI=ON)"
-  exit 0
-fi
-if ! command -v mpirun >/dev/null; then
-  echo "SKIP MPI identity: mpirun not found (apt-get install openmpi-bin)"
-  exit 0
-fi
+# CI (CI=true) builds the driver (scripts/test.sh): there a missing one is a failure
+skip() { if [ "${CI:-}" = true ]; then echo "FAIL MPI identity (CI=true): $1"; exit 1; fi; echo "SKIP MPI identity: $1"; exit 77; }
+[ -x "$MPI_EXE" ] || skip "$MPI_EXE not built (configure with -DSPALL_MPI=ON)"
+command -v mpirun >/dev/null || skip "mpirun not found (apt-get install openmpi-bin)"
 T=$(mktemp -d "${TMPDIR:-/tmp}/spall_sweep_mpi.XXXXXX")
 trap 'rm -rf "$T"' EXIT
 fail=0
@@ -34,7 +31,7 @@ rc=$?
 cat "$T/log" | tail -5
 if [ $rc -ne 0 ] && grep -qiE "not enough slots|no network interfaces|PMIx|ORTE|prterun" "$T/log" && [ ! -d "$T/mpi" ]; then
   echo "SKIP MPI identity: mpirun cannot start 2 ranks here (see the log above)"
-  exit 0
+  exit 77
 fi
 check "mpirun -np 2 spall-sweep-mpi exits 0 (got $rc)" "[ $rc -eq 0 ]"
 for f in sweep.csv bifurcation.csv; do
