@@ -163,7 +163,7 @@ if(SPALL_BUILD_TESTS)
   set(SPALL_TEST_TIMEOUT_SLOW 240)
   set(SPALL_SLOW_TESTS test_crb_envelope test_crb test_railway_sim test_housing_impulses test_ballbearing
       test_report_chromium cli_bad_inputs cli_plot_report cli_signals cli_examples cli_guard cli_analyze_cwru
-      cli_sweep_mpi cli_sweep_resume_kill cli_install_consumer)
+      cli_sweep_mpi cli_sweep_resume_kill cli_install_consumer cli_analysis_chain)
   set(SPALL_TEST_TIMEOUT_SCALE 1)
   if(SPALL_SANITIZE)
     set(SPALL_TEST_TIMEOUT_SCALE 4)
