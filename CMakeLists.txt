@@ -157,12 +157,13 @@ if(SPALL_BUILD_TESTS)
   enable_testing()
   # Per-test time-outs (s) that fit each test, so that a hung test fails in minutes, not
   # after 10: unloaded, every test but those listed runs in under 3 s, the listed ones in
-  # under 10 s; the limits leave room for a loaded 2-core machine (measured: 5x slower)
-  # and the sanitizer build (SPALL_SANITIZE, x4).
-  set(SPALL_TEST_TIMEOUT 60)
-  set(SPALL_TEST_TIMEOUT_SLOW 240)
-  set(SPALL_SLOW_TESTS test_crb_envelope test_crb test_railway_sim test_housing_impulses test_ballbearing
-      test_report_chromium cli_bad_inputs cli_plot_report cli_signals cli_examples cli_guard cli_analyze_cwru
+  # under 30 s; the limits leave room for a shared, loaded 2-core machine (measured: up to
+  # 10x slower) and the sanitizer build (SPALL_SANITIZE, x4).
+  set(SPALL_TEST_TIMEOUT 120)
+  set(SPALL_TEST_TIMEOUT_SLOW 360)
+  set(SPALL_SLOW_TESTS test_crb_envelope test_crb test_railway_sim test_railway_flat test_housing_impulses
+      test_housing_diagnosis test_ballbearing test_ballbearing_defect test_diagnosis_cwru test_report_chromium
+      cli_bad_inputs cli_plot_report cli_signals cli_examples cli_guard cli_analyze_cwru cli_housing_simulate
       cli_sweep_mpi cli_sweep_resume_kill cli_install_consumer cli_analysis_chain)
   set(SPALL_TEST_TIMEOUT_SCALE 1)
   if(SPALL_SANITIZE)
