@@ -62,6 +62,8 @@ typedef struct spall_diag_options {
     int min_harmonics;    /* harmonics (incl. the fundamental) to pass    (2)                    */
     double pfa;           /* false-alarm probability of one line search   (0.01)                 */
     int prewhiten;        /* run the cepstral pre-whitening method (CPW), 0/1 (1)              */
+    unsigned methods;     /* methods to run, bit m for spall_method_kind m; 0: all (0). Without
+                             the benchmark method no family can be found periodic           */
     spall_band_mode band; /* band selection                               (SPALL_BAND_KURTOGRAM) */
     double band_lo;       /* fixed band low edge, Hz                      (0)                    */
     double band_hi;       /* fixed band high edge, Hz                     (0)                    */

@@ -30,6 +30,7 @@ void spall_diag_options_init(spall_diag_options *o)
     o->min_harmonics = 2;
     o->pfa = 0.01;
     o->prewhiten = 1;
+    o->methods = 0;
     o->band = SPALL_BAND_KURTOGRAM;
     o->band_lo = 0.0;
     o->band_hi = 0.0;
@@ -339,6 +340,9 @@ static spall_status check_options(const spall_diag_options *o)
     if (!(o->depth_min >= 0.0 && o->depth_min < 2.0))
         return SPALL_ERROR(SPALL_ERANGE, "diagnosis depth_min %g: need 0 <= depth_min < 2",
                            o->depth_min);
+    if (o->methods >= (1u << SPALL_METHOD_COUNT))
+        return SPALL_ERROR(SPALL_ERANGE, "diagnosis methods mask 0x%x: valid bits 0x1 (kurtogram), "
+                           "0x2 (cpw), 0x4 (benchmark); 0 = all", o->methods);
     if (!(o->floor_db >= 0.0 && o->floor_db <= 300.0))
         return SPALL_ERROR(SPALL_ERANGE, "diagnosis floor_db %g: need 0 (off) .. 300 dB", o->floor_db);
     if (!(o->discrete_db > 0.0 && o->discrete_db < 100.0))
@@ -824,43 +828,54 @@ spall_status spall_analysis_run(const double *x, size_t n, double fs, const spal
     for (size_t i = 0; i < nu; i++) w[i] = xs[i] - a->stats.mean;
     int cage_direct = 0;
     if ((st = cage_line(w, nu, fs, f, opt, &cage_direct))) goto fail;
+    unsigned want = opt->methods ? opt->methods : (1u << SPALL_METHOD_COUNT) - 1u;
+    if (!opt->prewhiten) want &= ~(1u << SPALL_METHOD_CPW);
+    if (!want) {
+        st = SPALL_ERROR(SPALL_EINVAL, "no diagnosis method left to run (methods 0x%x, prewhiten 0: "
+                         "cpw was the only one)", opt->methods);
+        goto fail;
+    }
     double hp = 0.0;
     /* kurtogram */
-    if ((st = run_method(&ws, a, SPALL_METHOD_KURTOGRAM, w, f, opt, cage_direct,
+    if ((want & (1u << SPALL_METHOD_KURTOGRAM)) &&
+        (st = run_method(&ws, a, SPALL_METHOD_KURTOGRAM, w, f, opt, cage_direct,
                          &maps[SPALL_METHOD_KURTOGRAM])))
         goto fail;
     hp = a->highpass;
     /* cpw */
-    if (opt->prewhiten) {
+    if (want & (1u << SPALL_METHOD_CPW)) {
         if ((st = spall_whiten(wh, xs, w)) ||
             (st = run_method(&ws, a, SPALL_METHOD_CPW, w, f, opt, cage_direct, NULL)))
             goto fail;
         a->prewhitened = 1;
     }
-    /* benchmark: the parts periodic at the shaft period and at the cage period (whose
-     * harmonics hold the ball-pass rate Z f_c, where varying compliance lives) go first, by
-     * synchronous removal at the kinematic periods; then every other discrete line */
-    for (size_t i = 0; i < nu; i++) w[i] = xs[i] - a->stats.mean;
-    {
-        /* BPFO = Z f_c exactly in the kinematics, not always in published multipliers */
-        double e0 = 0.0, e1 = 0.0, fper[3] = {fabs(f->shaft - f->outer), f->ftf, f->bpfo};
-        for (size_t i = 0; i < nu; i++) e0 += w[i] * w[i];
-        for (int q = 0; q < 3; q++)
-            if (fper[q] > 0.0 && fper[q] * (double)nu / fs >= 2.0 &&
-                (st = spall_synchronous_remove(w, nu, fs, fper[q], w)))
-                goto fail;
-        for (size_t i = 0; i < nu; i++) e1 += w[i] * w[i];
-        a->synchronous_fraction = e0 > 0.0 ? 1.0 - e1 / e0 : 0.0;
+    if (want & (1u << SPALL_METHOD_BENCHMARK)) {
+        /* benchmark: the parts periodic at the shaft period and at the cage period (whose
+         * harmonics hold the ball-pass rate Z f_c, where varying compliance lives) go first, by
+         * synchronous removal at the kinematic periods; then every other discrete line */
+        for (size_t i = 0; i < nu; i++) w[i] = xs[i] - a->stats.mean;
+        {
+            /* BPFO = Z f_c exactly in the kinematics, not always in published multipliers */
+            double e0 = 0.0, e1 = 0.0, fper[3] = {fabs(f->shaft - f->outer), f->ftf, f->bpfo};
+            for (size_t i = 0; i < nu; i++) e0 += w[i] * w[i];
+            for (int q = 0; q < 3; q++)
+                if (fper[q] > 0.0 && fper[q] * (double)nu / fs >= 2.0 &&
+                    (st = spall_synchronous_remove(w, nu, fs, fper[q], w)))
+                    goto fail;
+            for (size_t i = 0; i < nu; i++) e1 += w[i] * w[i];
+            a->synchronous_fraction = e0 > 0.0 ? 1.0 - e1 / e0 : 0.0;
+        }
+        if ((st = spall_discrete_remove(wh, w, opt->discrete_db, w, &a->discrete_fraction)) ||
+            (st = run_method(&ws, a, SPALL_METHOD_BENCHMARK, w, f, opt, cage_direct,
+                             &maps[SPALL_METHOD_BENCHMARK])))
+            goto fail;
     }
-    if ((st = spall_discrete_remove(wh, w, opt->discrete_db, w, &a->discrete_fraction)) ||
-        (st = run_method(&ws, a, SPALL_METHOD_BENCHMARK, w, f, opt, cage_direct,
-                         &maps[SPALL_METHOD_BENCHMARK])))
-        goto fail;
-    a->highpass = hp;
+    if (want & (1u << SPALL_METHOD_KURTOGRAM)) a->highpass = hp;
     combine(a->method, opt, cage_direct, &a->diag);
     /* the primary method: the one whose evidence carried the verdict (lowest p among those
      * where it is clear), else the benchmark method */
     int prim = SPALL_METHOD_BENCHMARK;
+    while (!a->method[prim].ran && prim > 0) prim--;
     if (a->diag.fault >= 0) {
         double best = INFINITY;
         for (int m = 0; m < SPALL_METHOD_COUNT; m++) {
@@ -881,7 +896,8 @@ spall_status spall_analysis_run(const double *x, size_t n, double fs, const spal
     a->band_level = pr->band_level;
     a->band_kurtosis = pr->band_kurtosis;
     a->band_mode = prim == SPALL_METHOD_CPW && opt->band == SPALL_BAND_KURTOGRAM ? SPALL_BAND_FULL : opt->band;
-    int mapm = maps[prim].nrows > 0 ? prim : SPALL_METHOD_BENCHMARK;
+    int mapm = maps[prim].nrows > 0 ? prim : (maps[SPALL_METHOD_BENCHMARK].nrows > 0 ? SPALL_METHOD_BENCHMARK
+                                                                                  : SPALL_METHOD_KURTOGRAM);
     a->kurtogram = maps[mapm];
     memset(&maps[mapm], 0, sizeof maps[mapm]);
     for (int m = 0; m < SPALL_METHOD_COUNT; m++) spall_kurtogram_map_clear(&maps[m]);

@@ -39,8 +39,9 @@ static void result_folder_defaults(const char *dir, char *bearing, size_t n, dou
 int cmd_analyze(int argc, char **argv)
 {
     const char *input = NULL, *channel = NULL, *out = "spall-analysis", *bearing_name = NULL;
-    double fs = NAN, rpm = NAN, tol_pct = NAN, band_lo = NAN, band_hi = NAN;
+    double fs = NAN, rpm = NAN, tol_pct = NAN, band_lo = NAN, band_hi = NAN, floor_db = NAN;
     int force = 0, no_plots = 0, json = 0, quiet = 0, no_prewhiten = 0;
+    unsigned methods = 0;
     spall_status st;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -59,6 +60,27 @@ int cmd_analyze(int argc, char **argv)
             if ((st = cli_parse_double("--fs", v, 1.0, 1e9, "Hz", &fs))) return cli_fail("analyze", st);
         } else if (cli_is(a, "--rpm")) {
             if ((st = cli_parse_double("--rpm", v, 1e-3, 1e6, "rpm", &rpm))) return cli_fail("analyze", st);
+        } else if (cli_is(a, "--floor")) {
+            if ((st = cli_parse_double("--floor", v, 0.0, 300.0, "dB", &floor_db))) return cli_fail("analyze", st);
+        } else if (cli_is(a, "--method")) {
+            /* a comma-separated list of kurtogram, cpw, benchmark, or all */
+            char buf[128];
+            snprintf(buf, sizeof buf, "%s", v);
+            methods = 0;
+            for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+                int k = -1;
+                if (strcmp(tok, "all") == 0) {
+                    methods = (1u << SPALL_METHOD_COUNT) - 1u;
+                    continue;
+                }
+                for (int m = 0; m < SPALL_METHOD_COUNT; m++)
+                    if (strcmp(tok, spall_method_name((spall_method_kind)m)) == 0) k = m;
+                if (k < 0)
+                    return cli_usage_error("analyze", "--method '%s': valid: kurtogram, cpw, benchmark "
+                                           "(comma-separated) or all", tok);
+                methods |= 1u << k;
+            }
+            if (!methods) return cli_usage_error("analyze", "--method '%s' names no method", v);
         } else if (cli_is(a, "--tolerance")) {
             if ((st = cli_parse_double("--tolerance", v, 0.01, 20, "%", &tol_pct))) return cli_fail("analyze", st);
         } else if (cli_is(a, "--band")) {
@@ -126,6 +148,12 @@ int cmd_analyze(int argc, char **argv)
     spall_diag_options_init(&dopt);
     if (!isnan(tol_pct)) dopt.tol = tol_pct / 100.0;
     if (no_prewhiten) dopt.prewhiten = 0;
+    dopt.methods = methods;
+    if (!isnan(floor_db)) dopt.floor_db = floor_db;
+    if (no_prewhiten && methods == (1u << SPALL_METHOD_CPW)) {
+        rc = cli_usage_error("analyze", "--no-prewhiten leaves out the cpw method, the only one --method names");
+        goto done;
+    }
     if (!isnan(band_lo)) {
         if (band_hi > fs / 2) {
             rc = cli_usage_error("analyze", "--band high edge %g Hz is above the Nyquist frequency %g Hz", band_hi, fs / 2);

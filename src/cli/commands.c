@@ -89,6 +89,7 @@ const cli_command cli_commands[] = {
     {"analyze", "envelope analysis and fault diagnosis of a record",
      "usage: spall analyze INPUT --bearing NAME [--rpm N] [--fs HZ] [--channel VAR] [--out DIR]\n"
      "                     [--band LO:HI] [--tolerance PCT] [--no-prewhiten] [--force]\n"
+     "                     [--method kurtogram,cpw,benchmark|all] [--floor DB]\n"
      "                     [--no-plots] [--json] [--quiet]\n\n"
      "INPUT is CSV (column by name or number; a t/time column gives fs), WAV or any libsndfile\n"
      "format (channel number), a MATLAB .mat (variable such as X105_DE_time, or a struct field\n"
@@ -106,13 +107,16 @@ const cli_command cli_commands[] = {
      "(Fisher's method over CFAR line tests) and graded clear (p < 1e-4, the lines found,\n"
      "modulation depth >= 0.05), weak (p < 0.01) or absent. The benchmark method decides; a\n"
      "family clear only before the periodic parts are removed is reported periodic, not fault\n"
-     "evidence. 'confident': clear in >= 2 methods and no rival. A cage-rate (FTF) family\n"
+     "evidence. 'confident': clear in >= 2 methods and no rival. --method runs only those\n"
+     "named (without benchmark, nothing can be found periodic). An instrument floor of white\n"
+     "noise --floor dB (default 70, 0: none) below the record's rms is added first, so that\n"
+     "a noise-free simulation's round-off is never taken for a line. A cage-rate (FTF) family\n"
      "points to a rolling element unless an FTF line stands in the raw spectrum.\n"
      "Writes spectrum.csv, envelope_spectrum.csv, kurtogram.csv, figures, report.html and\n"
      "summary.json (keys: input, bearing, frequencies, analysis{statistics, demodulation_band,\n"
      "methods[...], diagnosis{verdict, fault, confident, evidence, ranked[{level, p_family,\n"
      "modulation_depth, clear_in, weak_in, periodic, ...}]}}) into DIR (default spall-analysis).\n",
-     "--bearing= --rpm= --fs= --channel= --out|-o= --band= --tolerance= --no-prewhiten --force --no-plots --json --quiet|-q",
+     "--bearing= --rpm= --fs= --channel= --out|-o= --band= --tolerance= --method= --floor= --no-prewhiten --force --no-plots --json --quiet|-q",
      cmd_analyze},
     {"plot", "re-render the figures and report.html of a result folder",
      "usage: spall plot DIR [--formats png,svg,pdf|all] [--no-js]\n\n"

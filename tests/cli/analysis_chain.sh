@@ -13,7 +13,9 @@
 #     in phase): |a|^2 = e^(-2 sigma tau) / (1 - q)^2, q = e^(-sigma T), so line m reads
 #     2 (1 + q) / ((1 - q) T sqrt(4 sigma^2 + (2 pi m / T)^2)), through a fixed band of
 #     f_r +- 3 kHz (the band-pass cuts the resonance's Lorentzian tails: about 0.7 % low).
-# Dropping the envelope's square, taking the real part for the magnitude or changing the
+# The closed forms are those of the kurtogram method on a noise-free record: --method kurtogram
+# (the benchmark method removes these strictly periodic bursts as discrete components) and
+# --floor 0 (no instrument floor). Dropping the envelope's square, taking the real part for the magnitude or changing the
 # kurtosis offset each moves these numbers by 20 % or more.
 #   bash tests/cli/analysis_chain.sh SPALL_EXE SOURCE_DIR
 set -u
@@ -22,7 +24,7 @@ W=$(mktemp -d "${TMPDIR:-/tmp}/spall-chain.XXXXXX")
 trap 'rm -rf "$W"' EXIT
 fail=0; pass=0
 BPFO=107.36430584016394
-ANALYZE=(--bearing 6205-2rs-jem --rpm 1797 --no-prewhiten --no-plots --quiet --force)
+ANALYZE=(--bearing 6205-2rs-jem --rpm 1797 --method kurtogram --floor 0 --no-plots --quiet --force)
 
 gen() { # gen KIND NOISE FILE
   python3 - "$1" "$2" "$3" "$BPFO" <<'PY'
