@@ -199,7 +199,7 @@ if(SPALL_BUILD_TESTS)
   # 10x slower) and the sanitizer build (SPALL_SANITIZE, x4).
   set(SPALL_TEST_TIMEOUT 120)
   set(SPALL_TEST_TIMEOUT_SLOW 360)
-  set(SPALL_SLOW_TESTS test_crb_envelope test_crb test_railway_sim test_railway_flat test_housing_impulses
+  set(SPALL_SLOW_TESTS test_diagnosis_evidence cli_healthy_examples cli_report_browser test_crb_envelope test_crb test_railway_sim test_railway_flat test_housing_impulses
       test_housing_diagnosis test_ballbearing test_ballbearing_defect test_diagnosis_cwru test_report_chromium
       cli_bad_inputs cli_plot_report cli_signals cli_examples cli_guard cli_analyze_cwru cli_housing_simulate
       cli_sweep_mpi cli_sweep_resume_kill cli_install_consumer cli_analysis_chain)

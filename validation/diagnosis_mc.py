@@ -141,10 +141,23 @@ def jobs_list(quick):
                         ("housing_ball.ini", "bsf2")):
         for noise in (20, 40, 80, 160, 320, 640):
             for s in range(6 // (2 if quick else 1)):
+                width = rnd.uniform(0.5, 2.0)
+                load = rnd.uniform(300, 1000)
+                slip = rnd.uniform(0.01, 0.02)
+                sf = rnd.choice([0.0, 0.01, 0.02])
                 sets = ["housing.noise_rms=%gm/s^2" % noise, "housing.noise_seed=%d" % (300 + s),
-                        "housing.slip_seed=%d" % (400 + s)]
+                        "housing.slip_seed=%d" % (400 + s), "housing.slip=%.4f" % slip,
+                        "defect.width=%.3fmm" % width, "operating.radial_load=%.1fN" % load,
+                        "housing.speed_fluctuation=%g" % sf,
+                        "housing.speed_fluctuation_frequency=%gHz" % (rnd.uniform(1, 5) if sf else 0)]
                 jobs.append(("sim", (case, sets, "f%s%d_%d" % (truth, noise, s), "faulty housing",
-                                     truth, {"noise_rms": noise})))
+                                     truth, {"noise_rms": noise, "width_mm": width, "load_n": load,
+                                             "slip": slip, "speed_fluctuation": sf})))
+    for case, truth in (("seed000_outer_2mm.ini", "bpfo"), ("seed000_inner_2mm.ini", "bpfi")):
+        for i in range(6 // (3 if quick else 1)):  # slip-free rotor2dof defects: periodic by design
+            rpm = rnd.uniform(6000, 15000)
+            jobs.append(("sim", (case, ["operating.speed=%.1frpm" % rpm], "rd%s%d" % (truth, i),
+                                 "slip-free rotor2dof defect", truth, {"rpm": rpm})))
     return jobs
 
 
@@ -206,13 +219,15 @@ def write_doc(rows, errors, quick):
     if tot[0]:
         lines.append("| **all** | %d | %d (%.1f %%) | %d | %d (%.0f %%) |" % (tot[0], tot[1], 100.0 * tot[1] / tot[0],
                                                                          tot[2], tot[3], 100.0 * tot[3] / tot[0]))
-    lines += ["", "Detection (faulty housing simulations, 1 % slip, 1 mm defect; the verdict's class):", "",
+    lines += ["", "Detection (faulty housing simulations: defect width 0.5-2 mm, radial load 300-1000 N, "
+              "slip 1-2 %, speed fluctuation 0-2 %, random seeds; the verdict's class):", "",
               "| fault | sensor noise (m/s^2) | SNR (dB) | records | right class, clear | of them confident | weak | wrong class |",
               "|---|---|---|---|---|---|---|---|"]
     faulty = [r for r in rows if r["truth"] != "none"]
     groups = {}
     for r in faulty:
-        groups.setdefault((r["truth"], float(r["noise_rms"])), []).append(r)
+        if r["source"] == "faulty housing":
+            groups.setdefault((r["truth"], float(r["noise_rms"])), []).append(r)
     for (truth, noise) in sorted(groups):
         rs = groups[(truth, noise)]
         right = sum(1 for r in rs if r["fault"] == truth)
@@ -222,6 +237,14 @@ def write_doc(rows, errors, quick):
         snr = [r.get("snr_db") for r in rs if r.get("snr_db") not in (None, "")]
         lines.append("| %s | %g | %s | %d | %d | %d | %d | %d |" % (
             truth, noise, "%.1f" % (sum(snr) / len(snr)) if snr else "-", len(rs), right, conf, weak, wrong))
+    rd = [r for r in faulty if r["source"] == "slip-free rotor2dof defect"]
+    if rd:
+        right = sum(1 for r in rd if r["fault"] == r["truth"])
+        lines += ["", "Slip-free rotor2dof defects (seed 000 outer and inner 2 mm, 6000-15000 rpm): %d records, "
+                  "%d given their class. Without slip a defect's impacts are periodic, which the benchmark "
+                  "method removes with the discrete components (docs/models.md, \"What it cannot tell apart\")."
+                  % (len(rd), right)]
+    faulty = [r for r in faulty if r["source"] == "faulty housing"]
     # ROC of p_family: healthy records by their smallest family p, faulty by the true family's p
     try:
         import matplotlib
