@@ -90,7 +90,7 @@ def coloured_noise(i, tmp, spall):
     return row
 
 
-def simulate(case, sets, tmp, tag, source, truth, extra, spall):
+def simulate(case, sets, tag, source, truth, extra, tmp, spall):
     out = os.path.join(tmp, tag)
     cmd = [spall, "simulate", os.path.join(ROOT, "examples", case), "--no-plots", "--quiet",
            "--set", "output.timeseries=false", "--out", out]
