@@ -35,10 +35,10 @@ static void test_roundtrip(void)
     spall_table_writer *w;
     CHECK_INT("ts_writer_create csv+mat", SPALL_OK,
               spall_ts_writer_create(d, "timeseries", SPALL_OUT_CSV | SPALL_OUT_MAT, 3, CH, &w));
-    /* while streaming, only hidden temporaries exist: nothing looks complete */
+    /* while streaming, only hidden temporaries and the lock exist: nothing looks complete */
     int n = io_list(dir, ls, sizeof ls);
-    CHECK_TRUE("while streaming, no timeseries.csv/.mat yet",
-               n == 5 && !strstr(ls, " timeseries.") && ls[0] == '.', ls);
+    CHECK_TRUE("while streaming, no timeseries.csv/.mat yet (5 temporaries + .spall-lock)",
+               n == 6 && !strstr(ls, " timeseries.") && !strncmp(ls, ".spall-lock ", 12), ls);
     const size_t N = 1234;
     for (size_t i = 0; i < N; i++) {
         double t, v[3];
@@ -49,11 +49,20 @@ static void test_roundtrip(void)
     CHECK_INT("commit", SPALL_OK, spall_table_writer_commit(w));
     spall_table_writer_free(w);
     n = io_list(dir, ls, sizeof ls);
-    CHECK_TRUE("after commit exactly timeseries.csv and timeseries.mat",
-               n == 2 && !strcmp(ls, "timeseries.csv timeseries.mat"), ls);
+    CHECK_TRUE("after commit exactly timeseries.csv and timeseries.mat (and the lock)",
+               n == 3 && !strcmp(ls, ".spall-lock timeseries.csv timeseries.mat"), ls);
     CHECK_INT("two files committed", 2, (long)spall_outdir_committed(d));
     CHECK_INT("not partial", 0, spall_outdir_is_partial(d));
+    /* a second writer is refused while the folder is locked, naming this process */
+    spall_outdir *d2 = NULL;
+    CHECK_INT("second outdir_create on a locked folder (force): SPALL_EEXIST", SPALL_EEXIST,
+              spall_outdir_create(dir, 1, &d2));
+    CHECK_CONTAINS("the refusal says another run writes it", spall_last_error(),
+                   "is being written by another spall run");
     CHECK_INT("outdir_close", SPALL_OK, spall_outdir_close(d));
+    n = io_list(dir, ls, sizeof ls);
+    CHECK_TRUE("after close the lock file is gone",
+               n == 2 && !strcmp(ls, "timeseries.csv timeseries.mat"), ls);
 
     size_t len;
     char *txt = io_slurp(io_path(p, sizeof p, "a/b/run1/timeseries.csv"), &len);

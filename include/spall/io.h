@@ -30,11 +30,15 @@ extern "C" {
 
 typedef struct spall_outdir spall_outdir;
 
-/* Prepare DIR: create it (and missing parents). An existing non-empty DIR is SPALL_EEXIST
- * unless force; with force, a stale DIR/summary.json and stale temporaries (".*.tmp-*" of
- * a killed run) are removed first so the folder never looks complete while the new run
- * writes. A path that is not a folder or cannot be
- * created is SPALL_EIO naming the path and the errno text. */
+/* Prepare DIR: create it (and missing parents) and lock it (DIR/.spall-lock, flock): a
+ * second writer is refused with SPALL_EEXIST naming the holder's process id, and the lock
+ * is released (and its file removed) by close or abort. An existing non-empty DIR is
+ * SPALL_EEXIST unless force; with force, every result file a spall run writes at the top
+ * level (summary.json, report.html, *.csv, *.mat, *.png, *.svg, *.pdf) and every stale
+ * temporary (".*.tmp-*", ".tmp-fig-*" of a killed run) is removed first, so the new
+ * result never inherits an older run's files; other files and subfolders are kept. A path
+ * that is not a folder or cannot be created is SPALL_EIO (bad input) naming the path and
+ * the errno text; a system failure (ENOSPC, EMFILE, EIO, ...) is SPALL_ESYS. */
 SPALL_API spall_status spall_outdir_create(const char *dir, int force, spall_outdir **out);
 
 /* The folder's path as given. */
@@ -56,6 +60,11 @@ SPALL_API void spall_outdir_abort(spall_outdir *d);
 /* Finish and free d. If a file or writer is still open it returns SPALL_EINTERNAL and
  * frees nothing: free the writers, then spall_outdir_abort(d). */
 SPALL_API spall_status spall_outdir_close(spall_outdir *d);
+
+/* Record DIR/NAME, which another route (a plotting library, the report writer) wrote
+ * under a hidden temporary name and renamed into place, as committed by this run, so
+ * that spall_outdir_abort() removes it too. */
+SPALL_API spall_status spall_outdir_adopt(spall_outdir *d, const char *name);
 
 /* ---------------------------------------------------------------- atomic file */
 

@@ -33,7 +33,8 @@ extern "C" {
     X(SPALL_ERHS, 13, 0, "right-hand side failed")                                                \
     X(SPALL_ESTEP, 14, 0, "step size too small or too many steps")                                \
     X(SPALL_EINTERRUPTED, 15, 0, "interrupted")                                                   \
-    X(SPALL_EINTERNAL, 16, 0, "internal error")
+    X(SPALL_EINTERNAL, 16, 0, "internal error")                                                   \
+    X(SPALL_ESYS, 17, 0, "system or I/O failure (disk full, too many open files, I/O error)")
 
 typedef enum spall_status {
 #define SPALL_X_ENUM(name, value, input, msg) name = value,
@@ -52,6 +53,12 @@ SPALL_API int spall_status_is_input_error(spall_status s);
 
 /* Exit code for a CLI: 0 success, 2 bad input, 1 run-time failure. */
 SPALL_API int spall_status_exit_code(spall_status s);
+
+/* The status for a failed system call with errno e: a path the user named that is
+ * missing, not a folder, not permitted, read-only or too long is bad input (SPALL_EIO,
+ * exit 2); anything else (ENOSPC, EDQUOT, EFBIG, EMFILE, ENFILE, EIO, ENOMEM, ...) is a
+ * run-time failure (SPALL_ESYS, exit 1). */
+SPALL_API spall_status spall_status_from_errno(int e);
 
 /* Handler that receives every reported error. msg is the formatted message. */
 typedef void (*spall_error_handler)(spall_status status, const char *file, int line,

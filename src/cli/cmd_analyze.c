@@ -1,6 +1,7 @@
 /* spall analyze: envelope analysis and fault diagnosis of a measured or simulated record
  * (CSV, WAV, MATLAB .mat or a spall result folder). */
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,6 +12,23 @@
 #include "spall/io.h"
 #include "spall/kinematics.h"
 #include "spall/record.h"
+
+/* SIGINT/SIGTERM during an analysis: the flag is checked between the stages; a stopped
+ * analysis removes what it wrote and exits 1 (README: exit codes). */
+static volatile sig_atomic_t stop_flag = 0;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    stop_flag = 1;
+}
+
+static spall_status check_stop(void)
+{
+    return stop_flag ? SPALL_ERROR(SPALL_EINTERRUPTED,
+                                   "interrupted by a signal: the partial analysis was removed")
+                     : SPALL_OK;
+}
 
 /* For a spall result folder: bearing name and shaft frequency from its summary.json. */
 static void result_folder_defaults(const char *dir, char *bearing, size_t n, double *shaft_hz)
@@ -89,6 +107,11 @@ int cmd_analyze(int argc, char **argv)
         return cli_usage_error("analyze", "--bearing NAME is required (see 'spall bearings')");
     spall_bearing b;
     if ((st = cli_bearing(bearing_name, &b))) return cli_fail("analyze", st);
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
     spall_record *rec = NULL;
     if ((st = spall_record_read(input, channel, &rec))) return cli_fail("analyze", st);
     int rc = 0;
@@ -141,6 +164,7 @@ int cmd_analyze(int argc, char **argv)
     cli_figs F;
     memset(&F, 0, sizeof F);
     F.dir = out;
+    F.od = d;
     F.formats = SPALL_PLOT_PNG | SPALL_PLOT_SVG;
     const char *unit = rec->unit[0] ? rec->unit : "1";
     if (!no_plots) {
@@ -164,7 +188,12 @@ int cmd_analyze(int argc, char **argv)
     }
     cJSON *aj = NULL;
     spall_diagnosis dg;
+    if (F.fatal) st = SPALL_ERROR(F.fatal, "%s", F.fatal_msg);
+    if (!st) st = check_stop();
+    if (st) goto fail;
     st = cli_analysis(rec->x, rec->n, fs, rec->channel, unit, &fq, &dopt, d, no_plots ? NULL : &F, &aj, &dg);
+    if (!st && F.fatal) st = SPALL_ERROR(F.fatal, "%s", F.fatal_msg);
+    if (!st) st = check_stop();
     if (st) goto fail;
     root = cJSON_CreateObject();
     cJSON_AddStringToObject(root, "spall_result", "analyze");
@@ -186,6 +215,7 @@ int cmd_analyze(int argc, char **argv)
     cli_json_num(fj, "bsf2_hz", fq.bsf2);
     cJSON_AddItemToObject(root, "analysis", aj);
     if (!no_plots && (st = cli_report_from_summary(out, root, &F))) goto fail;
+    if ((st = check_stop())) goto fail;
     char *text = cJSON_Print(root);
     if (!text) {
         st = SPALL_ERROR(SPALL_ENOMEM, "out of memory");

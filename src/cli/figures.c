@@ -1,4 +1,5 @@
 /* spall CLI: figures, the analysis of one channel, and the diagnosis in JSON and HTML. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -34,13 +35,25 @@ void cli_fig_end(cli_figs *F, const char *name, spall_status st, const char *cap
         snprintf(from, sizeof from, "%s/.tmp-fig-%s%s", F->dir, name, ext[k]);
         snprintf(to, sizeof to, "%s/%s%s", F->dir, name, ext[k]);
         if (st == SPALL_OK) {
-            if (rename(from, to) != 0) st = SPALL_ERROR(SPALL_EIO, "cannot rename figure %s", to);
+            if (rename(from, to) != 0) {
+                int e = errno;
+                st = SPALL_ERROR(SPALL_ESYS, "cannot rename figure %s: %s", to, strerror(e));
+                remove(from);
+            } else if (F->od) {
+                char leaf[64];
+                snprintf(leaf, sizeof leaf, "%s%s", name, ext[k]);
+                st = spall_outdir_adopt(F->od, leaf);
+            }
         } else {
             remove(from);
         }
     }
     if (st != SPALL_OK) {
         F->failed++;
+        if (!F->fatal && (st == SPALL_ESYS || st == SPALL_ENOMEM)) {
+            F->fatal = st;
+            snprintf(F->fatal_msg, sizeof F->fatal_msg, "%s", spall_last_error());
+        }
         return;
     }
     if (F->n < sizeof F->name / sizeof F->name[0]) {
@@ -490,5 +503,6 @@ spall_status cli_report_from_summary(const char *dir, const cJSON *s, const cli_
     snprintf(path, sizeof path, "%s/report.html", dir);
     st = spall_report_write(r, path);
     spall_report_free(r);
+    if (st == SPALL_OK && F->od) st = spall_outdir_adopt(F->od, "report.html");
     return st;
 }

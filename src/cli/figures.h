@@ -15,6 +15,10 @@
 
 typedef struct cli_figs {
     const char *dir;      /* result folder                                  */
+    struct spall_outdir *od; /* borrowed: the run's folder (figures are adopted so that an
+                              * aborted run removes them), or NULL (spall plot)        */
+    spall_status fatal;   /* first system failure (disk full, ...): stops the run */
+    char fatal_msg[1024]; /* its message                                    */
     unsigned formats;     /* SPALL_PLOT_* bits                              */
     int failed;           /* figures that could not be drawn                */
     size_t n;             /* figures drawn                                  */

@@ -1,6 +1,8 @@
 /* spall command-line tool: entry point, the subcommand table and shared helpers.
  * Exit codes: 0 success, 1 run-time failure, 2 bad input (docs: README "Exit codes"). */
+#include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -94,7 +96,34 @@ static void usage(FILE *f)
                "docs: README.md, docs/ (architecture, models, case-format, validation, performance)\n");
 }
 
+/* Every byte written to standard output is checked, at the end included: a full disk or
+ * /dev/full loses the output, which is a run-time failure (exit 1), never exit 0. */
+static int finish_stdout(int rc)
+{
+    errno = 0;
+    int bad = fflush(stdout) != 0 || ferror(stdout);
+    int e = errno;
+    if (fclose(stdout) != 0 && !bad) {
+        bad = 1;
+        e = errno;
+    }
+    if (!bad) return rc;
+    fprintf(stderr, "spall: error: writing to standard output failed: %s\n",
+            e ? strerror(e) : "stream error");
+    return rc ? rc : 1;
+}
+
+static int run_main(int argc, char **argv);
+
 int main(int argc, char **argv)
+{
+    /* a file-size limit (ulimit -f) makes write(2) fail with EFBIG, reported with the
+     * file's name, instead of killing the process with no message */
+    signal(SIGXFSZ, SIG_IGN);
+    return finish_stdout(run_main(argc, argv));
+}
+
+static int run_main(int argc, char **argv)
 {
     if (argc < 2) {
         usage(stderr);

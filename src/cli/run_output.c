@@ -437,8 +437,13 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
     cli_figs F;
     memset(&F, 0, sizeof F);
     F.dir = o->out_dir;
+    F.od = d;
     F.formats = SPALL_PLOT_PNG | SPALL_PLOT_SVG;
     if (o->plots) run_figures(&F, &m, &r, &ss, c, &b);
+    if (F.fatal) {
+        st = SPALL_ERROR(F.fatal, "%s", F.fatal_msg);
+        goto fail;
+    }
     size_t na = ss.n < ss.cap ? ss.n : ss.cap;
     if (na >= 1024) {
         double *xa = malloc(na * sizeof *xa);
@@ -463,7 +468,8 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
         free(xa);
         if (ast == SPALL_OK) {
             cJSON_AddItemToObject(root, "analysis", aj);
-        } else if (ast == SPALL_ENOMEM || ast == SPALL_EIO) {
+        } else if (ast == SPALL_ENOMEM || ast == SPALL_EIO || ast == SPALL_ESYS ||
+                   ast == SPALL_EINTERRUPTED) {
             st = ast;
             goto fail;
         } else {
@@ -471,6 +477,8 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
             cJSON_AddStringToObject(ae, "error", spall_last_error());
         }
     }
+    if (!st && F.fatal) st = SPALL_ERROR(F.fatal, "%s", F.fatal_msg);
+    if (st) goto fail;
     if (o->plots && (st = cli_report_from_summary(o->out_dir, root, &F))) goto fail;
     /* every number checked finite before it is written (cli_json_num already writes null
      * for values that are undefined, such as a Lyapunov exponent that was not computed) */

@@ -1,5 +1,6 @@
 /* spall: status codes and the error funnel (see include/spall/status.h).
  * Modelled on SUNDIALS cvProcessError and GSL's GSL_ERROR with a replaceable handler. */
+#include <errno.h>
 #include "spall/status.h"
 
 #include <stdarg.h>
@@ -53,6 +54,25 @@ int spall_status_exit_code(spall_status s)
 {
     if (s == SPALL_OK) return 0;
     return spall_status_is_input_error(s) ? 2 : 1;
+}
+
+spall_status spall_status_from_errno(int e)
+{
+    switch (e) {
+    case ENOENT:
+    case ENOTDIR:
+    case EISDIR:
+    case EACCES:
+    case EPERM:
+    case EROFS:
+    case ENAMETOOLONG:
+    case ELOOP:
+    case EEXIST:
+    case ENOTEMPTY:
+        return SPALL_EIO;
+    default:
+        return SPALL_ESYS;
+    }
 }
 
 spall_error_handler spall_set_error_handler(spall_error_handler h, void *user)

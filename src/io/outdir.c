@@ -10,15 +10,19 @@
 #include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-#define SPALL_OUTDIR_MAXDEPTH 64 /* chosen: most parent folders created by one prepare */
+#define SPALL_OUTDIR_MAXPATH 4095      /* PATH_MAX - 1 on Linux: longest usable --out */
+#define SPALL_OUTDIR_LOCK ".spall-lock" /* hidden lock file held while a run writes */
 
 struct spall_outdir {
     char *path;                           /* owned, as given (trailing '/' stripped) */
-    char *created[SPALL_OUTDIR_MAXDEPTH]; /* owned: folders this run made, outermost first */
-    size_t ncreated;
+    char **created; /* owned: folders this run made, outermost first */
+    size_t ncreated, capcreated;
+    int lock_fd;     /* the held lock on DIR/.spall-lock, -1 when none */
+    char *lock_path; /* owned: DIR/.spall-lock */
     char **temps; /* owned: live temporary paths (NULL slots when finished) */
     size_t ntemps, captemps;
     char **done; /* owned: committed final paths */
@@ -69,15 +73,32 @@ static int dir_nonempty(const char *path)
     return any;
 }
 
-/* 1 if name looks like a spall temporary: ".NAME.tmp-XXXXXX" (mkstemp's 6 characters). */
+/* 1 if name looks like a spall temporary: ".NAME.tmp-XXXXXX" (mkstemp's 6 characters),
+ * a figure being drawn (".tmp-fig-NAME.EXT") or the lock file. */
 static int is_spall_temp(const char *name)
 {
     size_t n = strlen(name);
-    if (n < 13 || name[0] != '.') return 0;
-    return !strncmp(name + n - 11, ".tmp-", 5);
+    if (!strcmp(name, SPALL_OUTDIR_LOCK)) return 1;
+    if (name[0] != '.') return 0;
+    if (!strncmp(name, ".tmp-fig-", 9)) return 1;
+    return n >= 13 && !strncmp(name + n - 11, ".tmp-", 5);
 }
 
-/* Count entries and how many are spall temporaries; with remove, delete those. -1 on error. */
+/* 1 if name is a file a spall result folder holds at its top level: summary.json,
+ * report.html, tables (.csv, .mat) and figures (.png, .svg, .pdf). --force removes
+ * exactly these (and temporaries), so a new run never inherits an older run's files. */
+static int is_spall_result(const char *name)
+{
+    static const char *const ext[] = {".csv", ".mat", ".png", ".svg", ".pdf"};
+    if (!strcmp(name, "summary.json") || !strcmp(name, "report.html")) return 1;
+    size_t n = strlen(name);
+    for (size_t i = 0; i < sizeof ext / sizeof ext[0]; i++)
+        if (n > 4 && !strcmp(name + n - 4, ext[i])) return 1;
+    return 0;
+}
+
+/* Count entries (the lock file aside) and how many are spall temporaries; with remove,
+ * delete the temporaries and (remove == 2) the result files. -1 on error. */
 static int scan_dir(const char *path, int remove, size_t *nall, size_t *ntemp)
 {
     DIR *dp = opendir(path);
@@ -86,10 +107,12 @@ static int scan_dir(const char *path, int remove, size_t *nall, size_t *ntemp)
     *nall = *ntemp = 0;
     while ((e = readdir(dp)) != NULL) {
         if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+        if (!strcmp(e->d_name, SPALL_OUTDIR_LOCK)) continue;
         (*nall)++;
-        if (is_spall_temp(e->d_name)) {
-            (*ntemp)++;
-            if (remove) {
+        int tmp = is_spall_temp(e->d_name);
+        if (tmp) (*ntemp)++;
+        if ((tmp && remove) || (remove == 2 && is_spall_result(e->d_name))) {
+            {
                 char *p = join(path, e->d_name);
                 struct stat st;
                 if (p && lstat(p, &st) == 0 && S_ISREG(st.st_mode)) (void)unlink(p);
@@ -129,10 +152,16 @@ static spall_status make_dirs(spall_outdir *d)
                 return s;
             }
         } else if (mkdir(p, 0777) == 0) {
-            if (d->ncreated == SPALL_OUTDIR_MAXDEPTH) {
-                free(p);
-                return SPALL_ERROR(SPALL_EIO, "output folder %s: more than %d levels to create",
-                                   d->path, SPALL_OUTDIR_MAXDEPTH);
+            if (d->ncreated == d->capcreated) {
+                size_t nc = d->capcreated ? 2 * d->capcreated : 16;
+                char **nn = realloc(d->created, nc * sizeof *nn);
+                if (!nn) {
+                    (void)rmdir(p);
+                    free(p);
+                    return SPALL_ERROR(SPALL_ENOMEM, "out of memory preparing %s", d->path);
+                }
+                d->created = nn;
+                d->capcreated = nc;
             }
             d->created[d->ncreated] = dup_str(p);
             if (!d->created[d->ncreated]) {
@@ -143,8 +172,8 @@ static spall_status make_dirs(spall_outdir *d)
         } else if (errno != EEXIST) {
             int e = errno;
             free(p);
-            return SPALL_ERROR(SPALL_EIO, "cannot create output folder %s: %s", d->path,
-                               strerror(e));
+            return SPALL_ERROR(spall_status_from_errno(e), "cannot create output folder %s: %s",
+                               d->path, strerror(e));
         }
         p[i] = save;
     }
@@ -152,8 +181,70 @@ static spall_status make_dirs(spall_outdir *d)
     return SPALL_OK;
 }
 
+/* Give up the lock: remove the lock file while still holding it, then close. */
+static void unlock_dir(spall_outdir *d)
+{
+    if (d->lock_fd >= 0) {
+        if (d->lock_path) (void)unlink(d->lock_path);
+        close(d->lock_fd);
+        d->lock_fd = -1;
+    }
+}
+
+/* Take DIR/.spall-lock (flock, exclusive, not waiting) and write this process's id in it.
+ * A lock file removed by its holder between our open and our flock is detected by
+ * comparing the inode locked with the one the name now points to, and retried. */
+static spall_status lock_dir(spall_outdir *d)
+{
+    d->lock_path = join(d->path, SPALL_OUTDIR_LOCK);
+    if (!d->lock_path) return SPALL_ERROR(SPALL_ENOMEM, "out of memory preparing %s", d->path);
+    for (int attempt = 0; attempt < 100; attempt++) {
+        int fd = open(d->lock_path, O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        if (fd < 0) {
+            int e = errno;
+            return SPALL_ERROR(spall_status_from_errno(e), "cannot create the lock file %s: %s",
+                               d->lock_path, strerror(e));
+        }
+        if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+            int e = errno;
+            char buf[32] = {0};
+            ssize_t n = pread(fd, buf, sizeof buf - 1, 0);
+            close(fd);
+            if (e == EWOULDBLOCK) {
+                long pid = n > 0 ? strtol(buf, NULL, 10) : 0;
+                char who[48] = "";
+                if (pid > 0) snprintf(who, sizeof who, " (process %ld)", pid);
+                return SPALL_ERROR(SPALL_EEXIST,
+                                   "output folder %s is being written by another spall run%s: "
+                                   "wait for it to finish or choose another folder",
+                                   d->path, who);
+            }
+            return SPALL_ERROR(spall_status_from_errno(e), "cannot lock %s: %s", d->lock_path,
+                               strerror(e));
+        }
+        struct stat a, b;
+        if (fstat(fd, &a) == 0 && stat(d->lock_path, &b) == 0 && a.st_dev == b.st_dev &&
+            a.st_ino == b.st_ino) {
+            char buf[32];
+            int n = snprintf(buf, sizeof buf, "%ld\n", (long)getpid());
+            if (ftruncate(fd, 0) != 0 || pwrite(fd, buf, (size_t)n, 0) != n) {
+                int e = errno;
+                (void)unlink(d->lock_path);
+                close(fd);
+                return SPALL_ERROR(SPALL_ESYS, "writing the lock file %s failed: %s", d->lock_path,
+                                   strerror(e));
+            }
+            d->lock_fd = fd;
+            return SPALL_OK;
+        }
+        close(fd); /* the holder removed it as we locked: try the new one */
+    }
+    return SPALL_ERROR(SPALL_ESYS, "cannot lock %s: it keeps being replaced", d->lock_path);
+}
+
 static void remove_created_dirs(spall_outdir *d)
 {
+    unlock_dir(d);
     for (size_t i = d->ncreated; i-- > 0;) {
         (void)rmdir(d->created[i]); /* fails harmlessly if something else is inside */
         free(d->created[i]);
@@ -164,8 +255,11 @@ static void remove_created_dirs(spall_outdir *d)
 
 static void outdir_free(spall_outdir *d)
 {
+    unlock_dir(d);
+    free(d->lock_path);
     for (size_t i = 0; i < d->ncreated; i++)
         free(d->created[i]);
+    free(d->created);
     for (size_t i = 0; i < d->ntemps; i++)
         free(d->temps[i]);
     for (size_t i = 0; i < d->ndone; i++)
@@ -184,11 +278,17 @@ spall_status spall_outdir_create(const char *dir, int force, spall_outdir **out)
     if (!out) return SPALL_ERROR(SPALL_EINVAL, "spall_outdir_create: out is NULL");
     *out = NULL;
     if (!dir || !dir[0]) return SPALL_ERROR(SPALL_EINVAL, "output folder: empty path");
+    if (strlen(dir) > SPALL_OUTDIR_MAXPATH)
+        return SPALL_ERROR(SPALL_EINVAL,
+                           "output folder: the path has %zu characters, more than the %d the "
+                           "system allows (it begins \"%.48s...\")",
+                           strlen(dir), SPALL_OUTDIR_MAXPATH, dir);
     spall_outdir *d = calloc(1, sizeof *d);
     if (!d || !(d->path = dup_str(dir))) {
         free(d);
         return SPALL_ERROR(SPALL_ENOMEM, "out of memory preparing %s", dir);
     }
+    d->lock_fd = -1;
     size_t len = strlen(d->path);
     while (len > 1 && d->path[len - 1] == '/')
         d->path[--len] = '\0';
@@ -209,17 +309,26 @@ spall_status spall_outdir_create(const char *dir, int force, spall_outdir **out)
         int e = errno;
         remove_created_dirs(d);
         outdir_free(d);
-        return SPALL_ERROR(SPALL_EIO, "output folder %s is not writable: %s", dir, strerror(e));
+        return SPALL_ERROR(spall_status_from_errno(e), "output folder %s is not writable: %s",
+                           dir, strerror(e));
+    }
+    s = lock_dir(d);
+    if (s != SPALL_OK) {
+        remove_created_dirs(d);
+        outdir_free(d);
+        return s;
     }
     if (existed) {
         int ne = dir_nonempty(d->path);
         if (ne < 0) {
             int e = errno;
             outdir_free(d);
-            return SPALL_ERROR(SPALL_EIO, "cannot list output folder %s: %s", dir, strerror(e));
+            return SPALL_ERROR(spall_status_from_errno(e), "cannot list output folder %s: %s", dir,
+                               strerror(e));
         }
         size_t nall = 0, ntemp = 0;
         if (ne) (void)scan_dir(d->path, 0, &nall, &ntemp);
+        if (ne && nall == 0) ne = 0; /* only the lock file (ours, or a killed run's) */
         if (ne && !force) {
             outdir_free(d);
             if (nall > 0 && ntemp == nall)
@@ -232,7 +341,7 @@ spall_status spall_outdir_create(const char *dir, int force, spall_outdir **out)
                                "folder or pass --force to overwrite",
                                dir);
         }
-        if (ne && force && ntemp) (void)scan_dir(d->path, 1, &nall, &ntemp);
+        if (ne && force) (void)scan_dir(d->path, 2, &nall, &ntemp);
         if (ne && force) {
             char *summary = join(d->path, "summary.json");
             if (!summary) {
@@ -241,7 +350,8 @@ spall_status spall_outdir_create(const char *dir, int force, spall_outdir **out)
             }
             if (unlink(summary) != 0 && errno != ENOENT) {
                 int e = errno;
-                s = SPALL_ERROR(SPALL_EIO, "cannot remove stale %s: %s", summary, strerror(e));
+                s = SPALL_ERROR(spall_status_from_errno(e), "cannot remove stale %s: %s", summary,
+                                strerror(e));
                 free(summary);
                 outdir_free(d);
                 return s;
@@ -317,7 +427,7 @@ static spall_status reserve_temp(spall_outdir *d, const char *name, int *fd_out,
     if (fd < 0) {
         int e = errno;
         spall_status s =
-            SPALL_ERROR(SPALL_EIO, "cannot create %s/%s: %s", d->path, name, strerror(e));
+            SPALL_ERROR(spall_status_from_errno(e), "cannot create %s/%s: %s", d->path, name, strerror(e));
         free(tmp);
         return s;
     }
@@ -365,7 +475,7 @@ spall_status spall_afile_open(spall_outdir *d, const char *name, spall_afile **o
         int e = errno;
         close(fd);
         release_temp(d, f->slot, 1);
-        s = SPALL_ERROR(SPALL_EIO, "cannot open %s for writing: %s", f->final, strerror(e));
+        s = SPALL_ERROR(SPALL_ESYS, "cannot open %s for writing: %s", f->final, strerror(e));
         free(f->final);
         free(f);
         return s;
@@ -395,7 +505,7 @@ spall_status spall_afile_detach(spall_afile *f)
     }
     f->fp = NULL;
     if (bad)
-        return SPALL_ERROR(SPALL_EIO, "writing %s failed: %s", f->final,
+        return SPALL_ERROR(SPALL_ESYS, "writing %s failed: %s", f->final,
                            e ? strerror(e) : "stream error");
     return SPALL_OK;
 }
@@ -413,15 +523,15 @@ spall_status spall_afile_commit(spall_afile *f)
     if (f->fp) {
         if (fflush(f->fp) != 0 || ferror(f->fp)) {
             e = errno;
-            s = SPALL_ERROR(SPALL_EIO, "writing %s failed: %s", f->final,
+            s = SPALL_ERROR(SPALL_ESYS, "writing %s failed: %s", f->final,
                             e ? strerror(e) : "stream error");
         } else if (fsync(fileno(f->fp)) != 0 && errno != EINVAL) {
             e = errno;
-            s = SPALL_ERROR(SPALL_EIO, "fsync of %s failed: %s", f->final, strerror(e));
+            s = SPALL_ERROR(SPALL_ESYS, "fsync of %s failed: %s", f->final, strerror(e));
         }
         if (fclose(f->fp) != 0 && s == SPALL_OK) {
             e = errno;
-            s = SPALL_ERROR(SPALL_EIO, "closing %s failed: %s", f->final, strerror(e));
+            s = SPALL_ERROR(SPALL_ESYS, "closing %s failed: %s", f->final, strerror(e));
         }
         f->fp = NULL;
     } else {
@@ -429,18 +539,18 @@ spall_status spall_afile_commit(spall_afile *f)
         int fd = open(tmp, O_RDONLY);
         if (fd < 0) {
             e = errno;
-            s = SPALL_ERROR(SPALL_EIO, "cannot reopen %s: %s", tmp, strerror(e));
+            s = SPALL_ERROR(SPALL_ESYS, "cannot reopen %s: %s", tmp, strerror(e));
         } else {
             if (fsync(fd) != 0 && errno != EINVAL) {
                 e = errno;
-                s = SPALL_ERROR(SPALL_EIO, "fsync of %s failed: %s", f->final, strerror(e));
+                s = SPALL_ERROR(SPALL_ESYS, "fsync of %s failed: %s", f->final, strerror(e));
             }
             close(fd);
         }
     }
     if (s == SPALL_OK && rename(tmp, f->final) != 0) {
         e = errno;
-        s = SPALL_ERROR(SPALL_EIO, "cannot rename %s onto %s: %s", tmp, f->final, strerror(e));
+        s = SPALL_ERROR(SPALL_ESYS, "cannot rename %s onto %s: %s", tmp, f->final, strerror(e));
     }
     if (s != SPALL_OK) {
         release_temp(d, f->slot, 1);
@@ -466,6 +576,23 @@ spall_status spall_afile_commit(spall_afile *f)
     return SPALL_OK;
 }
 
+spall_status spall_outdir_adopt(spall_outdir *d, const char *name)
+{
+    if (!d || !name || !name[0] || strchr(name, '/'))
+        return SPALL_ERROR(SPALL_EINVAL, "spall_outdir_adopt: a plain file name is needed");
+    if (d->ndone == d->capdone) {
+        size_t nc = d->capdone ? 2 * d->capdone : 8;
+        char **nd = realloc(d->done, nc * sizeof *nd);
+        if (!nd) return SPALL_ERROR(SPALL_ENOMEM, "out of memory recording %s/%s", d->path, name);
+        d->done = nd;
+        d->capdone = nc;
+    }
+    char *p = join(d->path, name);
+    if (!p) return SPALL_ERROR(SPALL_ENOMEM, "out of memory recording %s/%s", d->path, name);
+    d->done[d->ndone++] = p;
+    return SPALL_OK;
+}
+
 void spall_afile_abort(spall_afile *f)
 {
     if (!f) return;
@@ -483,7 +610,7 @@ spall_status spall_outdir_write_file(spall_outdir *d, const char *name, const vo
     if (s != SPALL_OK) return s;
     if (len && fwrite(data, 1, len, f->fp) != len) {
         int e = errno;
-        s = SPALL_ERROR(SPALL_EIO, "writing %s failed: %s", f->final, strerror(e));
+        s = SPALL_ERROR(SPALL_ESYS, "writing %s failed: %s", f->final, strerror(e));
         spall_afile_abort(f);
         return s;
     }
@@ -502,7 +629,7 @@ spall_status spall_outdir_spool_open(spall_outdir *d, const char *name, FILE **f
         int e = errno;
         close(fd);
         release_temp(d, *slot, 1);
-        return SPALL_ERROR(SPALL_EIO, "cannot open spool %s/%s: %s", d->path, name, strerror(e));
+        return SPALL_ERROR(SPALL_ESYS, "cannot open spool %s/%s: %s", d->path, name, strerror(e));
     }
     return SPALL_OK;
 }

@@ -119,7 +119,7 @@ static spall_status write_header(spall_table_writer *w)
     if (fputc('\n', fp) == EOF) goto bad;
     return SPALL_OK;
 bad:
-    return SPALL_ERROR(SPALL_EIO, "writing %s/%s.csv failed: %s", spall_outdir_path(w->d), w->base,
+    return SPALL_ERROR(SPALL_ESYS, "writing %s/%s.csv failed: %s", spall_outdir_path(w->d), w->base,
                        strerror(errno));
 }
 
@@ -241,7 +241,7 @@ static spall_status check_usable(const spall_table_writer *w)
     if (!w) return SPALL_ERROR(SPALL_EINVAL, "table writer is NULL");
     if (w->committed) return SPALL_ERROR(SPALL_EINVAL, "%s: writer already committed", w->base);
     if (w->failed)
-        return SPALL_ERROR(SPALL_EIO, "%s: an earlier write failed; abort the run", w->base);
+        return SPALL_ERROR(SPALL_ESYS, "%s: an earlier write failed; abort the run", w->base);
     return SPALL_OK;
 }
 
@@ -290,11 +290,11 @@ spall_status spall_table_writer_row(spall_table_writer *w, const double *row)
     return SPALL_OK;
 ioerr:
     w->failed = 1;
-    return SPALL_ERROR(SPALL_EIO, "writing %s/%s.csv failed: %s", spall_outdir_path(w->d), w->base,
+    return SPALL_ERROR(SPALL_ESYS, "writing %s/%s.csv failed: %s", spall_outdir_path(w->d), w->base,
                        strerror(errno));
 spoolerr:
     w->failed = 1;
-    return SPALL_ERROR(SPALL_EIO, "writing the .mat spool of %s in %s failed: %s", w->base,
+    return SPALL_ERROR(SPALL_ESYS, "writing the .mat spool of %s in %s failed: %s", w->base,
                        spall_outdir_path(w->d), strerror(errno));
 }
 
@@ -378,19 +378,19 @@ static spall_status write_mat73_columns(spall_table_writer *w, const char *tmp, 
     if (fcpl >= 0 && H5Pset_userblock(fcpl, 512) >= 0)
         fid = H5Fcreate(tmp, H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
     if (fid < 0) {
-        s = SPALL_ERROR(SPALL_EIO, "cannot create %s/%s.mat (HDF5)", spall_outdir_path(w->d), w->base);
+        s = SPALL_ERROR(SPALL_ESYS, "cannot create %s/%s.mat (HDF5)", spall_outdir_path(w->d), w->base);
         goto done;
     }
     strt = H5Tcopy(H5T_C_S1);
     ascal = H5Screate(H5S_SCALAR);
     if (strt < 0 || ascal < 0 || H5Tset_size(strt, 6) < 0) {
-        s = SPALL_ERROR(SPALL_EIO, "%s.mat: HDF5 type set-up failed", w->base);
+        s = SPALL_ERROR(SPALL_ESYS, "%s.mat: HDF5 type set-up failed", w->base);
         goto done;
     }
     for (size_t j = 0; j < w->ncols && s == SPALL_OK; j++) {
         FILE *sp = w->spool[j];
         if (fflush(sp) != 0 || fseek(sp, 0, SEEK_SET) != 0) {
-            s = SPALL_ERROR(SPALL_EIO, "reading back the spool of %s.%s failed: %s", w->base,
+            s = SPALL_ERROR(SPALL_ESYS, "reading back the spool of %s.%s failed: %s", w->base,
                             w->names[j], strerror(errno));
             break;
         }
@@ -401,12 +401,12 @@ static spall_status write_mat73_columns(spall_table_writer *w, const char *tmp, 
                               H5P_DEFAULT);
         if (dset >= 0) attr = H5Acreate2(dset, "MATLAB_class", strt, ascal, H5P_DEFAULT, H5P_DEFAULT);
         if (attr < 0 || H5Awrite(attr, strt, "double") < 0)
-            s = SPALL_ERROR(SPALL_EIO, "creating variable %s of %s/%s.mat failed (HDF5)",
+            s = SPALL_ERROR(SPALL_ESYS, "creating variable %s of %s/%s.mat failed (HDF5)",
                             w->names[j], spall_outdir_path(w->d), w->base);
         for (size_t done_rows = 0; done_rows < w->rows && s == SPALL_OK;) {
             size_t k = w->rows - done_rows < cap ? w->rows - done_rows : cap;
             if (fread(buf, sizeof(double), k, sp) != k) {
-                s = SPALL_ERROR(SPALL_EIO, "reading back the spool of %s.%s failed: %s", w->base,
+                s = SPALL_ERROR(SPALL_ESYS, "reading back the spool of %s.%s failed: %s", w->base,
                                 w->names[j], strerror(errno));
                 break;
             }
@@ -414,7 +414,7 @@ static spall_status write_mat73_columns(spall_table_writer *w, const char *tmp, 
             hid_t msp = H5Screate_simple(2, count, NULL);
             if (msp < 0 || H5Sselect_hyperslab(fsp, H5S_SELECT_SET, start, NULL, count, NULL) < 0 ||
                 H5Dwrite(dset, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, buf) < 0)
-                s = SPALL_ERROR(SPALL_EIO, "writing variable %s of %s/%s.mat failed (HDF5; disk full?)",
+                s = SPALL_ERROR(SPALL_ESYS, "writing variable %s of %s/%s.mat failed (HDF5; disk full?)",
                                 w->names[j], spall_outdir_path(w->d), w->base);
             if (msp >= 0) H5Sclose(msp);
             done_rows += k;
@@ -427,11 +427,11 @@ done:
     if (strt >= 0) H5Tclose(strt);
     if (ascal >= 0) H5Sclose(ascal);
     if (fid >= 0 && H5Fclose(fid) < 0 && s == SPALL_OK)
-        s = SPALL_ERROR(SPALL_EIO, "closing %s/%s.mat failed (HDF5)", spall_outdir_path(w->d), w->base);
+        s = SPALL_ERROR(SPALL_ESYS, "closing %s/%s.mat failed (HDF5)", spall_outdir_path(w->d), w->base);
     if (fcpl >= 0) H5Pclose(fcpl);
     H5Eset_auto2(H5E_DEFAULT, efunc, edata);
     if (s == SPALL_OK && write_mat73_header(tmp) != 0)
-        s = SPALL_ERROR(SPALL_EIO, "writing the MAT 7.3 header of %s/%s.mat failed: %s",
+        s = SPALL_ERROR(SPALL_ESYS, "writing the MAT 7.3 header of %s/%s.mat failed: %s",
                         spall_outdir_path(w->d), w->base, strerror(errno));
     return s;
 }
@@ -467,7 +467,7 @@ static spall_status write_mat(spall_table_writer *w, spall_afile *af)
     }
     if (!mat) {
         free(buf);
-        return SPALL_ERROR(SPALL_EIO, "cannot %s %s/%s.mat%s: %s", blocks ? "reopen" : "create",
+        return SPALL_ERROR(SPALL_ESYS, "cannot %s %s/%s.mat%s: %s", blocks ? "reopen" : "create",
                            spall_outdir_path(w->d), w->base,
                            v73 ? " (MAT 7.3 needs matio built with HDF5)" : "", spall_matio_last());
     }
@@ -475,7 +475,7 @@ static spall_status write_mat(spall_table_writer *w, spall_afile *af)
         FILE *sp = w->spool[j];
         if (fflush(sp) != 0 || fseek(sp, 0, SEEK_SET) != 0 ||
             fread(buf, sizeof(double), w->rows, sp) != w->rows) {
-            s = SPALL_ERROR(SPALL_EIO, "reading back the spool of %s.%s failed: %s", w->base,
+            s = SPALL_ERROR(SPALL_ESYS, "reading back the spool of %s.%s failed: %s", w->base,
                             w->names[j], strerror(errno));
             break;
         }
@@ -483,7 +483,7 @@ static spall_status write_mat(spall_table_writer *w, spall_afile *af)
         matvar_t *v = Mat_VarCreate(w->names[j], MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, buf,
                                     MAT_F_DONT_COPY_DATA);
         if (!v || Mat_VarWrite(mat, v, MAT_COMPRESSION_NONE) != 0)
-            s = SPALL_ERROR(SPALL_EIO, "writing variable %s to %s/%s.mat failed: %s", w->names[j],
+            s = SPALL_ERROR(SPALL_ESYS, "writing variable %s to %s/%s.mat failed: %s", w->names[j],
                             spall_outdir_path(w->d), w->base, spall_matio_last());
         Mat_VarFree(v);
     }
@@ -511,13 +511,13 @@ static spall_status write_mat(spall_table_writer *w, spall_afile *af)
                 Mat_VarSetStructFieldByName(st, w->names[j], 0, c);
             }
             if (s == SPALL_OK && Mat_VarWrite(mat, st, MAT_COMPRESSION_NONE) != 0)
-                s = SPALL_ERROR(SPALL_EIO, "writing units to %s/%s.mat failed: %s",
+                s = SPALL_ERROR(SPALL_ESYS, "writing units to %s/%s.mat failed: %s",
                                 spall_outdir_path(w->d), w->base, spall_matio_last());
             Mat_VarFree(st);
         }
     }
     if (Mat_Close(mat) != 0 && s == SPALL_OK)
-        s = SPALL_ERROR(SPALL_EIO, "closing %s/%s.mat failed: %s", spall_outdir_path(w->d), w->base,
+        s = SPALL_ERROR(SPALL_ESYS, "closing %s/%s.mat failed: %s", spall_outdir_path(w->d), w->base,
                         spall_matio_last());
     return s;
 }

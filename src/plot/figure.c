@@ -208,8 +208,11 @@ spall_status spall_plot_render(const spall_figure *fig, spall_plot_draw_fn draw,
                                fig->path_base, sizeof path - 5);
         FILE *probe = fopen(path, "wb");
         if (!probe)
-            return SPALL_ERROR(SPALL_EIO, "figure %s: cannot create the file: %s", path,
-                               strerror(errno));
+        {
+            int e = errno;
+            return SPALL_ERROR(spall_status_from_errno(e), "figure %s: cannot create the file: %s",
+                               path, strerror(e));
+        }
         fclose(probe);
         spall_status st = render_one(fig, fmt, path, draw, data);
         if (st != SPALL_OK) return st;

@@ -505,7 +505,7 @@ static void render_figure(sbuf *b, const report_fig *f, const char *path)
 
 /* Steps: assemble head (title, inline CSS), header, contents, the body with each figure
  * placeholder rendered, the closing tags and the image-check script; write it to
- * "<path>.tmp.XXXXXX" in the same folder (mkstemp), flush and fsync, rename over path. */
+ * ".NAME.tmp-XXXXXX" in the same folder (mkstemp), flush and fsync, rename over path. */
 spall_status spall_report_write(const spall_report *r, const char *path)
 {
     if (!r || !path || !path[0])
@@ -554,21 +554,25 @@ spall_status spall_report_write(const spall_report *r, const char *path)
         return SPALL_ERROR(SPALL_ENOMEM, "report %s: out of memory", path);
     }
 
+    /* the temporary is hidden, ".NAME.tmp-XXXXXX", the name every spall temporary has */
     size_t plen = strlen(path);
     char *tmp = malloc(plen + 16);
     if (!tmp) {
         free(b.s);
         return SPALL_ERROR(SPALL_ENOMEM, "report %s", path);
     }
-    memcpy(tmp, path, plen);
-    memcpy(tmp + plen, ".tmp.XXXXXX", 12);
+    const char *slash = strrchr(path, '/');
+    size_t dlen = slash ? (size_t)(slash - path) + 1 : 0;
+    memcpy(tmp, path, dlen);
+    snprintf(tmp + dlen, plen - dlen + 16, ".%s.tmp-XXXXXX", path + dlen);
     int fd = mkstemp(tmp);
     if (fd < 0) {
         int e = errno;
         free(b.s);
         free(tmp);
-        return SPALL_ERROR(SPALL_EIO, "report %s: cannot create a temporary file next to it: %s",
-                           path, strerror(e));
+        return SPALL_ERROR(spall_status_from_errno(e),
+                           "report %s: cannot create a temporary file next to it: %s", path,
+                           strerror(e));
     }
     fchmod(fd, 0644);
     size_t off = 0;
@@ -588,6 +592,6 @@ spall_status spall_report_write(const spall_report *r, const char *path)
     if (err) unlink(tmp);
     free(tmp);
     free(b.s);
-    if (err) return SPALL_ERROR(SPALL_EIO, "report %s: write failed: %s", path, strerror(err));
+    if (err) return SPALL_ERROR(SPALL_ESYS, "report %s: write failed: %s", path, strerror(err));
     return SPALL_OK;
 }

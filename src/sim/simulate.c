@@ -10,6 +10,7 @@
  * poincare_<section>.csv) and into a bounded window of the last points_window points of
  * its section, so memory does not grow with the duration. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -35,7 +36,16 @@ typedef struct run_ctx {
     long next_k;          /* index of the next grid sample     */
     int sampling;         /* a chunk has taken samples         */
     spall_status sink_status;
+    char sink_msg[1024]; /* the sink's own message: the driver reports its stop on top */
 } run_ctx;
+
+/* Remember why a sample was refused (status and message), and stop the integration. */
+static int sink_fail(run_ctx *c, spall_status st)
+{
+    c->sink_status = st;
+    snprintf(c->sink_msg, sizeof c->sink_msg, "%s", spall_last_error());
+    return 1;
+}
 
 static int on_sample(double t, const double *y, void *user)
 {
@@ -47,16 +57,14 @@ static int on_sample(double t, const double *y, void *user)
     if (t < c->o->t_transient - 1e-12 * c->o->dt_out) return 0;
     int rc = c->m->type->outputs(c->m, t, y, c->out);
     if (rc) {
-        c->sink_status = SPALL_ERROR(SPALL_ERHS, "model outputs failed at t = %.9g s", t);
-        return 1;
+        return sink_fail(c, SPALL_ERROR(SPALL_ERHS, "model outputs failed at t = %.9g s", t));
     }
     size_t n = c->m->n_outputs;
     for (size_t i = 0; i < n; i++) {
         if (!isfinite(c->out[i])) {
-            c->sink_status = SPALL_ERROR(SPALL_EDIVERGE,
-                                         "output %s is %g at t = %.9g s: the run diverged",
-                                         c->m->outputs[i].name, c->out[i], t);
-            return 1;
+            return sink_fail(c, SPALL_ERROR(SPALL_EDIVERGE,
+                                            "output %s is %g at t = %.9g s: the run diverged",
+                                            c->m->outputs[i].name, c->out[i], t));
         }
     }
     spall_sim_result *r = c->r;
@@ -77,10 +85,7 @@ static int on_sample(double t, const double *y, void *user)
     }
     if (c->sink && c->sink->sample) {
         spall_status st = c->sink->sample(c->sink->user, t, c->out, n);
-        if (st) {
-            c->sink_status = st;
-            return 1;
-        }
+        if (st) return sink_fail(c, st);
     }
     c->last_t = t;
     return 0;
@@ -262,7 +267,8 @@ spall_status spall_sim_run(spall_model *m, const spall_sim_opts *o, const spall_
         if (t1 > t) {
             st = spall_integrate(w, &m->ode, t, y, t1, on_grid ? o->dt_out : 0.0,
                                  on_grid ? on_sample : NULL, &c);
-            if (st == SPALL_EINTERRUPTED && c.sink_status) st = c.sink_status;
+            if (st == SPALL_EINTERRUPTED && c.sink_status)
+                st = SPALL_ERROR(c.sink_status, "%s", c.sink_msg);
             if (st) break;
             t = t1;
         }
