@@ -643,3 +643,69 @@ const char *spall_outdir_temp_path(const spall_outdir *d, size_t slot)
 {
     return d->temps[slot];
 }
+
+/* ---- one atomic write of a whole buffer, without a folder object (sweep records written
+ * by many threads, the report): the same steps as spall_afile_commit */
+
+spall_status spall_file_write_atomic(const char *path, const void *data, size_t len)
+{
+    if (!path || !path[0]) return SPALL_ERROR(SPALL_EINVAL, "atomic write: empty path");
+    size_t plen = strlen(path);
+    char *tmp = malloc(plen + 16);
+    if (!tmp) return SPALL_ERROR(SPALL_ENOMEM, "out of memory writing %s", path);
+    const char *slash = strrchr(path, '/');
+    size_t dlen = slash ? (size_t)(slash - path) + 1 : 0;
+    memcpy(tmp, path, dlen);
+    snprintf(tmp + dlen, plen - dlen + 16, ".%s.tmp-XXXXXX", path + dlen);
+    int fd = mkstemp(tmp);
+    if (fd < 0) {
+        int e = errno;
+        free(tmp);
+        return SPALL_ERROR(spall_status_from_errno(e), "cannot create %s: %s", path, strerror(e));
+    }
+    (void)fchmod(fd, 0666 & ~(mode_t)0022);
+    const unsigned char *p = (const unsigned char *)data;
+    size_t left = len;
+    int e = 0;
+    const char *what = "writing";
+    while (left) {
+        ssize_t w = write(fd, p, left);
+        if (w < 0 && errno == EINTR) continue;
+        if (w <= 0) {
+            e = w < 0 ? errno : EIO;
+            break;
+        }
+        p += w;
+        left -= (size_t)w;
+    }
+    if (!e && fsync(fd) != 0 && errno != EINVAL) {
+        e = errno;
+        what = "fsync of";
+    }
+    if (close(fd) != 0 && !e) {
+        e = errno;
+        what = "closing";
+    }
+    if (!e && rename(tmp, path) != 0) {
+        e = errno;
+        what = "renaming into place";
+    }
+    if (e) {
+        (void)unlink(tmp);
+        free(tmp);
+        return SPALL_ERROR(SPALL_ESYS, "%s %s failed: %s", what, path, strerror(e));
+    }
+    free(tmp);
+    if (dlen) {
+        char *dir = malloc(dlen + 1);
+        if (dir) {
+            memcpy(dir, path, dlen);
+            dir[dlen] = '\0';
+            fsync_dir(dir);
+            free(dir);
+        }
+    } else {
+        fsync_dir(".");
+    }
+    return SPALL_OK;
+}

@@ -18,6 +18,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "spall/io.h"
 #include "spall/plot.h"
 #include "spall/version.h"
 
@@ -505,7 +506,7 @@ static void render_figure(sbuf *b, const report_fig *f, const char *path)
 
 /* Steps: assemble head (title, inline CSS), header, contents, the body with each figure
  * placeholder rendered, the closing tags and the image-check script; write it to
- * ".NAME.tmp-XXXXXX" in the same folder (mkstemp), flush and fsync, rename over path. */
+ * PATH atomically (spall_file_write_atomic, the one atomic write of a buffer). */
 spall_status spall_report_write(const spall_report *r, const char *path)
 {
     if (!r || !path || !path[0])
@@ -554,44 +555,7 @@ spall_status spall_report_write(const spall_report *r, const char *path)
         return SPALL_ERROR(SPALL_ENOMEM, "report %s: out of memory", path);
     }
 
-    /* the temporary is hidden, ".NAME.tmp-XXXXXX", the name every spall temporary has */
-    size_t plen = strlen(path);
-    char *tmp = malloc(plen + 16);
-    if (!tmp) {
-        free(b.s);
-        return SPALL_ERROR(SPALL_ENOMEM, "report %s", path);
-    }
-    const char *slash = strrchr(path, '/');
-    size_t dlen = slash ? (size_t)(slash - path) + 1 : 0;
-    memcpy(tmp, path, dlen);
-    snprintf(tmp + dlen, plen - dlen + 16, ".%s.tmp-XXXXXX", path + dlen);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        int e = errno;
-        free(b.s);
-        free(tmp);
-        return SPALL_ERROR(spall_status_from_errno(e),
-                           "report %s: cannot create a temporary file next to it: %s", path,
-                           strerror(e));
-    }
-    fchmod(fd, 0644);
-    size_t off = 0;
-    int err = 0;
-    while (off < b.len) {
-        ssize_t w = write(fd, b.s + off, b.len - off);
-        if (w < 0) {
-            if (errno == EINTR) continue;
-            err = errno;
-            break;
-        }
-        off += (size_t)w;
-    }
-    if (!err && fsync(fd) != 0) err = errno;
-    if (close(fd) != 0 && !err) err = errno;
-    if (!err && rename(tmp, path) != 0) err = errno;
-    if (err) unlink(tmp);
-    free(tmp);
+    spall_status st = spall_file_write_atomic(path, b.s, b.len);
     free(b.s);
-    if (err) return SPALL_ERROR(SPALL_ESYS, "report %s: write failed: %s", path, strerror(err));
-    return SPALL_OK;
+    return st;
 }

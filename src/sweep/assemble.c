@@ -536,6 +536,17 @@ spall_status spall_sweep_merge(const char *const *dirs, size_t n_dirs, const cha
     }
     struct stat sb;
     if (stat(out, &sb) == 0) {
+        /* merge never writes into one of its own inputs (--force would delete its records) */
+        for (size_t k = 0; k < n_dirs; k++) {
+            struct stat si;
+            if (stat(dirs[k], &si) == 0 && si.st_dev == sb.st_dev && si.st_ino == sb.st_ino) {
+                manifest_free(&first);
+                return SPALL_ERROR(SPALL_EINVAL,
+                                   "merge: --out %s is the shard folder %s itself: merge into a "
+                                   "new folder",
+                                   out, dirs[k]);
+            }
+        }
         DIR *dd = opendir(out);
         int ne = 0;
         if (dd) {
@@ -555,8 +566,10 @@ spall_status spall_sweep_merge(const char *const *dirs, size_t n_dirs, const cha
     char pdir[4096];
     snprintf(pdir, sizeof pdir, "%s/points", out);
     if ((mkdir(out, 0755) != 0 && errno != EEXIST) || (mkdir(pdir, 0755) != 0 && errno != EEXIST)) {
+        int e = errno;
         manifest_free(&first);
-        return SPALL_ERROR(SPALL_EIO, "merge: cannot create %s: %s", pdir, strerror(errno));
+        return SPALL_ERROR(spall_status_from_errno(e), "merge: cannot create %s: %s", pdir,
+                           strerror(e));
     }
     char *text = cJSON_Print(first.root);
     size_t total = first.n_total;

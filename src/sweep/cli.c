@@ -10,6 +10,7 @@
 #include "spall/plot.h"
 #include "spall/report.h"
 #include "sweep/cli_impl.h"
+#include "sweep/sweep_impl.h"
 
 const char spall_sweep_usage[] =
     "usage: spall sweep [CASE.ini] --param KEY=START:STOP:STEP | KEY=a,b,c [--param ...]\n"
@@ -212,7 +213,16 @@ static void motion_label(int motion, size_t period, char *buf, size_t n)
         snprintf(buf, n, "%s", spall_motion_str((spall_motion)motion));
 }
 
+static spall_status sweep_figures(const char *dir, const spall_sweep_summary *s, const char *title);
+
 spall_status spall_sweep_figures(const char *dir, const spall_sweep_summary *s, const char *title)
+{
+    spall_status st = sweep_figures(dir, s, title);
+    if (st == SPALL_ESYS || st == SPALL_ENOMEM) spall_sweep_remove_results(dir);
+    return st;
+}
+
+static spall_status sweep_figures(const char *dir, const spall_sweep_summary *s, const char *title)
 {
     char base[4200], xl[160], yl[160], tl[256];
     spall_status st = SPALL_OK;

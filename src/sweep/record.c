@@ -18,6 +18,7 @@
 
 #include <cJSON.h>
 
+#include "spall/io.h"
 #include "spall/setup.h"
 #include "sweep/sweep_impl.h"
 
@@ -71,40 +72,11 @@ void spall_sweep_locate(const spall_sweep_opts *o, uint64_t index, size_t *grid,
 spall_status spall_sweep_write_atomic(const char *dir, const char *name, const void *data,
                                       size_t len)
 {
-    char tmp[4096], fin[4096];
-    static unsigned long counter = 0;
-    unsigned long c;
-#pragma omp atomic capture
-    c = counter++;
-    snprintf(fin, sizeof fin, "%s/%s", dir, name);
-    snprintf(tmp, sizeof tmp, "%s/.%s.tmp-%ld-%lu", dir, name, (long)getpid(), c);
-    int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0) return SPALL_ERROR(SPALL_EIO, "cannot create %s: %s", tmp, strerror(errno));
-    const unsigned char *p = (const unsigned char *)data;
-    size_t left = len;
-    while (left) {
-        ssize_t w = write(fd, p, left);
-        if (w < 0 && errno == EINTR) continue;
-        if (w <= 0) {
-            int e = errno;
-            close(fd);
-            unlink(tmp);
-            return SPALL_ERROR(SPALL_EIO, "cannot write %s: %s", tmp, strerror(e));
-        }
-        p += w;
-        left -= (size_t)w;
-    }
-    if (fsync(fd) != 0 || close(fd) != 0) {
-        int e = errno;
-        unlink(tmp);
-        return SPALL_ERROR(SPALL_EIO, "cannot flush %s: %s", tmp, strerror(e));
-    }
-    if (rename(tmp, fin) != 0) {
-        int e = errno;
-        unlink(tmp);
-        return SPALL_ERROR(SPALL_EIO, "cannot rename %s to %s: %s", tmp, fin, strerror(e));
-    }
-    return SPALL_OK;
+    char fin[4096];
+    int n = snprintf(fin, sizeof fin, "%s/%s", dir, name);
+    if (n < 0 || (size_t)n >= sizeof fin)
+        return SPALL_ERROR(SPALL_EINVAL, "path %s/%s is too long", dir, name);
+    return spall_file_write_atomic(fin, data, len);
 }
 
 void spall_sweep_record_path(const char *dir, uint64_t index, char *buf, size_t n)

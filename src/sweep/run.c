@@ -45,8 +45,11 @@ static spall_status mkdir_p(const char *path)
         if (buf[i] == '/' || buf[i] == '\0') {
             char c = buf[i];
             buf[i] = '\0';
-            if (mkdir(buf, 0755) != 0 && errno != EEXIST)
-                return SPALL_ERROR(SPALL_EIO, "cannot create folder %s: %s", buf, strerror(errno));
+            if (mkdir(buf, 0755) != 0 && errno != EEXIST) {
+                int e = errno;
+                return SPALL_ERROR(spall_status_from_errno(e), "cannot create folder %s: %s", buf,
+                                   strerror(e));
+            }
             buf[i] = c;
         }
     }
@@ -72,6 +75,38 @@ static int dir_nonempty(const char *dir)
     return ne;
 }
 
+static void unlink_path_in(const char *dir, const char *name)
+{
+    char path[4400];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    unlink(path);
+}
+
+/* Every top-level result file of a sweep folder: summary.json, report.html, the tables
+ * (.csv, .mat), the figures (.png, .svg, .pdf, any variable: bifurcation_xp of a housing
+ * sweep too) and hidden temporaries; manifest.json and points/ are kept. */
+void spall_sweep_remove_results(const char *dir)
+{
+    static const char *const ext[] = {".csv", ".mat", ".png", ".svg", ".pdf"};
+    DIR *d = opendir(dir);
+    if (!d) return;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        const char *nm = e->d_name;
+        size_t l = strlen(nm);
+        int hit = !strcmp(nm, "summary.json") || !strcmp(nm, "report.html") ||
+                  (nm[0] == '.' && strstr(nm, ".tmp-") != NULL);
+        for (size_t i = 0; !hit && i < sizeof ext / sizeof ext[0]; i++)
+            hit = l > 4 && !strcmp(nm + l - 4, ext[i]);
+        if (!hit) continue;
+        char path[4400];
+        struct stat st;
+        snprintf(path, sizeof path, "%s/%s", dir, nm);
+        if (lstat(path, &st) == 0 && S_ISREG(st.st_mode)) unlink(path);
+    }
+    closedir(d);
+}
+
 /* Remove what a sweep writes (records, temporaries, tables, figures, manifest), and
  * nothing else. */
 static void clear_sweep(const char *dir)
@@ -92,27 +127,8 @@ static void clear_sweep(const char *dir)
         }
         closedir(d);
     }
-    static const char *const names[] = {"summary.json",
-                                        "manifest.json",
-                                        "sweep.csv",
-                                        "sweep.mat",
-                                        "bifurcation.csv",
-                                        "bifurcation.mat",
-                                        "report.html",
-                                        "bifurcation.png",
-                                        "bifurcation.svg",
-                                        "rms.png",
-                                        "rms.svg",
-                                        "bifurcation_y.png",
-                                        "bifurcation_y.svg",
-                                        "bifurcation_vx.png",
-                                        "bifurcation_vx.svg",
-                                        "bifurcation_vy.png",
-                                        "bifurcation_vy.svg"};
-    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
-        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
-        unlink(path);
-    }
+    unlink_path_in(dir, "manifest.json");
+    spall_sweep_remove_results(dir);
 }
 
 /* Remove hidden record temporaries (".pNNNNNNNN.bin.tmp-PID-N") from a points folder. */

@@ -23,6 +23,11 @@ void spall_sweep_locate(const spall_sweep_opts *o, uint64_t index, size_t *grid,
 spall_status spall_sweep_write_atomic(const char *dir, const char *name, const void *data,
                                       size_t len);
 
+/* Remove the top-level results of a sweep folder (summary.json, report.html, tables,
+ * figures, temporaries), keeping manifest.json and the point records: a failed assembly
+ * or report leaves a folder that --resume completes, never one that looks complete. */
+void spall_sweep_remove_results(const char *dir);
+
 /* "DIR/points/pNNNNNNNN.bin" for point index into buf. */
 void spall_sweep_record_path(const char *dir, uint64_t index, char *buf, size_t n);
 
