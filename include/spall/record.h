@@ -24,6 +24,13 @@
 extern "C" {
 #endif
 
+/* Most samples one record may hold (chosen: 2^24 = 16 777 216, 5.8 min at 48 kHz). The
+ * analysis holds about 150 bytes per sample (spectra, kurtogram filter bank, envelope;
+ * measured: 299 MB peak for 2e6 samples), so a record at the cap needs about 2.5 GB.
+ * Readers refuse a longer record before they read its samples (WAV, MAT: from the header)
+ * or as soon as the row count passes the cap (CSV), naming the file, the count and the cap. */
+#define SPALL_RECORD_MAX_SAMPLES ((size_t)1 << 24)
+
 /* One channel of samples. Heap object: free with spall_record_free. */
 typedef struct spall_record {
     double *x;         /* owned: the samples, n of them */

@@ -463,6 +463,8 @@ typedef struct parse_state {
     FILE *f;          /* file source, or NULL */
     const char *text; /* string source        */
     size_t pos;
+    size_t nread;       /* bytes read so far (bounded by SPALL_CASE_MAX_BYTES)   */
+    int over;           /* the source went past SPALL_CASE_MAX_BYTES             */
     int line;
     int cur_defect;     /* index of the current [defect], -1 elsewhere */
     int section_ok;     /* the current section is known               */
@@ -482,7 +484,10 @@ static void state_error(parse_state *s, spall_status st, const char *fmt, const 
 }
 
 /* Read one physical line (any length) into buf; returns its length, or -1 at EOF.
- * *nul is set when the line contained a NUL byte (binary data). */
+ * A line ends at LF, CR LF or a lone CR (classic Mac OS line ends). *nul is set when the
+ * line contained a NUL byte (binary data). At most SPALL_CASE_MAX_BYTES are read from a
+ * source in all (s->over then set): a stream such as /dev/zero or a pipe without end is
+ * bounded like a regular file. */
 static long read_line(parse_state *s, char *buf, size_t n, int *nul, int *too_long)
 {
     size_t len = 0;
@@ -490,6 +495,7 @@ static long read_line(parse_state *s, char *buf, size_t n, int *nul, int *too_lo
     *nul = 0;
     *too_long = 0;
     for (;;) {
+        if (s->over) break;
         if (s->f) {
             ch = getc(s->f);
             if (ch == EOF) break;
@@ -498,8 +504,25 @@ static long read_line(parse_state *s, char *buf, size_t n, int *nul, int *too_lo
             if (ch == 0) break;
             s->pos++;
         }
+        if (++s->nread > SPALL_CASE_MAX_BYTES) {
+            s->over = 1;
+            break;
+        }
         any = 1;
         if (ch == '\n') break;
+        if (ch == '\r') { /* CR LF or a lone CR */
+            if (s->f) {
+                int nx = getc(s->f);
+                if (nx == '\n')
+                    s->nread++;
+                else if (nx != EOF)
+                    ungetc(nx, s->f);
+            } else if (s->text[s->pos] == '\n') {
+                s->pos++;
+                s->nread++;
+            }
+            break;
+        }
         if (ch == 0) *nul = 1;
         if (len + 1 < n)
             buf[len++] = (char)ch;
@@ -554,6 +577,16 @@ static char *reader(char *str, int num, void *stream)
     long len;
     if (s->err_line) return NULL; /* stop at our first error */
     len = read_line(s, buf, sizeof buf, &nul, &too_long);
+    if (s->over) {
+        char m[32];
+        snprintf(m, sizeof m, "%d", SPALL_CASE_MAX_BYTES);
+        s->line++;
+        state_error(s, SPALL_EFORMAT,
+                    "more than %s bytes read: too large for a case file (is it a data file or "
+                    "an endless stream such as /dev/zero?)",
+                    m);
+        return NULL;
+    }
     if (len < 0) return NULL;
     s->line++;
     p = buf;
@@ -588,6 +621,16 @@ static char *reader(char *str, int num, void *stream)
             memcpy(name, p + 1, l);
             name[l] = '\0';
             begin_section(s, trim(name));
+            const char *rest = end + 1;
+            while (*rest == ' ' || *rest == '\t') rest++;
+            if (*rest && *rest != ';' && *rest != '#') {
+                /* "[operating] speed = 5 rpm": inih would drop the text after ']' */
+                state_error(s, SPALL_EPARSE,
+                            "text after the section header: '%s'; put each 'key = value' on "
+                            "a line of its own",
+                            rest);
+                return NULL;
+            }
         } else {
             s->section_ok = 0; /* inih reports the syntax error */
         }

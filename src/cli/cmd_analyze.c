@@ -13,6 +13,10 @@
 #include "spall/kinematics.h"
 #include "spall/record.h"
 
+/* chosen: largest |sample| analysed; squares and sums of 1e7 squares stay far from
+ * DBL_MAX (1.8e308), and no physical signal in any unit comes near it */
+#define ANALYZE_MAX_ABS 1e100
+
 /* SIGINT/SIGTERM during an analysis: the flag is checked between the stages; a stopped
  * analysis removes what it wrote and exits 1 (README: exit codes). */
 static volatile sig_atomic_t stop_flag = 0;
@@ -128,10 +132,21 @@ int cmd_analyze(int argc, char **argv)
         rc = cli_usage_error("analyze", "the shaft speed is not in %s: add --rpm N", input);
         goto done;
     }
-    if (rec->n < 1024) {
-        rc = cli_fail("analyze", SPALL_ERROR(SPALL_EINVAL, "%s, channel %s: %zu samples; the analysis needs at least 1024",
+    if (rec->n < 4096) {
+        rc = cli_fail("analyze", SPALL_ERROR(SPALL_EINVAL, "%s, channel %s: %zu samples; the analysis needs at least 4096",
                                              input, rec->channel, rec->n));
         goto done;
+    }
+    /* samples whose squares overflow (|x| near 1e300) make every statistic infinite: such a
+     * record is refused instead of analysed into null statistics and a verdict */
+    for (size_t i = 0; i < rec->n; i++) {
+        if (fabs(rec->x[i]) > ANALYZE_MAX_ABS) {
+            rc = cli_fail("analyze", SPALL_ERROR(SPALL_ERANGE,
+                          "%s, channel %s: sample %zu is %g; the analysis squares the samples and "
+                          "needs |x| <= %g (rescale the record, e.g. to m/s^2 or g)",
+                          input, rec->channel, i + 1, rec->x[i], ANALYZE_MAX_ABS));
+            goto done;
+        }
     }
     spall_freqs fq;
     if ((st = spall_kinematics(&b, rpm / 60.0, 0.0, b.alpha, &fq))) {
@@ -192,6 +207,12 @@ int cmd_analyze(int argc, char **argv)
     if (!st) st = check_stop();
     if (st) goto fail;
     st = cli_analysis(rec->x, rec->n, fs, rec->channel, unit, &fq, &dopt, d, no_plots ? NULL : &F, &aj, &dg);
+    if (st && spall_status_is_input_error(st)) {
+        /* the analysis does not know the file: name it */
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", spall_last_error());
+        st = SPALL_ERROR(st, "%s, channel %s: %s", input, rec->channel, msg);
+    }
     if (!st && F.fatal) st = SPALL_ERROR(F.fatal, "%s", F.fatal_msg);
     if (!st) st = check_stop();
     if (st) goto fail;

@@ -430,6 +430,14 @@ static spall_status csv_parse(src *s, const char *channel, spall_record **out)
                              s->lineno, col + 1, ci.name[col], cs.c[col]);
             goto done;
         }
+        if (xs.n == SPALL_RECORD_MAX_SAMPLES) {
+            st = SPALL_ERROR(SPALL_ERANGE,
+                             "%s:%ld: more than the %zu samples a record may hold (its analysis "
+                             "would need about %.1f GB): cut the record into parts",
+                             s->name, s->lineno, (size_t)SPALL_RECORD_MAX_SAMPLES,
+                             150e-9 * (double)SPALL_RECORD_MAX_SAMPLES);
+            goto done;
+        }
         if (spall_dvec_push(&xs, v)) {
             st = SPALL_ENOMEM;
             goto done;

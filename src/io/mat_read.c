@@ -237,7 +237,9 @@ typedef struct cand {
     int de_count;
     char de[256]; /* the single *_DE_time */
     int rpm_count;
-    char rpm[64]; /* the single *RPM scalar */
+    char rpm[64];   /* the single *RPM scalar */
+    int cplx_count; /* complex numeric vectors (not readable: spall reads real signals) */
+    char cplx[256]; /* the first of them */
 } cand;
 
 static void cand_add(cand *c, const char *name, size_t n)
@@ -261,7 +263,9 @@ static void scan_var(cand *c, matvar_t *v, const char *prefix, int depth)
 {
     char full[256];
     snprintf(full, sizeof full, "%s%s%s", prefix, prefix[0] ? "." : "", v->name ? v->name : "");
-    if (is_vector(v) && numel(v) >= 2) {
+    if (v->isComplex && is_numeric_class(v->class_type) && numel(v) >= 2) {
+        if (c->cplx_count++ == 0) snprintf(c->cplx, sizeof c->cplx, "%s", full);
+    } else if (is_vector(v) && numel(v) >= 2) {
         cand_add(c, full, numel(v));
     } else if (is_vector(v) && numel(v) == 1 && !prefix[0] && v->name) {
         size_t L = strlen(v->name);
@@ -333,6 +337,14 @@ static spall_status resolve(mat_t *mat, const char *path, const char *chan, cons
         return SPALL_ERROR(SPALL_EFORMAT,
                            "%s: variable \"%s\" claims size %s, more than the file holds", path,
                            buf, d);
+    }
+    if (!dot && ne > SPALL_RECORD_MAX_SAMPLES && is_vector(info)) {
+        Mat_VarFree(info);
+        return SPALL_ERROR(SPALL_ERANGE,
+                           "%s: variable \"%s\" holds %zu samples, more than the %zu a record "
+                           "may hold (its analysis would need about %.1f GB): cut the record "
+                           "into parts",
+                           path, buf, ne, (size_t)SPALL_RECORD_MAX_SAMPLES, 150e-9 * (double)ne);
     }
     Mat_VarFree(info);
     matvar_t *v = Mat_VarRead(mat, buf);
@@ -432,8 +444,11 @@ static spall_status check_vector(const char *path, const char *chan, const matva
         return SPALL_ERROR(SPALL_EFORMAT, "%s: \"%s\" is a %s %s, not a numeric vector", path, chan,
                            d, class_name(v->class_type));
     if (v->isComplex)
-        return SPALL_ERROR(SPALL_EFORMAT, "%s: \"%s\" is complex; spall reads real signals", path,
-                           chan);
+        return SPALL_ERROR(SPALL_EFORMAT,
+                           "%s: complex data is not supported: \"%s\" is complex and spall reads "
+                           "real signals; save the real part (real(x)) or the magnitude (abs(x)) "
+                           "as a variable of its own",
+                           path, chan);
     if (!is_vector(v))
         return SPALL_ERROR(SPALL_EFORMAT,
                            "%s: \"%s\" is a %s matrix; spall reads vectors (one dimension > 1)",
@@ -503,9 +518,17 @@ spall_status spall_mat_read(const char *path, const char *channel, spall_record 
             chan = c.only;
         else if (c.de_count == 1)
             chan = c.de;
-        else {
+        else if (c.count == 0 && c.cplx_count)
+            s = SPALL_ERROR(SPALL_EFORMAT,
+                            "%s: complex data is not supported: \"%s\"%s %s complex and spall "
+                            "reads real signals; save the real part (real(x)) or the magnitude "
+                            "(abs(x)) as a variable of its own",
+                            path, c.cplx, c.cplx_count > 1 ? " and the others" : "",
+                            c.cplx_count > 1 ? "are" : "is");
+        else
             s = SPALL_ERROR(SPALL_ENOTFOUND, "%s: %d candidate channels; choose one: %s", path,
                             c.count, c.list);
+        if (s != SPALL_OK) {
             Mat_Close(mat);
             return s;
         }

@@ -130,6 +130,12 @@ static spall_status wav_parse(SNDFILE *sf, const SF_INFO *info, const char *name
         return SPALL_ERROR(SPALL_EFORMAT, "%s: header claims %lld frames (at most %lld)", name,
                            (long long)info->frames, (long long)SPALL_WAV_MAXFRAMES);
     if (info->frames == 0) return SPALL_ERROR(SPALL_EFORMAT, "%s: no samples", name);
+    if ((unsigned long long)info->frames > SPALL_RECORD_MAX_SAMPLES)
+        return SPALL_ERROR(SPALL_ERANGE,
+                           "%s: %lld samples per channel, more than the %zu a record may hold "
+                           "(its analysis would need about %.1f GB): cut the record into parts",
+                           name, (long long)info->frames, (size_t)SPALL_RECORD_MAX_SAMPLES,
+                           150e-9 * (double)info->frames);
     char cname[32];
     snprintf(cname, sizeof cname, "%ld", ch);
     r = spall_record_alloc("wav", cname, "");

@@ -290,13 +290,22 @@ spall_status spall_whitener_create(size_t n, spall_whitener **out)
     if (n < 2 || n > (size_t)0x7fffffff)
         return SPALL_ERROR(SPALL_EINVAL, "whitener length n = %zu: need 2 <= n < 2^31", n);
     spall_whitener *w = calloc(1, sizeof *w);
-    if (!w) return SPALL_ERROR(SPALL_ENOMEM, "whitener workspace of n = %zu", n);
+    /* bytes asked for: the real buffer and the half spectrum */
+    const double need = (double)n * sizeof(double) + (double)(n / 2 + 1) * 2 * sizeof(double);
+    if (!w)
+        return SPALL_ERROR(SPALL_ENOMEM,
+                           "out of memory: the cepstral whitener of a %zu-sample record asked "
+                           "for %.3g MB",
+                           n, need / 1e6);
     w->n = n;
     w->buf = fftw_malloc(n * sizeof *w->buf);
     w->X = fftw_malloc((n / 2 + 1) * sizeof *w->X);
     if (!w->buf || !w->X) {
         spall_whitener_free(w);
-        return SPALL_ERROR(SPALL_ENOMEM, "whitener workspace of n = %zu", n);
+        return SPALL_ERROR(SPALL_ENOMEM,
+                           "out of memory: the cepstral whitener of a %zu-sample record asked "
+                           "for %.3g MB",
+                           n, need / 1e6);
     }
     w->fwd = spall_plan_make_locked(SPALL_PLAN_R2C, n, w->buf, w->X);
     w->bwd = spall_plan_make_locked(SPALL_PLAN_C2R, n, w->X, w->buf);

@@ -210,7 +210,7 @@ if [ "$has_analyze" = 1 ]; then
   ana csv_nan 'nan.csv:3: column 2 \("x"\)' 'not a finite number' nan.csv
   ana csv_missing_channel 'ok.csv: no column "z"' 'columns: 1:"t", 2:"x", 3:"y"' ok.csv --channel z
   ana csv_header_only 'header_only.csv: no data rows' - header_only.csv
-  ana too_few_samples 'ok.csv, channel y: 3 samples' 'needs at least 1024' ok.csv --channel y
+  ana too_few_samples 'ok.csv, channel y: 3 samples' 'needs at least 4096' ok.csv --channel y
   check analyze_nonexistent 2 'nope/none.csv' - -- analyze "$W/nope/none.csv" --bearing 6002 --rpm 1797 --out @OUT@
   check analyze_no_bearing 2 '--bearing NAME is required' - -- analyze "$REC/ok.csv" --channel y --rpm 1797 --out @OUT@
   check analyze_no_input 2 'give the INPUT file' - -- analyze --bearing 6002 --out @OUT@
