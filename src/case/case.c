@@ -206,12 +206,14 @@ const char *spall_case_display_unit_(const spall_case_key *k, double *factor)
     return spall_dim_si_unit(k->dim);
 }
 
+static _Thread_local int bound_digits = 6; /* significant digits of range bounds in messages */
+
 static void fmt_bound(double v, char *buf, size_t n)
 {
     if (isinf(v))
         snprintf(buf, n, v > 0 ? "inf" : "-inf");
     else
-        snprintf(buf, n, "%.6g", v);
+        snprintf(buf, n, "%.*g", bound_digits, v);
 }
 
 /* "(0, 10] m" for a key's range, in its display unit. Empty for non-numeric types. */
@@ -277,6 +279,20 @@ static spall_status parse_value(const spall_case_key *k, const char *name, const
             char got[40];
             u = spall_case_display_unit_(k, &f);
             spall_units_format_double(v / f, got, sizeof got);
+            /* enough digits that a value just past a bound never shows as the bound itself
+             * (954930 rpm against the 1e5 rad/s = 954929.66 rpm limit) */
+            for (int p = 6; p <= 17; p++) {
+                char lo[40], hi[40];
+                bound_digits = p;
+                fmt_bound(k->min / f, lo, sizeof lo);
+                fmt_bound(k->max / f, hi, sizeof hi);
+                /* a bound shown rounded onto the value itself needs more digits */
+                int lo_bad = !strcmp(got, lo) && strtod(lo, NULL) != k->min / f;
+                int hi_bad = !strcmp(got, hi) && strtod(hi, NULL) != k->max / f;
+                if (!lo_bad && !hi_bad) break;
+            }
+            spall_case_range_text_(k, range, sizeof range);
+            bound_digits = 6;
             snprintf(msg, n, "%s = '%s' (= %s%s%s) is out of range; valid: %s", name, text, got,
                      u[0] ? " " : "", u, range);
             return SPALL_ERANGE;

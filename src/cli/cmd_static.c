@@ -6,6 +6,10 @@
 #include "cli/cli.h"
 #include "spall/quasistatic.h"
 
+/* chosen: largest contact deflection accepted, as a fraction of the element diameter
+ * (a 6002 at its static load rating C0 = 2.85 kN deflects about 0.8 % of D) */
+#define STATIC_MAX_DEFLECTION_D 0.02
+
 int cmd_static(int argc, char **argv)
 {
     const char *name = "6002";
@@ -50,6 +54,20 @@ int cmd_static(int argc, char **argv)
     if (k > 0) in.k = k;
     static spall_quasistatic_result r;
     if ((st = spall_quasistatic_solve(&b, &in, &r))) return cli_fail("static", st);
+    /* Hertz theory and the rigid-ring model hold for contact deflections small against
+     * the element (Harris & Kotzalas, Essential Concepts, ch. 6: elastic half-spaces); a
+     * solution beyond STATIC_MAX_DEFLECTION_D of the element diameter is refused */
+    double dmax = 0.0;
+    for (int j = 0; j < r.count; j++) dmax = fmax(dmax, r.el[j].delta);
+    if (!(dmax <= STATIC_MAX_DEFLECTION_D * b.d))
+        return cli_fail("static", SPALL_ERROR(SPALL_ERANGE,
+                        "the solution is outside the model's validity: the largest contact "
+                        "deflection is %.4g um = %.3g %% of the element diameter D = %.4g mm "
+                        "(at most %.0f %%: Hertz contact assumes deflections small against the "
+                        "element); Q_max = %.4g N, ring displacement %.4g um: reduce --radial/"
+                        "--axial or check --stiffness",
+                        dmax * 1e6, 100 * dmax / b.d, b.d * 1e3, 100 * STATIC_MAX_DEFLECTION_D,
+                        r.q_max, 1e6 * sqrt(r.x * r.x + r.y * r.y + r.z * r.z)));
     if (json) {
         cJSON *o = cJSON_CreateObject();
         cJSON_AddStringToObject(o, "bearing", b.name);

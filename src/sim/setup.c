@@ -133,11 +133,17 @@ static spall_status setup_sim(const spall_case *c, const spall_model *m, spall_s
     if (st) return st;
     double T = spall_setup_period(c, m);
     static const char *const pname[] = {"ballpass", "shaft", "cage"};
-    if (!(isfinite(T) && T > 0))
+    /* the period is needed only where a length is counted in periods: with the run length
+     * (solver.duration) and the step (solver.step, or an adaptive integrator) in seconds,
+     * a standing shaft (speed 0) is simulated */
+    const int needs_period = !(s->duration > 0) || (!it->adaptive && !(s->step > 0));
+    if (needs_period && !(isfinite(T) && T > 0))
         return SPALL_ERROR(SPALL_ERANGE,
                            "solver.period = %s: that period is infinite at this operating point "
-                           "(is operating.speed 0?); choose another period or give solver.duration "
-                           "and solver.step in seconds",
+                           "(is operating.speed 0?); choose another period, or give the run "
+                           "length and the step in seconds: solver.duration, solver.transient "
+                           "and solver.step in place of solver.periods, "
+                           "solver.transient_periods and solver.steps_per_period",
                            pname[s->period < 3 && s->period >= 0 ? s->period : 0]);
     o->integrator = it->name;
     double h = s->step > 0 ? s->step : T / s->steps_per_period;
