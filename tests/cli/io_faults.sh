@@ -7,6 +7,7 @@
 #  - too few file descriptors (ulimit -n 8): exit 1, "Too many open files", no folder;
 #  - a full disk (a small tmpfs; root only, else SKIP for those cases): simulate with
 #    plots, analyze, a sweep (which keeps only its manifest and point records);
+#  - the folder removed mid-run: exit 1 naming the file and ENOENT;
 #  - a second writer on a locked folder: exit 2, "being written by another spall run";
 #  - --force over a result with a time series, by a run that writes none: no old
 #    timeseries.csv/.mat left, so spall analyze cannot take it for the new run's;
@@ -91,6 +92,22 @@ if mount -t tmpfs -o size=2500k tmpfs "$MNT" 2>/dev/null; then
   umount "$MNT"
 else
   echo "SKIP full-disk cases: cannot mount a tmpfs here (needs root)"
+fi
+
+# --- the result folder removed while the run writes it
+"$EXE" simulate --set solver.periods=20000 --set solver.transient_periods=0 --quiet --no-plots --out "$W/gone" 2>"$W/err" &
+pid=$!
+for _ in $(seq 1 100); do [ -d "$W/gone" ] && break; sleep 0.02; done
+sleep 0.3
+rm -rf "$W/gone"
+wait "$pid"
+rc=$?
+if [ $rc -eq 0 ]; then
+  echo "SKIP folder removed mid-run: the run finished first"
+else
+  report "folder removed mid-run: exit 1" "$([ $rc -eq 1 ] && echo 1)" "1" "$rc"
+  report "  ... message names the file and ENOENT" "$(ok grep -q 'gone/.*No such file or directory' "$W/err")" \
+    ".../gone/FILE ...: No such file or directory" "$(err1)"
 fi
 
 # --- one writer at a time
