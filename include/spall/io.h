@@ -96,8 +96,8 @@ SPALL_API spall_status spall_outdir_write_file(spall_outdir *d, const char *name
 /* Write a whole buffer to PATH atomically without a folder object (used where many
  * threads commit files, and for the report): hidden temporary ".NAME.tmp-XXXXXX" next to
  * it, write, fsync, rename, fsync the folder. Every failure removes the temporary and is
- * SPALL_ESYS naming PATH and the errno text (the folder was prepared before: a folder
- * that vanished since is a run-time failure). */
+ * SPALL_ESYS naming PATH and the errno text (SPALL_EIO when the temporary cannot be
+ * created because the folder is missing or not writable). */
 SPALL_API spall_status spall_file_write_atomic(const char *path, const void *data, size_t len);
 
 /* ---------------------------------------------------------------- column writers */

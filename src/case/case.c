@@ -14,6 +14,7 @@
 #include <errno.h>
 #include <ini.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -45,8 +46,20 @@ static int is_defect_key(const spall_case_key *k)
 }
 
 /* Index of k among the keys of its class (defect keys or the others): its origin slot. */
+/* The slot of each key among the keys of its kind (case or defect), and the default
+ * case and defect, computed once (pthread_once): spall_case_init and each [defect] header
+ * copy them instead of counting and parsing every default again (the case fuzzer ran at
+ * 700 inputs/s before, most of it here). */
+#define SLOT_CACHE_MAX 1024 /* chosen: more keys than the table will ever have */
+static size_t slot_cache[SLOT_CACHE_MAX];
+static pthread_once_t case_once = PTHREAD_ONCE_INIT;
+static int slots_ready = 0;
+static void case_tables_make(void);
+
 static size_t key_slot(const spall_case_key *k)
 {
+    size_t idx = (size_t)(k - spall_case_keys_);
+    if (slots_ready && idx < SLOT_CACHE_MAX) return slot_cache[idx];
     size_t i, slot = 0;
     int dk = is_defect_key(k);
     for (i = 0; i < spall_case_n_keys_ && &spall_case_keys_[i] != k; i++)
@@ -444,21 +457,34 @@ static void set_default(spall_case *c, const spall_case_key *k, int d)
     }
 }
 
-static void defect_init(spall_case *c, int d)
-{
-    size_t i;
-    memset(&c->defects[d], 0, sizeof c->defects[d]);
-    for (i = 0; i < spall_case_n_keys_; i++)
-        if (is_defect_key(&spall_case_keys_[i])) set_default(c, &spall_case_keys_[i], d);
-}
+static spall_case case_proto; /* the default case, no defect; and defects[0] = the default defect */
 
-void spall_case_init(spall_case *c)
+static void case_tables_make(void)
 {
-    size_t i;
+    size_t i, nc = 0, nd = 0;
+    for (i = 0; i < spall_case_n_keys_ && i < SLOT_CACHE_MAX; i++)
+        slot_cache[i] = is_defect_key(&spall_case_keys_[i]) ? nd++ : nc++;
+    slots_ready = spall_case_n_keys_ <= SLOT_CACHE_MAX;
+    spall_case *c = &case_proto;
     memset(c, 0, sizeof *c);
     for (i = 0; i < spall_case_n_keys_; i++)
         if (!is_defect_key(&spall_case_keys_[i])) set_default(c, &spall_case_keys_[i], -1);
     snprintf(c->override_label, sizeof c->override_label, "--set");
+    for (i = 0; i < spall_case_n_keys_; i++)
+        if (is_defect_key(&spall_case_keys_[i])) set_default(c, &spall_case_keys_[i], 0);
+}
+
+static void defect_init(spall_case *c, int d)
+{
+    pthread_once(&case_once, case_tables_make);
+    c->defects[d] = case_proto.defects[0];
+}
+
+void spall_case_init(spall_case *c)
+{
+    pthread_once(&case_once, case_tables_make);
+    *c = case_proto;
+    memset(c->defects, 0, sizeof c->defects);
 }
 
 /* "run.ini:12", "--set" or "default". */

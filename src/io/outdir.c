@@ -661,7 +661,7 @@ spall_status spall_file_write_atomic(const char *path, const void *data, size_t 
     if (fd < 0) {
         int e = errno;
         free(tmp);
-        return SPALL_ERROR(SPALL_ESYS, "cannot create %s: %s", path, strerror(e));
+        return SPALL_ERROR(spall_status_from_errno(e), "cannot create %s: %s", path, strerror(e));
     }
     (void)fchmod(fd, 0666 & ~(mode_t)0022);
     const unsigned char *p = (const unsigned char *)data;

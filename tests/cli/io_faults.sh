@@ -95,7 +95,7 @@ else
 fi
 
 # --- the result folder removed while the run writes it
-"$EXE" simulate --set solver.periods=20000 --set solver.transient_periods=0 --quiet --no-plots --out "$W/gone" 2>"$W/err" &
+"$EXE" simulate --set solver.periods=4000 --set solver.transient_periods=0 --set solver.sample_rate=5000Hz --quiet --no-plots --out "$W/gone" 2>"$W/err" &
 pid=$!
 for _ in $(seq 1 100); do [ -d "$W/gone" ] && break; sleep 0.02; done
 sleep 0.3
