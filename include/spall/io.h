@@ -57,14 +57,25 @@ SPALL_API size_t spall_outdir_committed(const spall_outdir *d);
  * it (only when empty). Safe on NULL. Frees d. */
 SPALL_API void spall_outdir_abort(spall_outdir *d);
 
-/* Finish and free d. If a file or writer is still open it returns SPALL_EINTERNAL and
- * frees nothing: free the writers, then spall_outdir_abort(d). */
+/* Publish every committed file (see spall_afile_commit), release the lock and free d. If
+ * a file or writer is still open it returns SPALL_EINTERNAL and frees nothing: free the
+ * writers, then spall_outdir_abort(d). A failed publication (SPALL_ESYS) undoes the run
+ * as spall_outdir_abort() does and frees d. */
 SPALL_API spall_status spall_outdir_close(spall_outdir *d);
 
+/* Deferred publication (on = 1): committed files keep their hidden names until
+ * spall_outdir_close() renames them all onto their names in commit order (summary.json,
+ * committed last, arrives last) and fsyncs DIR once, so a run killed at any point (SIGKILL
+ * while plotting included) leaves no visible result file. The CLI's runs use it; the
+ * default (0) renames at each commit, so a committed file can be read back at once. */
+SPALL_API void spall_outdir_set_deferred(spall_outdir *d, int on);
+
 /* Record DIR/NAME, which another route (a plotting library, the report writer) wrote
- * under a hidden temporary name and renamed into place, as committed by this run, so
- * that spall_outdir_abort() removes it too. */
-SPALL_API spall_status spall_outdir_adopt(spall_outdir *d, const char *name);
+ * completely under the hidden temporary TMP_PATH in DIR, as committed by this run: it is
+ * renamed onto NAME now (or, deferred, by close with the others); abort removes it.
+ * TMP_PATH NULL: the file already has its final name (abort removes it). */
+SPALL_API spall_status spall_outdir_adopt(spall_outdir *d, const char *tmp_path,
+                                          const char *name);
 
 /* ---------------------------------------------------------------- atomic file */
 
@@ -82,7 +93,8 @@ SPALL_API const char *spall_afile_tmp_path(const spall_afile *f);
 /* Close the stdio stream so that another library may write the temporary path by name. */
 SPALL_API spall_status spall_afile_detach(spall_afile *f);
 
-/* Flush, check for write errors, fsync, rename onto DIR/NAME, fsync DIR. Frees f
+/* Flush, check for write errors, fsync, rename onto DIR/NAME, fsync DIR (deferred folder:
+ * the file stays under its hidden name until spall_outdir_close() publishes it). Frees f
  * (also on failure, after removing the temporary). */
 SPALL_API spall_status spall_afile_commit(spall_afile *f);
 

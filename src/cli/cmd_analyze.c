@@ -176,6 +176,7 @@ int cmd_analyze(int argc, char **argv)
         rc = cli_fail("analyze", st);
         goto done;
     }
+    spall_outdir_set_deferred(d, 1); /* nothing visible before the run is complete */
     cli_figs F;
     memset(&F, 0, sizeof F);
     F.dir = out;

@@ -34,15 +34,16 @@ void cli_fig_end(cli_figs *F, const char *name, spall_status st, const char *cap
         if (!(F->formats & bit[k])) continue;
         snprintf(from, sizeof from, "%s/.tmp-fig-%s%s", F->dir, name, ext[k]);
         snprintf(to, sizeof to, "%s/%s%s", F->dir, name, ext[k]);
-        if (st == SPALL_OK) {
+        if (st == SPALL_OK && F->od) {
+            /* published with the run's other files when the folder is closed */
+            char leaf[64];
+            snprintf(leaf, sizeof leaf, "%s%s", name, ext[k]);
+            st = spall_outdir_adopt(F->od, from, leaf);
+        } else if (st == SPALL_OK) {
             if (rename(from, to) != 0) {
                 int e = errno;
                 st = SPALL_ERROR(SPALL_ESYS, "cannot rename figure %s: %s", to, strerror(e));
                 remove(from);
-            } else if (F->od) {
-                char leaf[64];
-                snprintf(leaf, sizeof leaf, "%s%s", name, ext[k]);
-                st = spall_outdir_adopt(F->od, leaf);
             }
         } else {
             remove(from);
@@ -500,9 +501,10 @@ spall_status cli_report_from_summary(const char *dir, const cJSON *s, const cli_
     cli_figs_report(F, r);
     if (F->failed) spall_report_note(r, SPALL_NOTE_WARNING, "Some figures could not be drawn.");
     char path[4200];
-    snprintf(path, sizeof path, "%s/report.html", dir);
+    /* in a run, the report waits under a hidden name and is published with the rest */
+    snprintf(path, sizeof path, F->od ? "%s/.tmp-fig-report.html" : "%s/report.html", dir);
     st = spall_report_write(r, path);
     spall_report_free(r);
-    if (st == SPALL_OK && F->od) st = spall_outdir_adopt(F->od, "report.html");
+    if (st == SPALL_OK && F->od) st = spall_outdir_adopt(F->od, path, "report.html");
     return st;
 }

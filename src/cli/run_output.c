@@ -349,6 +349,7 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
         rc = cli_fail("simulate", st);
         goto done;
     }
+    spall_outdir_set_deferred(d, 1); /* nothing visible before the run is complete */
     unsigned formats = (c->output.csv ? SPALL_OUT_CSV : 0) | (c->output.mat ? SPALL_OUT_MAT : 0);
     if (c->output.timeseries && formats) {
         spall_column *cols = calloc(m.n_outputs, sizeof *cols);

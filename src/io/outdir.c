@@ -2,7 +2,10 @@
  *
  * The pattern is the classic one for crash-safe files on POSIX: write to a temporary in
  * the same folder (same file system, so rename(2) is atomic), fflush + fsync the file,
- * rename(2) it onto the final name, then fsync the folder so the rename itself is durable. */
+ * rename(2) it onto the final name, then fsync the folder so the rename itself is durable.
+ * With spall_outdir_set_deferred() the renames of a run wait for spall_outdir_close():
+ * until then every committed file keeps its hidden name, so a run killed at any point
+ * (SIGKILL while plotting included) leaves no visible result file. */
 #include "io/io_impl.h"
 
 #include <dirent.h>
@@ -26,8 +29,11 @@ struct spall_outdir {
     char **temps; /* owned: live temporary paths (NULL slots when finished) */
     size_t ntemps, captemps;
     char **done; /* owned: committed final paths */
+    char **pend; /* owned: per done[i], its hidden temporary until close publishes it (NULL
+                  * once published, or for a file adopted under its final name) */
     size_t ndone, capdone;
     int partial;
+    int defer; /* publish committed files at close only (spall_outdir_set_deferred) */
 };
 
 struct spall_afile {
@@ -262,8 +268,11 @@ static void outdir_free(spall_outdir *d)
     free(d->created);
     for (size_t i = 0; i < d->ntemps; i++)
         free(d->temps[i]);
-    for (size_t i = 0; i < d->ndone; i++)
+    for (size_t i = 0; i < d->ndone; i++) {
         free(d->done[i]);
+        free(d->pend[i]);
+    }
+    free(d->pend);
     free(d->temps);
     free(d->done);
     free(d->path);
@@ -389,9 +398,27 @@ void spall_outdir_abort(spall_outdir *d)
     for (size_t i = 0; i < d->ntemps; i++)
         if (d->temps[i]) (void)unlink(d->temps[i]);
     for (size_t i = 0; i < d->ndone; i++)
-        (void)unlink(d->done[i]);
+        (void)unlink(d->pend[i] ? d->pend[i] : d->done[i]);
     remove_created_dirs(d);
     outdir_free(d);
+}
+
+/* Publish every committed file: rename each hidden temporary onto its name, in commit
+ * order (summary.json, committed last, arrives last), then fsync the folder once. */
+static spall_status publish(spall_outdir *d)
+{
+    for (size_t i = 0; i < d->ndone; i++) {
+        if (!d->pend[i]) continue;
+        if (rename(d->pend[i], d->done[i]) != 0) {
+            int e = errno;
+            return SPALL_ERROR(SPALL_ESYS, "cannot rename %s onto %s: %s", d->pend[i], d->done[i],
+                               strerror(e));
+        }
+        free(d->pend[i]);
+        d->pend[i] = NULL;
+    }
+    fsync_dir(d->path);
+    return SPALL_OK;
 }
 
 spall_status spall_outdir_close(spall_outdir *d)
@@ -405,7 +432,36 @@ spall_status spall_outdir_close(spall_outdir *d)
             return s;
         }
     }
+    spall_status s = publish(d);
+    if (s != SPALL_OK) {
+        spall_outdir_abort(d); /* nothing half-published is left */
+        return s;
+    }
     outdir_free(d);
+    return SPALL_OK;
+}
+
+/* Record FINAL (owned by d from now on) as committed, published from TMP (owned too; NULL
+ * when the file already has its final name). */
+static spall_status add_done(spall_outdir *d, char *final, char *tmp)
+{
+    if (d->ndone == d->capdone) {
+        size_t nc = d->capdone ? 2 * d->capdone : 8;
+        char **nd = realloc(d->done, nc * sizeof *nd);
+        if (nd) d->done = nd;
+        char **np = nd ? realloc(d->pend, nc * sizeof *np) : NULL;
+        if (np) d->pend = np;
+        if (!nd || !np) {
+            if (tmp) (void)unlink(tmp);
+            spall_status s = SPALL_ERROR(SPALL_ENOMEM, "out of memory recording %s", final);
+            free(final);
+            free(tmp);
+            return s;
+        }
+        d->capdone = nc;
+    }
+    d->done[d->ndone] = final;
+    d->pend[d->ndone++] = tmp;
     return SPALL_OK;
 }
 
@@ -510,8 +566,8 @@ spall_status spall_afile_detach(spall_afile *f)
     return SPALL_OK;
 }
 
-/* Steps: flush + ferror check; fsync the data; close; rename onto the final name;
- * fsync the folder; record the name as committed. On any failure the temporary is
+/* Steps: flush + ferror check; fsync the data; close; record the name as committed
+ * with its temporary (close renames it onto the final name and fsyncs the folder). On any failure the temporary is
  * removed and the error names the final path and the errno text. */
 spall_status spall_afile_commit(spall_afile *f)
 {
@@ -548,49 +604,65 @@ spall_status spall_afile_commit(spall_afile *f)
             close(fd);
         }
     }
-    if (s == SPALL_OK && rename(tmp, f->final) != 0) {
-        e = errno;
-        s = SPALL_ERROR(SPALL_ESYS, "cannot rename %s onto %s: %s", tmp, f->final, strerror(e));
-    }
     if (s != SPALL_OK) {
         release_temp(d, f->slot, 1);
         free(f->final);
         free(f);
         return s;
     }
-    release_temp(d, f->slot, 0);
-    fsync_dir(d->path);
-    if (d->ndone == d->capdone) {
-        size_t nc = d->capdone ? 2 * d->capdone : 8;
-        char **nd = realloc(d->done, nc * sizeof *nd);
-        if (!nd) {
-            free(f->final);
-            free(f);
-            return SPALL_ERROR(SPALL_ENOMEM, "out of memory recording %s", tmp);
-        }
-        d->done = nd;
-        d->capdone = nc;
+    if (!d->defer && rename(tmp, f->final) != 0) {
+        e = errno;
+        s = SPALL_ERROR(SPALL_ESYS, "cannot rename %s onto %s: %s", tmp, f->final, strerror(e));
+        release_temp(d, f->slot, 1);
+        free(f->final);
+        free(f);
+        return s;
     }
-    d->done[d->ndone++] = f->final; /* ownership moves to d */
+    char *t = NULL;
+    if (d->defer) { /* complete and durable under its hidden name: close publishes it */
+        t = d->temps[f->slot];
+        d->temps[f->slot] = NULL;
+    } else {
+        release_temp(d, f->slot, 0);
+        fsync_dir(d->path);
+    }
+    s = add_done(d, f->final, t); /* ownership of both moves to d */
     free(f);
-    return SPALL_OK;
+    return s;
 }
 
-spall_status spall_outdir_adopt(spall_outdir *d, const char *name)
+void spall_outdir_set_deferred(spall_outdir *d, int on)
+{
+    if (d) d->defer = on != 0;
+}
+
+spall_status spall_outdir_adopt(spall_outdir *d, const char *tmp_path, const char *name)
 {
     if (!d || !name || !name[0] || strchr(name, '/'))
         return SPALL_ERROR(SPALL_EINVAL, "spall_outdir_adopt: a plain file name is needed");
-    if (d->ndone == d->capdone) {
-        size_t nc = d->capdone ? 2 * d->capdone : 8;
-        char **nd = realloc(d->done, nc * sizeof *nd);
-        if (!nd) return SPALL_ERROR(SPALL_ENOMEM, "out of memory recording %s/%s", d->path, name);
-        d->done = nd;
-        d->capdone = nc;
-    }
     char *p = join(d->path, name);
-    if (!p) return SPALL_ERROR(SPALL_ENOMEM, "out of memory recording %s/%s", d->path, name);
-    d->done[d->ndone++] = p;
-    return SPALL_OK;
+    char *t = tmp_path ? dup_str(tmp_path) : NULL;
+    if (!p || (tmp_path && !t)) {
+        free(p);
+        free(t);
+        if (tmp_path) (void)unlink(tmp_path);
+        return SPALL_ERROR(SPALL_ENOMEM, "out of memory recording %s/%s", d->path, name);
+    }
+    if (t && !d->defer) {
+        if (rename(t, p) != 0) {
+            int e = errno;
+            spall_status s =
+                SPALL_ERROR(SPALL_ESYS, "cannot rename %s onto %s: %s", t, p, strerror(e));
+            (void)unlink(t);
+            free(p);
+            free(t);
+            return s;
+        }
+        free(t);
+        t = NULL;
+        fsync_dir(d->path);
+    }
+    return add_done(d, p, t);
 }
 
 void spall_afile_abort(spall_afile *f)

@@ -460,6 +460,14 @@ static int file_exists_near(const char *report_path, const char *rel)
         n = snprintf(full, sizeof full, "%.*s/%s", (int)(slash - report_path), report_path, rel);
     if (n < 0 || (size_t)n >= sizeof full) return 0;
     struct stat st;
+    if (stat(full, &st) == 0 && S_ISREG(st.st_mode)) return 1;
+    /* a figure of the same run still under its hidden name (".tmp-fig-NAME.EXT"): the
+     * folder publishes it with the report (spall_outdir_close) */
+    if (rel[0] == '/' || strchr(rel, '/')) return 0;
+    n = slash ? snprintf(full, sizeof full, "%.*s/.tmp-fig-%s", (int)(slash - report_path),
+                         report_path, rel)
+              : snprintf(full, sizeof full, ".tmp-fig-%s", rel);
+    if (n < 0 || (size_t)n >= sizeof full) return 0;
     return stat(full, &st) == 0 && S_ISREG(st.st_mode);
 }
 

@@ -7,6 +7,7 @@
 #  - too few file descriptors (ulimit -n 8): exit 1, "Too many open files", no folder;
 #  - a full disk (a small tmpfs; root only, else SKIP for those cases): simulate with
 #    plots, analyze, a sweep (which keeps only its manifest and point records);
+#  - SIGKILL at six moments of a run with plots: summary.json or no visible file;
 #  - the folder removed mid-run: exit 1 naming the file and ENOENT;
 #  - a second writer on a locked folder: exit 2, "being written by another spall run";
 #  - --force over a result with a time series, by a run that writes none: no old
@@ -109,6 +110,26 @@ else
   report "  ... message names the file and ENOENT" "$(ok grep -q 'gone/.*No such file or directory' "$W/err")" \
     ".../gone/FILE ...: No such file or directory" "$(err1)"
 fi
+
+# --- SIGKILL at any moment (simulation, analysis, plotting): either the complete result
+# (summary.json) or no visible file at all; the next --force run clears the temporaries
+visible_bad=""
+for delay in 0.2 0.5 0.8 1.1 1.4 1.7; do
+  rm -rf "$W/kill"
+  "$EXE" simulate "${SHORT[@]}" --set solver.periods=200 --set solver.transient_periods=100 --out "$W/kill" >/dev/null 2>&1 &
+  pid=$!
+  sleep "$delay"
+  kill -KILL "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+  vis=$(ls "$W/kill" 2>/dev/null | tr '\n' ' ')
+  if [ ! -f "$W/kill/summary.json" ] && [ -n "$vis" ]; then visible_bad+="[$delay s: $vis] "; fi
+done
+report "SIGKILL at 6 moments: nothing visible" "$([ -z "$visible_bad" ] && echo 1)" \
+  "summary.json or no visible file" "${visible_bad:-as expected}"
+"$EXE" simulate "${SHORT[@]}" --no-plots --force --out "$W/kill" >/dev/null 2>&1
+left=$(ls -a "$W/kill" | tr '\n' ' ')
+report "  ... --force clears what the kill left" "$(case "$left" in *tmp*|*.png*) ;; *) echo 1 ;; esac)" \
+  "no .*tmp*, no figure" "$left"
 
 # --- one writer at a time
 "$EXE" simulate "${SHORT[@]}" --no-plots --out "$W/locked" >/dev/null 2>&1
