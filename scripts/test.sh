@@ -91,7 +91,7 @@ fuzz() {
   # findings become reproducers under tests/data/fuzz-repro/ (docs: reliability)
   if [ "${CI:-}" = true ] || [ -n "${FUZZ_RUNS:-}" ]; then
     rm -rf "$BUILD_DIR-fuzz/work"
-    BUILD_DIR="$BUILD_DIR-fuzz" JOBS="$JOBS" FUZZ_RUNS="${FUZZ_RUNS:-100000}" FUZZ_SEED="${FUZZ_SEED:-1}" \
+    BUILD_DIR="$BUILD_DIR-fuzz" JOBS="$JOBS" FUZZ_RUNS="${FUZZ_RUNS:-1000000}" FUZZ_SEED="${FUZZ_SEED:-1}" \
       scripts/fuzz.sh "$FUZZ_SECONDS"
   else
     BUILD_DIR="$BUILD_DIR-fuzz" JOBS="$JOBS" scripts/fuzz.sh "$FUZZ_SECONDS"
