@@ -254,6 +254,7 @@ spall_status spall_sweep_assemble(const char *dir, const char *extra_json, spall
 
     st = spall_outdir_create(dir, 1, &d);
     if (st) goto fail;
+    spall_outdir_set_deferred(d, 1); /* the tables appear with summary.json, at close */
     st = spall_table_writer_create(d, "sweep", SPALL_OUT_CSV | SPALL_OUT_MAT, cs.n, cs.c, &ws);
     if (!st)
         st = spall_table_writer_create(d, "bifurcation", SPALL_OUT_CSV | SPALL_OUT_MAT, cb.n, cb.c,

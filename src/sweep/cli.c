@@ -1,6 +1,7 @@
 /* spall: the command line of a sweep (shared by `spall sweep` and the MPI driver) and the
  * figures + report of a sweep folder. See src/sweep/cli_impl.h. */
 #include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -222,9 +223,32 @@ spall_status spall_sweep_figures(const char *dir, const spall_sweep_summary *s, 
     return st;
 }
 
+/* A figure is drawn under DIR/.tmp-fig-NAME.EXT (the hidden name every spall figure has
+ * while drawn) and renamed onto DIR/NAME.EXT when complete: a kill while plotting leaves
+ * no half-drawn figure under a visible name. On failure the temporaries are removed. */
+static spall_status fig_publish(const char *dir, const char *name, unsigned fmts, spall_status st)
+{
+    static const struct {
+        unsigned bit;
+        const char *ext;
+    } f[3] = {{SPALL_PLOT_PNG, "png"}, {SPALL_PLOT_SVG, "svg"}, {SPALL_PLOT_PDF, "pdf"}};
+    for (int k = 0; k < 3; k++) {
+        if (!(fmts & f[k].bit)) continue;
+        char from[4300], to[4300];
+        snprintf(from, sizeof from, "%s/.tmp-fig-%s.%s", dir, name, f[k].ext);
+        snprintf(to, sizeof to, "%s/%s.%s", dir, name, f[k].ext);
+        if (st == SPALL_OK && rename(from, to) != 0) {
+            int e = errno;
+            st = SPALL_ERROR(SPALL_ESYS, "cannot rename figure %s: %s", to, strerror(e));
+        }
+        if (st != SPALL_OK) (void)remove(from);
+    }
+    return st;
+}
+
 static spall_status sweep_figures(const char *dir, const spall_sweep_summary *s, const char *title)
 {
-    char base[4200], xl[160], yl[160], tl[256];
+    char base[4200], leaf[160], xl[160], yl[160], tl[256];
     spall_status st = SPALL_OK;
     unsigned fmts = SPALL_PLOT_PNG | SPALL_PLOT_SVG;
     int have_bif = 0, have_rms = 0;
@@ -241,9 +265,10 @@ static spall_status sweep_figures(const char *dir, const spall_sweep_summary *s,
         spall_figure fig;
         spall_figure_init(&fig);
         if (q == 0)
-            snprintf(base, sizeof base, "%s/bifurcation", dir);
+            snprintf(leaf, sizeof leaf, "bifurcation");
         else
-            snprintf(base, sizeof base, "%s/bifurcation_%s", dir, s->output_name[q]);
+            snprintf(leaf, sizeof leaf, "bifurcation_%s", s->output_name[q]);
+        snprintf(base, sizeof base, "%s/.tmp-fig-%s", dir, leaf);
         snprintf(yl, sizeof yl, "%s at the Poincare points (%s)", s->output_name[q],
                  s->output_unit[q]);
         snprintf(tl, sizeof tl, "Bifurcation diagram%s%s", title ? ": " : "", title ? title : "");
@@ -252,7 +277,7 @@ static spall_status sweep_figures(const char *dir, const spall_sweep_summary *s,
         fig.title = tl;
         fig.xlabel = xl;
         fig.ylabel = yl;
-        st = spall_plot_bifurcation(&fig, s->bif_param, v, s->n_bif);
+        st = fig_publish(dir, leaf, fmts, spall_plot_bifurcation(&fig, s->bif_param, v, s->n_bif));
         free(v);
         if (st) return st;
         have_bif = (int)q + 1;
@@ -293,7 +318,7 @@ static spall_status sweep_figures(const char *dir, const spall_sweep_summary *s,
             static const char *const nm_cont[] = {"sweep up", "sweep down", NULL};
             spall_figure fig;
             spall_figure_init(&fig);
-            snprintf(base, sizeof base, "%s/rms", dir);
+            snprintf(base, sizeof base, "%s/.tmp-fig-rms", dir);
             snprintf(yl, sizeof yl, "RMS of %s (%s)", s->output_name[0], s->output_unit[0]);
             snprintf(tl, sizeof tl, "RMS against %s", s->axis_key[0]);
             fig.path_base = base;
@@ -302,7 +327,7 @@ static spall_status sweep_figures(const char *dir, const spall_sweep_summary *s,
             fig.xlabel = xl;
             fig.ylabel = yl;
             if (both) fig.names = nm_cont;
-            st = spall_plot_rms_speed(&fig, x, n, ys, both ? 2 : 1);
+            st = fig_publish(dir, "rms", fmts, spall_plot_rms_speed(&fig, x, n, ys, both ? 2 : 1));
             if (!st) have_rms = 1;
         }
         free(x);
