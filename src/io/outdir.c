@@ -103,6 +103,16 @@ static int is_spall_result(const char *name)
     return 0;
 }
 
+/* 1 when DIR/NAME exists (any kind). */
+static int has_entry(const char *dir, const char *name)
+{
+    char *p = join(dir, name);
+    struct stat st;
+    int r = p && lstat(p, &st) == 0;
+    free(p);
+    return r;
+}
+
 /* Count entries (the lock file aside) and how many are spall temporaries; with remove,
  * delete the temporaries and (remove == 2) the result files. -1 on error. */
 static int scan_dir(const char *path, int remove, size_t *nall, size_t *ntemp)
@@ -348,6 +358,17 @@ spall_status spall_outdir_create(const char *dir, int force, spall_outdir **out)
             return SPALL_ERROR(SPALL_EEXIST,
                                "output folder %s exists and is not empty: choose another "
                                "folder or pass --force to overwrite",
+                               dir);
+        }
+        if (ne && force && ntemp == 0 && !has_entry(d->path, "summary.json") &&
+            !has_entry(d->path, "manifest.json")) {
+            /* --force replaces a spall result, never a folder of other files (a user's
+             * own CSV files would match the result patterns) */
+            outdir_free(d);
+            return SPALL_ERROR(SPALL_EEXIST,
+                               "output folder %s is not a spall result folder (no summary.json, "
+                               "no manifest.json, no spall temporaries): --force replaces only "
+                               "a spall result; choose a new or empty folder",
                                dir);
         }
         if (ne && force) (void)scan_dir(d->path, 2, &nall, &ntemp);

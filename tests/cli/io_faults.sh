@@ -12,6 +12,8 @@
 #  - a second writer on a locked folder: exit 2, "being written by another spall run";
 #  - --force over a result with a time series, by a run that writes none: no old
 #    timeseries.csv/.mat left, so spall analyze cannot take it for the new run's;
+#  - --force on a folder that is not a spall result: exit 2, its files kept; spall analyze
+#    into the folder of its input: exit 2;
 #  - spall merge s0 s1 --out s0 --force: exit 2 and s0's records untouched;
 #  - an --out 70 folder levels deep is created (no depth limit below PATH_MAX), and a
 #    5000-character --out is refused with the reason and the length in the message.
@@ -165,6 +167,21 @@ report "  ... stale temporaries removed" "$(case "$left" in *tmp*) ;; *) echo 1 
 "$EXE" analyze "$W/force" --channel x --quiet --no-plots --out "$W/force_ana" 2>"$W/err"
 rc=$?
 report "  ... analyze of it finds no time series" "$([ $rc -eq 2 ] && echo 1)" "exit 2" "$rc: $(err1)"
+
+# --- --force never empties a folder that is not a spall result, analyze never its input
+mkdir -p "$W/user"
+printf '1,2\n3,4\n' >"$W/user/mydata.csv"
+"$EXE" simulate "${SHORT[@]}" --no-plots --force --out "$W/user" 2>"$W/err"
+rc=$?
+report "--force on a folder of other files: exit 2" "$([ $rc -eq 2 ] && grep -q 'not a spall result folder' "$W/err" && echo 1)" \
+  "2 + not a spall result folder" "$rc: $(err1)"
+report "  ... the user's file kept" "$([ -f "$W/user/mydata.csv" ] && echo 1)" "mydata.csv" "$(ls "$W/user" | tr '\n' ' ')"
+"$EXE" simulate "${SHORT[@]}" --no-plots --out "$W/self" >/dev/null 2>&1
+"$EXE" analyze "$W/self" --channel x --quiet --no-plots --force --out "$W/self/" 2>"$W/err"
+rc=$?
+report "analyze --out INPUT_FOLDER --force: exit 2" "$([ $rc -eq 2 ] && grep -q 'is the folder of the input' "$W/err" && echo 1)" \
+  "2 + is the folder of the input" "$rc: $(err1)"
+report "  ... the input's time series kept" "$([ -f "$W/self/timeseries.csv" ] && echo 1)" "timeseries.csv" "$(ls "$W/self" | tr '\n' ' ')"
 
 # --- merge never writes into its own input
 CASE="$SRC/examples/sweeps/seed000_fig7a_healthy.ini"
