@@ -36,7 +36,9 @@ typedef struct spall_outdir spall_outdir;
  * SPALL_EEXIST unless force; with force, every result file a spall run writes at the top
  * level (summary.json, report.html, *.csv, *.mat, *.png, *.svg, *.pdf) and every stale
  * temporary (".*.tmp-*", ".tmp-fig-*" of a killed run) is removed first, so the new
- * result never inherits an older run's files; other files and subfolders are kept. A path
+ * result never inherits an older run's files; other files and subfolders are kept; a
+ * non-empty folder with no summary.json, manifest.json or spall temporary is not a spall
+ * result and is SPALL_EEXIST even with force. A path
  * that is not a folder or cannot be created is SPALL_EIO (bad input) naming the path and
  * the errno text; a system failure (ENOSPC, EMFILE, EIO, ...) is SPALL_ESYS. */
 SPALL_API spall_status spall_outdir_create(const char *dir, int force, spall_outdir **out);
