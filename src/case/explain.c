@@ -92,7 +92,7 @@ spall_status spall_case_echo(const spall_case *c, FILE *f)
             }
         }
     }
-    return ferror(f) ? SPALL_ERROR(SPALL_EIO, "write error while echoing the case") : SPALL_OK;
+    return ferror(f) ? SPALL_ERROR(SPALL_ESYS, "write error while echoing the case") : SPALL_OK;
 }
 
 spall_status spall_case_echo_string(const spall_case *c, char **out)
@@ -142,7 +142,7 @@ spall_status spall_case_explain(FILE *f)
             fprintf(f, "\n");
         }
     }
-    return ferror(f) ? SPALL_ERROR(SPALL_EIO, "write error in spall_case_explain") : SPALL_OK;
+    return ferror(f) ? SPALL_ERROR(SPALL_ESYS, "write error in spall_case_explain") : SPALL_OK;
 }
 
 /* ------------------------------------------------------------------ markdown */
@@ -250,7 +250,7 @@ spall_status spall_case_markdown(FILE *f)
           f);
     fputs(spall_case_default_text_, f);
     fputs("```\n", f);
-    return ferror(f) ? SPALL_ERROR(SPALL_EIO, "write error in spall_case_markdown") : SPALL_OK;
+    return ferror(f) ? SPALL_ERROR(SPALL_ESYS, "write error in spall_case_markdown") : SPALL_OK;
 }
 
 /* ------------------------------------------------------------------ JSON echo */

@@ -44,6 +44,15 @@ report "stdout on /dev/full: exit 1" "$([ $rc -eq 1 ] && echo 1)" "1" "$rc"
 report "  ... message names the errno" "$(ok grep -q 'standard output.*No space left' "$W/err")" \
   "writing to standard output failed: No space left on device" "$(err1)"
 
+bad=""
+for c in "case --explain" "case --default" "bearings --json" "list" "static --bearing 6002 --radial 6"; do
+  # shellcheck disable=SC2086
+  "$EXE" $c >/dev/full 2>/dev/null
+  rc=$?
+  [ $rc -eq 1 ] || bad+="[$c: $rc] "
+done
+report "every printing command on /dev/full: exit 1" "$([ -z "$bad" ] && echo 1)" "1 for all five" "${bad:-all 1}"
+
 # --- file-size limit: EFBIG, not SIGXFSZ
 (ulimit -f 64; exec "$EXE" simulate "${SHORT[@]}" --no-plots --out "$W/fsz") 2>"$W/err"
 rc=$?
