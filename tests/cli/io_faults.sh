@@ -9,6 +9,7 @@
 #    plots, analyze, a sweep (which keeps only its manifest and point records);
 #  - SIGKILL at six moments of a run with plots: summary.json or no visible file;
 #  - the folder removed mid-run: exit 1 naming the file and ENOENT;
+#  - two simulates started together on one --out: one exit 0, the other exit 2;
 #  - a second writer on a locked folder: exit 2, "being written by another spall run";
 #  - --force over a result with a time series, by a run that writes none: no old
 #    timeseries.csv/.mat left, so spall analyze cannot take it for the new run's;
@@ -162,6 +163,21 @@ if command -v flock >/dev/null 2>&1; then
 else
   echo "SKIP lock case: flock(1) not installed"
 fi
+
+# two runs started together on one --out: exactly one writes (exit 0), the other exit 2
+res=""
+for _ in 1 2 3 4 5 6; do
+  rm -rf "$W/two"
+  "$EXE" simulate "${SHORT[@]}" --no-plots --out "$W/two" 2>/dev/null &
+  p1=$!
+  "$EXE" simulate "${SHORT[@]}" --no-plots --set rotor.mass=0.7kg --out "$W/two" 2>/dev/null &
+  p2=$!
+  wait $p1; r1=$?
+  wait $p2; r2=$?
+  res+="$r1$r2 "
+done
+report "two simulates on one --out, 6 trials" "$(case "$res" in *00*|*22*|*1*) ;; *) echo 1 ;; esac)" \
+  "one 0 and one 2 each time" "$res"
 
 # --- --force replaces every result file
 "$EXE" simulate "${SHORT[@]}" --no-plots --set operating.speed=9000rpm --out "$W/force" >/dev/null 2>&1
