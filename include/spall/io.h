@@ -31,11 +31,17 @@ extern "C" {
 
 typedef struct spall_outdir spall_outdir;
 
-/* Prepare DIR: create it (and missing parents). An existing non-empty DIR is SPALL_EEXIST
- * unless force; with force, a stale DIR/summary.json and stale temporaries (".*.tmp-*" of
- * a killed run) are removed first so the folder never looks complete while the new run
- * writes. A path that is not a folder or cannot be
- * created is SPALL_EIO naming the path and the errno text. */
+/* Prepare DIR: create it (and missing parents) and lock it (DIR/.spall-lock, flock): a
+ * second writer is refused with SPALL_EEXIST naming the holder's process id, and the lock
+ * is released (and its file removed) by close or abort. An existing non-empty DIR is
+ * SPALL_EEXIST unless force; with force, every result file a spall run writes at the top
+ * level (summary.json, report.html, *.csv, *.mat, *.png, *.svg, *.pdf) and every stale
+ * temporary (".*.tmp-*", ".tmp-fig-*" of a killed run) is removed first, so the new
+ * result never inherits an older run's files; other files and subfolders are kept; a
+ * non-empty folder with no summary.json, manifest.json or spall temporary is not a spall
+ * result and is SPALL_EEXIST even with force. A path
+ * that is not a folder or cannot be created is SPALL_EIO (bad input) naming the path and
+ * the errno text; a system failure (ENOSPC, EMFILE, EIO, ...) is SPALL_ESYS. */
 SPALL_API spall_status spall_outdir_create(const char *dir, int force, spall_outdir **out);
 
 /* The folder's path as given. */
@@ -54,9 +60,25 @@ SPALL_API size_t spall_outdir_committed(const spall_outdir *d);
  * it (only when empty). Safe on NULL. Frees d. */
 SPALL_API void spall_outdir_abort(spall_outdir *d);
 
-/* Finish and free d. If a file or writer is still open it returns SPALL_EINTERNAL and
- * frees nothing: free the writers, then spall_outdir_abort(d). */
+/* Publish every committed file (see spall_afile_commit), release the lock and free d. If
+ * a file or writer is still open it returns SPALL_EINTERNAL and frees nothing: free the
+ * writers, then spall_outdir_abort(d). A failed publication (SPALL_ESYS) undoes the run
+ * as spall_outdir_abort() does and frees d. */
 SPALL_API spall_status spall_outdir_close(spall_outdir *d);
+
+/* Deferred publication (on = 1): committed files keep their hidden names until
+ * spall_outdir_close() renames them all onto their names in commit order (summary.json,
+ * committed last, arrives last) and fsyncs DIR once, so a run killed at any point (SIGKILL
+ * while plotting included) leaves no visible result file. The CLI's runs use it; the
+ * default (0) renames at each commit, so a committed file can be read back at once. */
+SPALL_API void spall_outdir_set_deferred(spall_outdir *d, int on);
+
+/* Record DIR/NAME, which another route (a plotting library, the report writer) wrote
+ * completely under the hidden temporary TMP_PATH in DIR, as committed by this run: it is
+ * renamed onto NAME now (or, deferred, by close with the others); abort removes it.
+ * TMP_PATH NULL: the file already has its final name (abort removes it). */
+SPALL_API spall_status spall_outdir_adopt(spall_outdir *d, const char *tmp_path,
+                                          const char *name);
 
 /* ---------------------------------------------------------------- atomic file */
 
@@ -74,7 +96,8 @@ SPALL_API const char *spall_afile_tmp_path(const spall_afile *f);
 /* Close the stdio stream so that another library may write the temporary path by name. */
 SPALL_API spall_status spall_afile_detach(spall_afile *f);
 
-/* Flush, check for write errors, fsync, rename onto DIR/NAME, fsync DIR. Frees f
+/* Flush, check for write errors, fsync, rename onto DIR/NAME, fsync DIR (deferred folder:
+ * the file stays under its hidden name until spall_outdir_close() publishes it). Frees f
  * (also on failure, after removing the temporary). */
 SPALL_API spall_status spall_afile_commit(spall_afile *f);
 
@@ -84,6 +107,13 @@ SPALL_API void spall_afile_abort(spall_afile *f);
 /* Write a whole buffer to DIR/NAME atomically. */
 SPALL_API spall_status spall_outdir_write_file(spall_outdir *d, const char *name, const void *data,
                                                size_t len);
+
+/* Write a whole buffer to PATH atomically without a folder object (used where many
+ * threads commit files, and for the report): hidden temporary ".NAME.tmp-XXXXXX" next to
+ * it, write, fsync, rename, fsync the folder. Every failure removes the temporary and is
+ * SPALL_ESYS naming PATH and the errno text (SPALL_EIO when the temporary cannot be
+ * created because the folder is missing or not writable). */
+SPALL_API spall_status spall_file_write_atomic(const char *path, const void *data, size_t len);
 
 /* ---------------------------------------------------------------- column writers */
 

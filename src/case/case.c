@@ -14,6 +14,7 @@
 #include <errno.h>
 #include <ini.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -45,8 +46,20 @@ static int is_defect_key(const spall_case_key *k)
 }
 
 /* Index of k among the keys of its class (defect keys or the others): its origin slot. */
+/* The slot of each key among the keys of its kind (case or defect), and the default
+ * case and defect, computed once (pthread_once): spall_case_init and each [defect] header
+ * copy them instead of counting and parsing every default again (the case fuzzer ran at
+ * 700 inputs/s before, most of it here). */
+#define SLOT_CACHE_MAX 1024 /* chosen: more keys than the table will ever have */
+static size_t slot_cache[SLOT_CACHE_MAX];
+static pthread_once_t case_once = PTHREAD_ONCE_INIT;
+static int slots_ready = 0;
+static void case_tables_make(void);
+
 static size_t key_slot(const spall_case_key *k)
 {
+    size_t idx = (size_t)(k - spall_case_keys_);
+    if (slots_ready && idx < SLOT_CACHE_MAX) return slot_cache[idx];
     size_t i, slot = 0;
     int dk = is_defect_key(k);
     for (i = 0; i < spall_case_n_keys_ && &spall_case_keys_[i] != k; i++)
@@ -206,12 +219,14 @@ const char *spall_case_display_unit_(const spall_case_key *k, double *factor)
     return spall_dim_si_unit(k->dim);
 }
 
+static _Thread_local int bound_digits = 6; /* significant digits of range bounds in messages */
+
 static void fmt_bound(double v, char *buf, size_t n)
 {
     if (isinf(v))
         snprintf(buf, n, v > 0 ? "inf" : "-inf");
     else
-        snprintf(buf, n, "%.6g", v);
+        snprintf(buf, n, "%.*g", bound_digits, v);
 }
 
 /* "(0, 10] m" for a key's range, in its display unit. Empty for non-numeric types. */
@@ -277,6 +292,20 @@ static spall_status parse_value(const spall_case_key *k, const char *name, const
             char got[40];
             u = spall_case_display_unit_(k, &f);
             spall_units_format_double(v / f, got, sizeof got);
+            /* enough digits that a value just past a bound never shows as the bound itself
+             * (954930 rpm against the 1e5 rad/s = 954929.66 rpm limit) */
+            for (int p = 6; p <= 17; p++) {
+                char lo[40], hi[40];
+                bound_digits = p;
+                fmt_bound(k->min / f, lo, sizeof lo);
+                fmt_bound(k->max / f, hi, sizeof hi);
+                /* a bound shown rounded onto the value itself needs more digits */
+                int lo_bad = !strcmp(got, lo) && strtod(lo, NULL) != k->min / f;
+                int hi_bad = !strcmp(got, hi) && strtod(hi, NULL) != k->max / f;
+                if (!lo_bad && !hi_bad) break;
+            }
+            spall_case_range_text_(k, range, sizeof range);
+            bound_digits = 6;
             snprintf(msg, n, "%s = '%s' (= %s%s%s) is out of range; valid: %s", name, text, got,
                      u[0] ? " " : "", u, range);
             return SPALL_ERANGE;
@@ -428,21 +457,34 @@ static void set_default(spall_case *c, const spall_case_key *k, int d)
     }
 }
 
-static void defect_init(spall_case *c, int d)
-{
-    size_t i;
-    memset(&c->defects[d], 0, sizeof c->defects[d]);
-    for (i = 0; i < spall_case_n_keys_; i++)
-        if (is_defect_key(&spall_case_keys_[i])) set_default(c, &spall_case_keys_[i], d);
-}
+static spall_case case_proto; /* the default case, no defect; and defects[0] = the default defect */
 
-void spall_case_init(spall_case *c)
+static void case_tables_make(void)
 {
-    size_t i;
+    size_t i, nc = 0, nd = 0;
+    for (i = 0; i < spall_case_n_keys_ && i < SLOT_CACHE_MAX; i++)
+        slot_cache[i] = is_defect_key(&spall_case_keys_[i]) ? nd++ : nc++;
+    slots_ready = spall_case_n_keys_ <= SLOT_CACHE_MAX;
+    spall_case *c = &case_proto;
     memset(c, 0, sizeof *c);
     for (i = 0; i < spall_case_n_keys_; i++)
         if (!is_defect_key(&spall_case_keys_[i])) set_default(c, &spall_case_keys_[i], -1);
     snprintf(c->override_label, sizeof c->override_label, "--set");
+    for (i = 0; i < spall_case_n_keys_; i++)
+        if (is_defect_key(&spall_case_keys_[i])) set_default(c, &spall_case_keys_[i], 0);
+}
+
+static void defect_init(spall_case *c, int d)
+{
+    pthread_once(&case_once, case_tables_make);
+    c->defects[d] = case_proto.defects[0];
+}
+
+void spall_case_init(spall_case *c)
+{
+    pthread_once(&case_once, case_tables_make);
+    *c = case_proto;
+    memset(c->defects, 0, sizeof c->defects);
 }
 
 /* "run.ini:12", "--set" or "default". */
@@ -463,6 +505,8 @@ typedef struct parse_state {
     FILE *f;          /* file source, or NULL */
     const char *text; /* string source        */
     size_t pos;
+    size_t nread;       /* bytes read so far (bounded by SPALL_CASE_MAX_BYTES)   */
+    int over;           /* the source went past SPALL_CASE_MAX_BYTES             */
     int line;
     int cur_defect;     /* index of the current [defect], -1 elsewhere */
     int section_ok;     /* the current section is known               */
@@ -482,7 +526,10 @@ static void state_error(parse_state *s, spall_status st, const char *fmt, const 
 }
 
 /* Read one physical line (any length) into buf; returns its length, or -1 at EOF.
- * *nul is set when the line contained a NUL byte (binary data). */
+ * A line ends at LF, CR LF or a lone CR (classic Mac OS line ends). *nul is set when the
+ * line contained a NUL byte (binary data). At most SPALL_CASE_MAX_BYTES are read from a
+ * source in all (s->over then set): a stream such as /dev/zero or a pipe without end is
+ * bounded like a regular file. */
 static long read_line(parse_state *s, char *buf, size_t n, int *nul, int *too_long)
 {
     size_t len = 0;
@@ -490,6 +537,7 @@ static long read_line(parse_state *s, char *buf, size_t n, int *nul, int *too_lo
     *nul = 0;
     *too_long = 0;
     for (;;) {
+        if (s->over) break;
         if (s->f) {
             ch = getc(s->f);
             if (ch == EOF) break;
@@ -498,8 +546,25 @@ static long read_line(parse_state *s, char *buf, size_t n, int *nul, int *too_lo
             if (ch == 0) break;
             s->pos++;
         }
+        if (++s->nread > SPALL_CASE_MAX_BYTES) {
+            s->over = 1;
+            break;
+        }
         any = 1;
         if (ch == '\n') break;
+        if (ch == '\r') { /* CR LF or a lone CR */
+            if (s->f) {
+                int nx = getc(s->f);
+                if (nx == '\n')
+                    s->nread++;
+                else if (nx != EOF)
+                    ungetc(nx, s->f);
+            } else if (s->text[s->pos] == '\n') {
+                s->pos++;
+                s->nread++;
+            }
+            break;
+        }
         if (ch == 0) *nul = 1;
         if (len + 1 < n)
             buf[len++] = (char)ch;
@@ -554,6 +619,16 @@ static char *reader(char *str, int num, void *stream)
     long len;
     if (s->err_line) return NULL; /* stop at our first error */
     len = read_line(s, buf, sizeof buf, &nul, &too_long);
+    if (s->over) {
+        char m[32];
+        snprintf(m, sizeof m, "%d", SPALL_CASE_MAX_BYTES);
+        s->line++;
+        state_error(s, SPALL_EFORMAT,
+                    "more than %s bytes read: too large for a case file (is it a data file or "
+                    "an endless stream such as /dev/zero?)",
+                    m);
+        return NULL;
+    }
     if (len < 0) return NULL;
     s->line++;
     p = buf;
@@ -588,6 +663,16 @@ static char *reader(char *str, int num, void *stream)
             memcpy(name, p + 1, l);
             name[l] = '\0';
             begin_section(s, trim(name));
+            const char *rest = end + 1;
+            while (*rest == ' ' || *rest == '\t') rest++;
+            if (*rest && *rest != ';' && *rest != '#') {
+                /* "[operating] speed = 5 rpm": inih would drop the text after ']' */
+                state_error(s, SPALL_EPARSE,
+                            "text after the section header: '%s'; put each 'key = value' on "
+                            "a line of its own",
+                            rest);
+                return NULL;
+            }
         } else {
             s->section_ok = 0; /* inih reports the syntax error */
         }

@@ -1,6 +1,7 @@
 /* spall analyze: envelope analysis and fault diagnosis of a measured or simulated record
  * (CSV, WAV, MATLAB .mat or a spall result folder). */
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,6 +13,27 @@
 #include "spall/io.h"
 #include "spall/kinematics.h"
 #include "spall/record.h"
+
+/* chosen: largest |sample| analysed; squares and sums of 1e7 squares stay far from
+ * DBL_MAX (1.8e308), and no physical signal in any unit comes near it */
+#define ANALYZE_MAX_ABS 1e100
+
+/* SIGINT/SIGTERM during an analysis: the flag is checked between the stages; a stopped
+ * analysis removes what it wrote and exits 1 (README: exit codes). */
+static volatile sig_atomic_t stop_flag = 0;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    stop_flag = 1;
+}
+
+static spall_status check_stop(void)
+{
+    return stop_flag ? SPALL_ERROR(SPALL_EINTERRUPTED,
+                                   "interrupted by a signal: the partial analysis was removed")
+                     : SPALL_OK;
+}
 
 /* For a spall result folder: bearing name and shaft frequency from its summary.json. */
 static void result_folder_defaults(const char *dir, char *bearing, size_t n, double *shaft_hz)
@@ -112,6 +134,11 @@ int cmd_analyze(int argc, char **argv)
         return cli_usage_error("analyze", "--bearing NAME is required (see 'spall bearings')");
     spall_bearing b;
     if ((st = cli_bearing(bearing_name, &b))) return cli_fail("analyze", st);
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
     spall_record *rec = NULL;
     if ((st = spall_record_read(input, channel, &rec))) return cli_fail("analyze", st);
     int rc = 0;
@@ -128,10 +155,21 @@ int cmd_analyze(int argc, char **argv)
         rc = cli_usage_error("analyze", "the shaft speed is not in %s: add --rpm N", input);
         goto done;
     }
-    if (rec->n < 1024) {
-        rc = cli_fail("analyze", SPALL_ERROR(SPALL_EINVAL, "%s, channel %s: %zu samples; the analysis needs at least 1024",
+    if (rec->n < 4096) {
+        rc = cli_fail("analyze", SPALL_ERROR(SPALL_EINVAL, "%s, channel %s: %zu samples; the analysis needs at least 4096",
                                              input, rec->channel, rec->n));
         goto done;
+    }
+    /* samples whose squares overflow (|x| near 1e300) make every statistic infinite: such a
+     * record is refused instead of analysed into null statistics and a verdict */
+    for (size_t i = 0; i < rec->n; i++) {
+        if (fabs(rec->x[i]) > ANALYZE_MAX_ABS) {
+            rc = cli_fail("analyze", SPALL_ERROR(SPALL_ERANGE,
+                          "%s, channel %s: sample %zu is %g; the analysis squares the samples and "
+                          "needs |x| <= %g (rescale the record, e.g. to m/s^2 or g)",
+                          input, rec->channel, i + 1, rec->x[i], ANALYZE_MAX_ABS));
+            goto done;
+        }
     }
     spall_freqs fq;
     if ((st = spall_kinematics(&b, rpm / 60.0, 0.0, b.alpha, &fq))) {
@@ -163,13 +201,36 @@ int cmd_analyze(int argc, char **argv)
         dopt.band_lo = band_lo;
         dopt.band_hi = band_hi;
     }
+    {
+        /* never write into the folder the input comes from: --force would delete it */
+        char idir[4200];
+        snprintf(idir, sizeof idir, "%s", input);
+        if (!is_dir) {
+            char *sl = strrchr(idir, '/');
+            if (sl)
+                *sl = '\0';
+            else
+                snprintf(idir, sizeof idir, ".");
+        }
+        struct stat so, si;
+        if (stat(out, &so) == 0 && stat(idir, &si) == 0 && so.st_dev == si.st_dev &&
+            so.st_ino == si.st_ino) {
+            rc = cli_fail("analyze", SPALL_ERROR(SPALL_EINVAL,
+                          "--out %s is the folder of the input %s: write the analysis into "
+                          "another folder",
+                          out, input));
+            goto done;
+        }
+    }
     if ((st = spall_outdir_create(out, force, &d))) {
         rc = cli_fail("analyze", st);
         goto done;
     }
+    spall_outdir_set_deferred(d, 1); /* nothing visible before the run is complete */
     cli_figs F;
     memset(&F, 0, sizeof F);
     F.dir = out;
+    F.od = d;
     F.formats = SPALL_PLOT_PNG | SPALL_PLOT_SVG;
     const char *unit = rec->unit[0] ? rec->unit : "1";
     if (!no_plots) {
@@ -203,7 +264,18 @@ int cmd_analyze(int argc, char **argv)
     }
     cJSON *aj = NULL;
     spall_diagnosis dg;
+    if (F.fatal) st = SPALL_ERROR(F.fatal, "%s", F.fatal_msg);
+    if (!st) st = check_stop();
+    if (st) goto fail;
     st = cli_analysis(rec->x, rec->n, fs, rec->channel, unit, &fq, &dopt, d, no_plots ? NULL : &F, &aj, &dg);
+    if (st && spall_status_is_input_error(st)) {
+        /* the analysis does not know the file: name it */
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", spall_last_error());
+        st = SPALL_ERROR(st, "%s, channel %s: %s", input, rec->channel, msg);
+    }
+    if (!st && F.fatal) st = SPALL_ERROR(F.fatal, "%s", F.fatal_msg);
+    if (!st) st = check_stop();
     if (st) goto fail;
     root = cJSON_CreateObject();
     cJSON_AddStringToObject(root, "spall_result", "analyze");
@@ -227,6 +299,7 @@ int cmd_analyze(int argc, char **argv)
     cli_json_num(fj, "bsf2_hz", fq.bsf2);
     cJSON_AddItemToObject(root, "analysis", aj);
     if (!no_plots && (st = cli_report_from_summary(out, root, &F))) goto fail;
+    if ((st = check_stop())) goto fail;
     char *text = cJSON_Print(root);
     if (!text) {
         st = SPALL_ERROR(SPALL_ENOMEM, "out of memory");

@@ -1,4 +1,5 @@
 /* spall CLI: figures, the analysis of one channel, and the diagnosis in JSON and HTML. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,14 +34,27 @@ void cli_fig_end(cli_figs *F, const char *name, spall_status st, const char *cap
         if (!(F->formats & bit[k])) continue;
         snprintf(from, sizeof from, "%s/.tmp-fig-%s%s", F->dir, name, ext[k]);
         snprintf(to, sizeof to, "%s/%s%s", F->dir, name, ext[k]);
-        if (st == SPALL_OK) {
-            if (rename(from, to) != 0) st = SPALL_ERROR(SPALL_EIO, "cannot rename figure %s", to);
+        if (st == SPALL_OK && F->od) {
+            /* published with the run's other files when the folder is closed */
+            char leaf[64];
+            snprintf(leaf, sizeof leaf, "%s%s", name, ext[k]);
+            st = spall_outdir_adopt(F->od, from, leaf);
+        } else if (st == SPALL_OK) {
+            if (rename(from, to) != 0) {
+                int e = errno;
+                st = SPALL_ERROR(SPALL_ESYS, "cannot rename figure %s: %s", to, strerror(e));
+                remove(from);
+            }
         } else {
             remove(from);
         }
     }
     if (st != SPALL_OK) {
         F->failed++;
+        if (!F->fatal && (st == SPALL_ESYS || st == SPALL_ENOMEM)) {
+            F->fatal = st;
+            snprintf(F->fatal_msg, sizeof F->fatal_msg, "%s", spall_last_error());
+        }
         return;
     }
     if (F->n < sizeof F->name / sizeof F->name[0]) {
@@ -749,9 +763,11 @@ spall_status cli_report_from_summary(const char *dir, const cJSON *s, cli_figs *
     cli_figs_report(F, r);
     if (F->failed) spall_report_note(r, SPALL_NOTE_WARNING, "Some figures could not be drawn.");
     char path[4200];
-    snprintf(path, sizeof path, "%s/report.html", dir);
+    /* in a run, the report waits under a hidden name and is published with the rest */
+    snprintf(path, sizeof path, F->od ? "%s/.tmp-fig-report.html" : "%s/report.html", dir);
     st = spall_report_write(r, path);
     spall_report_free(r);
+    if (st == SPALL_OK && F->od) st = spall_outdir_adopt(F->od, path, "report.html");
     figs_release(F);
     return st;
 }

@@ -1,6 +1,8 @@
 /* spall command-line tool: entry point, the subcommand table and shared helpers.
  * Exit codes: 0 success, 1 run-time failure, 2 bad input (docs: README "Exit codes"). */
+#include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -22,6 +22,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "spall/io.h"
 #include "spall/plot.h"
 #include "spall/version.h"
 
@@ -752,6 +753,14 @@ static int file_exists_near(const char *report_path, const char *rel)
         n = snprintf(full, sizeof full, "%.*s/%s", (int)(slash - report_path), report_path, rel);
     if (n < 0 || (size_t)n >= sizeof full) return 0;
     struct stat st;
+    if (stat(full, &st) == 0 && S_ISREG(st.st_mode)) return 1;
+    /* a figure of the same run still under its hidden name (".tmp-fig-NAME.EXT"): the
+     * folder publishes it with the report (spall_outdir_close) */
+    if (rel[0] == '/' || strchr(rel, '/')) return 0;
+    n = slash ? snprintf(full, sizeof full, "%.*s/.tmp-fig-%s", (int)(slash - report_path),
+                         report_path, rel)
+              : snprintf(full, sizeof full, ".tmp-fig-%s", rel);
+    if (n < 0 || (size_t)n >= sizeof full) return 0;
     return stat(full, &st) == 0 && S_ISREG(st.st_mode);
 }
 
@@ -807,7 +816,7 @@ static void render_figure(sbuf *b, const report_fig *f, size_t idx, const char *
 
 /* Steps: assemble head (title, inline CSS), header, contents, the body with each figure
  * placeholder rendered, the closing tags and the image-check script; write it to
- * "<path>.tmp.XXXXXX" in the same folder (mkstemp), flush and fsync, rename over path. */
+ * PATH atomically (spall_file_write_atomic, the one atomic write of a buffer). */
 spall_status spall_report_write(const spall_report *r, const char *path)
 {
     if (!r || !path || !path[0])
@@ -882,40 +891,7 @@ spall_status spall_report_write(const spall_report *r, const char *path)
         return SPALL_ERROR(SPALL_ENOMEM, "report %s: out of memory", path);
     }
 
-    size_t plen = strlen(path);
-    char *tmp = malloc(plen + 16);
-    if (!tmp) {
-        free(b.s);
-        return SPALL_ERROR(SPALL_ENOMEM, "report %s", path);
-    }
-    memcpy(tmp, path, plen);
-    memcpy(tmp + plen, ".tmp.XXXXXX", 12);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        int e = errno;
-        free(b.s);
-        free(tmp);
-        return SPALL_ERROR(SPALL_EIO, "report %s: cannot create a temporary file next to it: %s",
-                           path, strerror(e));
-    }
-    fchmod(fd, 0644);
-    size_t off = 0;
-    int err = 0;
-    while (off < b.len) {
-        ssize_t w = write(fd, b.s + off, b.len - off);
-        if (w < 0) {
-            if (errno == EINTR) continue;
-            err = errno;
-            break;
-        }
-        off += (size_t)w;
-    }
-    if (!err && fsync(fd) != 0) err = errno;
-    if (close(fd) != 0 && !err) err = errno;
-    if (!err && rename(tmp, path) != 0) err = errno;
-    if (err) unlink(tmp);
-    free(tmp);
+    spall_status st = spall_file_write_atomic(path, b.s, b.len);
     free(b.s);
-    if (err) return SPALL_ERROR(SPALL_EIO, "report %s: write failed: %s", path, strerror(err));
-    return SPALL_OK;
+    return st;
 }
