@@ -20,13 +20,16 @@ n = numel(x);
 X = abs(fft((x - mean(x)) .* hanning(n))) / sum(hanning(n)) * 2;
 f = (0:n-1)' * fs / n;
 keep = f <= 3000;
-figure('visible', 'off');
+figure('visible', 'off', 'position', [0 0 720 600]);
 subplot(2, 2, 1); plot(x * 1e6, y * 1e6); axis equal; grid on;
 xlabel('x (um)'); ylabel('y (um)'); title('orbit (seed 000 Fig. 5)');
 subplot(2, 2, 2); p = r.poincare.ballpass; plot(p(:, 1) * 1e6, p(:, 2) * 1e6, '.'); grid on;
-xlabel('x (um)'); ylabel('y (um)'); title('Poincare map, ball-pass section');
+xlabel('x (um)'); ylabel('y (um)'); title('Poincare map, ball pass');
 subplot(2, 1, 2); semilogy(f(keep), X(keep)); grid on; hold on;
 yl = ylim(); plot([f_vc f_vc], yl, 'r--'); hold off;
 xlabel('frequency (Hz)'); ylabel('|X| (m)'); title('spectrum of x (seed 000 Fig. 13(c)); dashed: f_{vc}');
-print('-dpng', '-r100', 'seed000_outer_2mm_octave.png');
-printf('wrote seed000_outer_2mm_octave.png\n');
+% run() works in the script's folder: write into the folder Octave was started from
+out = fullfile(getenv('PWD'), 'seed000_outer_2mm_octave.png');
+if isempty(getenv('PWD')), out = 'seed000_outer_2mm_octave.png'; end
+print('-dpng', '-r100', out);
+printf('wrote %s\n', out);

@@ -9,7 +9,7 @@ PKGS=(
   libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev valgrind clang-format
   python3 python3-numpy python3-jsonschema python3-pytest python3-setuptools python3-pip python3-matplotlib
-  octave liboctave-dev
+  octave liboctave-dev fonts-freefont-otf ghostscript
   chromium
 )
 SUDO=""
