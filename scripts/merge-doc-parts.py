@@ -30,7 +30,7 @@ TITLES = {
 }
 HEAD = {
     "models.md": "# Models: the equations as implemented, with sources\n\n"
-                 "Each section names its source. [V]/[S]/[R]/[I]/[D] tags follow reference.md: verified,\n"
+                 "Each section names its source. [V]/[S]/[R]/[I]/[D] tags mean verified,\n"
                  "seed, recalled, inferred, derived. Values without a published source are marked *chosen*.\n",
     "validation.md": "# Validation: each reproduced figure or table beside the paper's\n\n"
                      "Numbers are from the tests named in each section (`ctest`), unless marked as a\n"

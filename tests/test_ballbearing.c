@@ -3,7 +3,7 @@
  *    solver on the Jones potential) at low speed, after a perturbed start has settled: 1 %;
  *  - the closed-form radial balance of a ball at alpha = 0: Q_o - Q_i = m r theta'^2
  *    (centrifugal force; seed 003 Fig. 16: outer contact force above the inner);
- *  - pure-rolling cage speed FTF (reference.md 3.1) under combined load: within 5 %;
+ *  - pure-rolling cage speed FTF (Harris & Kotzalas 2006 ch. 8) under combined load: within 5 %;
  *  - a defect passage: loss of contact at entry and an impact above the undisturbed load
  *    at the trailing edge, separated by the passage time width / relative speed;
  *  - the case-file binding and error paths. */
@@ -225,7 +225,7 @@ static int sample_q(double t, const double *y, void *u)
 /* Outer-race defect 2 mm wide, 0.1 mm deep at 10 deg (load zone), 6000 rpm, F_r = 11 kN,
  * F_a = 2 kN. Ball 1 starts at 0 deg and crosses it after ~0.6 ms. Sampled every 1 us:
  * (1) the outer load falls below half its value before entry (loss of contact: the drop of
- * reference 4.2 is 0.18 mm... limited to 0.1 mm here, far above the 20 um deflection);
+ * the envelope after Moazen Ahmadi et al. 2015 is 0.18 mm... limited to 0.1 mm here, far above the 20 um deflection);
  * (2) the largest load after the minimum exceeds the undisturbed load (trailing-edge
  * impact); (3) entry and impact are about one passage time apart (seed 003: two impulses
  * 180 deg apart), W / (r_o theta') = 2 mm / (63.9 mm x 285 rad/s) = 0.11 ms. */
@@ -337,7 +337,7 @@ static void test_case_binding(void)
     CHECK_INT("model from case", SPALL_OK, spall_setup_model(&c, &b, &m));
     /* 14 ring states + 2 cage + 8 per ball */
     CHECK_INT("state size 14 + 2 + 8 Z", 14 + 2 + 8 * 27, (int)m.n_state);
-    CHECK_CLOSE("kinematic BPFI (reference 3.1: 1473.89 Hz)", 1473.89, m.freqs.bpfi, 1e-5);
+    CHECK_CLOSE("kinematic BPFI (H7018C inferred from Niu et al. 2014: 1473.89 Hz)", 1473.89, m.freqs.bpfi, 1e-5);
     spall_model_destroy(&m);
     const char *bad = "[bearing]\nname = s2-trb\n[rotor]\nmodel = ballbearing\n";
     if (spall_case_parse_string(&c, bad, "bad") == SPALL_OK &&

@@ -1,6 +1,6 @@
 /* Race-defect geometry and dynamics of the seed-003 ball-bearing model against closed forms:
  *
- * 1. Edge contact (reference.md 4.2: the contact normal passes through the edge point and the
+ * 1. Edge contact (Moazen Ahmadi et al. 2015: the contact normal passes through the edge point and the
  *    ball centre). A ball whose centre is at height h = r - delta0 above the race surface
  *    (delta0 = its deflection without the defect) and at distance e from the trailing edge
  *    along the race touches the edge with the penetration r - sqrt(e^2 + h^2), and the

@@ -1,5 +1,5 @@
 /* Resonances of the seed-003 ball-bearing model (spall_ballbearing_resonances) against seed
- * S3 (Niu et al. 2014) Tables 2 and 3, F_r = 1000 N (reference.md 5.4):
+ * S3 (Niu et al. 2014) Tables 2 and 3, F_r = 1000 N:
  *   Table 3 (F_a = 5000 N): f_el = 380.4, 593.1, 1038 Hz; f_eh = 5619, 5636, 5698 Hz for
  *           k_p = 5e6, 15e6, 5e7 N/m;
  *   Table 2 (k_p = 15e6 N/m): f_el = 594.5, 593.7, 593.1 Hz; f_eh = 5328, 5488, 5636 Hz for

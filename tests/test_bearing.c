@@ -29,7 +29,8 @@ static void test_catalogue(void)
         CHECK_CONTAINS("listing line has the kind", line, spall_bearing_kind_str(b->kind));
     }
     CHECK_TRUE("get out of range is NULL", spall_catalogue_get(99) == NULL, NULL);
-    /* the geometry each entry must carry (issue 2, reference.md 1.5, 1.6, 3.1) */
+    /* the geometry each entry must carry (issue 2; Harris's 209 example in Harris & Kotzalas 2006, the 6002 of Zhao et al. 2019 Table 1,
+     * the H7018C inferred from Niu et al. 2014) */
     spall_bearing b = get("SKF6002");
     CHECK_INT("6002 Z", 9, b.z);
     CHECK_CLOSE("6002 D (3/16 in)", 4.7625e-3, b.d, 1e-12);
@@ -114,7 +115,7 @@ static void test_validation(void)
     expect("9 balls do not fit around the pitch circle", &b, SPALL_EGEOM, "sin(pi/Z) = 0.34202",
            "D/d_m = 0.38298");
     CHECK_CONTAINS("says how many fit", spall_last_error(), "at most Z = 7 fit");
-    /* H7018C with Z = 26 and 5/8 in balls at d_m = 115 mm (reference.md 3.1): cannot fit */
+    /* H7018C with Z = 26 and 5/8 in balls at d_m = 115 mm (derived here): cannot fit */
     b = get("h7018c");
     b.z = 26;
     b.d = 15.875e-3;

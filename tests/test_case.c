@@ -1,5 +1,5 @@
 /* Case files: the built-in default case has the seed 000 values (Zhao et al. 2019,
- * Table 1; reference section 5.1), every error type reports its file:line (or --set),
+ * Table 1 and solver protocol), every error type reports its file:line (or --set),
  * the key and the valid range or nearest name, repeated [defect] sections make new
  * defects, --set works on each type, and echo -> parse gives back the same case. */
 #include <math.h>

@@ -1,5 +1,6 @@
 /* Hertz point contact, Palmgren line contact and the seed S2 TRB row constant against the
- * verified vectors of reference.md sections 1.2, 1.5, 1.6, 2.1, 2.2 and 11 (4 significant
+ * worked examples of Harris & Kotzalas 2006 (bearing 209), Zhao et al. 2019 (6002), Palmgren 1959
+ * and Ma et al. 2022 (TRB row), as computed here (4 significant
  * digits unless stated), plus an independent AGM evaluation of the elliptic integrals. */
 #include <math.h>
 
@@ -7,11 +8,11 @@
 #include "spall/contact.h"
 
 #define PI 3.14159265358979323846
-/* "to 4 significant digits": the reference prints 4-6 digits, so 1e-4 relative (about one unit in
+/* "to 4 significant digits": the worked examples print 4-6 digits, so 1e-4 relative (about one unit in
  * the 4th digit); values that start with a small leading digit use an absolute unit instead. */
 #define R4 1e-4
 
-/* Independent complete elliptic integrals by the arithmetic-geometric mean (reference.md 1.2). */
+/* Independent complete elliptic integrals by the arithmetic-geometric mean (Harris & Kotzalas 2006 ch. 6). */
 static void agm_ke(double m, double *K, double *E)
 {
     double a = 1.0, b = sqrt(1.0 - m), c = sqrt(m), s = 0.5 * c * c, p = 0.5;
@@ -37,14 +38,14 @@ static spall_bearing harris209(void)
 
 static void test_elliptic(void)
 {
-    /* reference.md 1.2 [V]: kappa = 9.2849 -> K = 3.622313, E = 1.018129;
+    /* Harris & Kotzalas 2006 ch. 6 [V]: kappa = 9.2849 -> K = 3.622313, E = 1.018129;
      * kappa = 7.2951 -> K = 3.384758, E = 1.027151 */
     double K, E;
     double kap[2] = {9.2849, 7.2951}, eK[2] = {3.622313, 3.384758}, eE[2] = {1.018129, 1.027151};
     for (int i = 0; i < 2; i++) {
         spall_ellint_ke(1.0 - 1.0 / (kap[i] * kap[i]), &K, &E);
-        CHECK_CLOSE("K(m) vs reference 1.2", eK[i], K, 2e-6);
-        CHECK_CLOSE("E(m) vs reference 1.2", eE[i], E, 2e-6);
+        CHECK_CLOSE("K(m) vs Harris & Kotzalas 2006 ch. 6", eK[i], K, 2e-6);
+        CHECK_CLOSE("E(m) vs Harris & Kotzalas 2006 ch. 6", eE[i], E, 2e-6);
     }
     /* GSL vs our own AGM at several parameters, m in [0, 0.999] */
     double ms[5] = {0.0, 0.1385, 0.5, 0.9, 0.9989};
@@ -70,7 +71,7 @@ static void test_harris209(void)
     spall_contact_stiffness s;
     CHECK_INT("hertz on harris-209", SPALL_OK,
               spall_contact_stiffness_compute(&b, "hertz", 0.0, &s));
-    /* reference.md 1.5 / 11 rows 2-3 */
+    /* Harris's 209 example, Harris & Kotzalas 2006 */
     CHECK_CLOSE("gamma", 0.19538, s.inner.gamma, R4);
     CHECK_CLOSE("Sum_rho_i (1/m)", 201.778, s.inner.sum_rho, 1e-5);
     CHECK_CLOSE("F_i", 0.939964, s.inner.f_rho, 1e-5);
@@ -115,7 +116,7 @@ static void test_harris209(void)
     CHECK_CLOSE("K_i delta_i^1.5 = Q", 1000.0, s.k_i * pow(L.inner.delta, 1.5), 1e-12);
     CHECK_CLOSE("K delta^1.5 = Q", 1000.0, s.k * pow(L.delta, 1.5), 1e-12);
 
-    /* reference.md 1.4 / 11 row 6: closed forms; kappa values and combined K +1.1 % / +0.5 % */
+    /* Brewe & Hamrock 1977; Hamrock & Brewe 1983: closed forms; kappa values and combined K +1.1 % / +0.5 % */
     spall_contact_stiffness h83, b77;
     spall_contact_stiffness_compute(&b, "hamrock-brewe-1983", 0.0, &h83);
     spall_contact_stiffness_compute(&b, "brewe-hamrock-1977", 0.0, &b77);
@@ -129,7 +130,7 @@ static void test_harris209(void)
 
 static void test_6002(void)
 {
-    /* reference.md 1.6: f = 0.52, E = 208 GPa: K = 7.206e9 (K_i = 1.9806e10, K_o = 2.0985e10,
+    /* Zhao et al. 2019 Table 1, derived here: f = 0.52, E = 208 GPa: K = 7.206e9 (K_i = 1.9806e10, K_o = 2.0985e10,
      * kappa_i = 9.336, kappa_o = 7.268); f = 0.5213 gives the seed's 7.055e9 */
     spall_bearing b;
     CHECK_INT("catalogue has 6002", SPALL_OK, spall_catalogue_find("6002", &b));
@@ -160,7 +161,7 @@ static void test_6002(void)
     }
     CHECK_CLOSE_ABS("conformity giving K = 7.055e9 rounds to 0.5213", 0.5213, 0.5 * (flo + fhi),
                     5e-5);
-    /* contact size at the seed load 6 N, f = 0.52 (reference.md 1.6) */
+    /* contact size at the seed load 6 N, f = 0.52 (Zhao et al. 2019 Table 1, derived here) */
     b.fi = b.fo = 0.52;
     spall_contact_stiffness_compute(&b, "hertz", 0.0, &s);
     spall_contact_load L;
@@ -173,7 +174,7 @@ static void test_6002(void)
 
 static void test_line(void)
 {
-    /* reference.md 2.1: l = 10 mm, Q = 1000 N -> 3.050 um; K_l = 8.0593e4 l^(8/9) N/mm^(10/9);
+    /* Palmgren 1959: l = 10 mm, Q = 1000 N -> 3.050 um; K_l = 8.0593e4 l^(8/9) N/mm^(10/9);
      * two contacts in series 3.7310e4 l^(8/9) */
     CHECK_CLOSE("Palmgren delta (um)", 3.050, spall_palmgren_deflection(1000.0, 10e-3) * 1e6, 2e-4);
     double kl = spall_palmgren_k(10e-3) / pow(1000.0, 10.0 / 9.0);
@@ -183,7 +184,7 @@ static void test_line(void)
                 1e-12);
     CHECK_CLOSE_ABS("mm -> m factor 1000^(10/9)", 2154.43, pow(1000.0, 10.0 / 9.0), 0.005);
 
-    /* reference.md 2.2 / 11 row 8: S2 TRB row */
+    /* Ma et al. 2022, flange factor after Harris & Kotzalas 2006: S2 TRB row */
     spall_trb_row row;
     spall_trb_row_constant(10.0 * PI / 180, 7.5 * PI / 180, 14.0 * PI / 180, 45e-3, &row);
     CHECK_CLOSE("TRB c_i", 1.10978, row.c_i, R4);

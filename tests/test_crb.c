@@ -99,7 +99,7 @@ static void rec_free(rec *r)
     free(r->o);
 }
 
-/* 1. frequencies: the model's pure-rolling values against kinematics.c (reference 3) */
+/* 1. frequencies: the model's pure-rolling values against kinematics.c (Harris & Kotzalas 2006 ch. 8) */
 static void test_frequencies(void)
 {
     spall_crb_params p;
@@ -120,7 +120,7 @@ static void test_frequencies(void)
 /* 2. pure rolling: rollers and cage start at rest; traction from the slip of each contact
  * accelerates them. The loaded rollers then roll with a slide-to-roll ratio that shrinks as
  * the traction grows (towards "infinite" traction) and the cage reaches (1 - gamma) w_s / 2
- * (reference 3), up to its small oscillation on the pockets. Returns the largest
+ * (Harris & Kotzalas 2006 ch. 8), up to its small oscillation on the pockets. Returns the largest
  * the time at which the cage speed is first within 5 % of pure rolling. */
 static double pure_rolling(double scale)
 {

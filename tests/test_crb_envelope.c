@@ -4,7 +4,7 @@
  * be diagnosed as a rolling-element fault with the 2 x BSF line found within the
  * pipeline's tolerance of the pure-rolling value, and with the sidebands at +- FTF (the
  * cage-rate modulation of the load zone) above the local median; the healthy bearing must
- * not show the 2 x BSF line. Expected lines from the kinematics (reference 3): at 2000 rpm,
+ * not show the 2 x BSF line. Expected lines from the kinematics (Harris & Kotzalas 2006 ch. 8): at 2000 rpm,
  * Z = 14, D = 10 mm, d_m = 65 mm: BSF = 105.769 Hz, 2 BSF = 211.538 Hz, FTF = 14.103 Hz. */
 #include <math.h>
 #include <stdio.h>

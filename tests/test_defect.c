@@ -1,4 +1,5 @@
-/* Defect profiles and drop models against reference.md sections 4.1 and 4.2 test vectors. */
+/* Defect profiles and drop models against test vectors computed here for Zhao et al. 2019 eq. 15
+ * and the envelope of Moazen Ahmadi et al. 2015. */
 #include <math.h>
 
 #include "check.h"
@@ -6,7 +7,7 @@
 
 int main(void)
 {
-    /* reference.md 4.1 table: D = 4.76 mm, R_i = 9.369 mm, R_o = 14.131 mm (Delta in mm) */
+    /* Zhao et al. 2019 eq. 15 and its corrections, computed here: D = 4.76 mm, R_i = 9.369 mm, R_o = 14.131 mm (Delta in mm) */
     const double D = 4.76e-3, Ri = 9.369e-3, Ro = 14.131e-3;
     const double W[3] = {0.5e-3, 1.0e-3, 2.0e-3};
     const double seed[3] = {0.01312, 0.05233, 0.20701}, chord[3] = {0.01317, 0.05311, 0.22028};
@@ -36,7 +37,7 @@ int main(void)
         CHECK_CLOSE("seed000 drop limited by depth 0.05 mm (mm)", 0.05, spall_defect_drop(&g, 1e-3) * 1e3, 1e-12);
         CHECK_CLOSE_ABS("no drop outside the window", 0.0, spall_defect_drop(&g, 2.1e-3), 0.0);
     }
-    /* reference.md 4.2 table: r = 2.38 mm, L = 1 mm, values in um */
+    /* envelope after Moazen Ahmadi et al. 2015, computed here: r = 2.38 mm, L = 1 mm, values in um */
     const double sc[7] = {0, 0.1e-3, 0.25e-3, 0.5e-3, 0.75e-3, 0.9e-3, 1.0e-3};
     struct { const char *profile; double H; double v[7]; } rows[] = {
         {"rectangular", 0.10e-3, {0, 2.102, 13.167, 53.114, 13.167, 2.102, 0}},

@@ -3,7 +3,7 @@
  * (modulated at the cage rate) exciting a 3.7 kHz resonance, plus shaft harmonics and Gaussian
  * noise, must be diagnosed as that fault with its line ranked first at the right frequency;
  * white noise must give "no fault detected". Fault frequencies: CWRU 6205 multipliers
- * (shared/data/cwru/README.md; reference.md sec. 3.1) at 1797 rpm. */
+ * (shared/data/cwru/README.md; CWRU Bearing Data Center) at 1797 rpm. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -118,7 +118,7 @@ int main(void)
     check_case("synthetic rolling element", x, n, fs, &f, SPALL_FAULT_ELEMENT, f.bsf2);
 
     /* healthy varying compliance: pure tones at k BPFO (k = 1..4, the VC frequency of a fixed
-     * outer ring, reference.md sec. 3) and the shaft rate, no impacts, weak noise. Pre-whitening
+     * outer ring, Harris & Kotzalas 2006 ch. 8) and the shaft rate, no impacts, weak noise. Pre-whitening
      * removes discrete lines, so no fault may be claimed. */
     for (size_t i = 0; i < n; i++) {
         double t = (double)i / fs;

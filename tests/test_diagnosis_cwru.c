@@ -5,7 +5,7 @@
  * fan-end and base accelerometers of the same runs (independent sensors, not used to set any
  * threshold), and of four disjoint quarters of each drive-end record; the whole drive-end
  * records of 130 and 105 must be confident, 118 must get no confident wrong class. Fault frequencies from the
- * CWRU multipliers of shaft speed (README; reference.md sec. 3.1) and the record's own X<nnn>RPM.
+ * CWRU multipliers of shaft speed (README; CWRU Bearing Data Center) and the record's own X<nnn>RPM.
  * Reads the .mat files with matio directly. */
 #include <math.h>
 #include <stdio.h>

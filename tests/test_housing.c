@@ -4,7 +4,7 @@
  *     gensymmv) match the peaks of the simulated healthy impulse response;
  *     and, at 1797 rpm, the humps of the healthy acceleration PSD;
  *  2. the pedestal mode against seed 003 Table 3 (380.4 / 593.1 / 1038 Hz at k_p = 5e6 /
- *     15e6 / 5e7 N/m; reference.md 5.4);
+ *     15e6 / 5e7 N/m; Niu et al. 2014);
  *  3. parameter checks and the [housing] case binding. */
 #include <math.h>
 #include <stdlib.h>
@@ -177,7 +177,7 @@ static void test_pedestal_trend(void)
     /* seed 003: H7018C, F_r = 1000 N; the model is radial only (no F_a = 5000 N) */
     static const double kp[3] = {5e6, 15e6, 5e7}, fel[3] = {380.4, 593.1, 1038.0};
     /* tolerances: by construction at 15e6 (m_p was fitted there); the model's trend is a
-     * 2-mass chain, which the seed's table follows to about 3 % at most (reference 5.4);
+     * 2-mass chain, which the seed's table follows to about 3 % at most (Niu et al. 2014);
      * measured deviations -9.4 % and +1.9 % (docs/parts/housing.md) */
     static const double tol[3] = {0.12, 0.005, 0.05};
     double f[3];

@@ -2,7 +2,7 @@
  *  1. an outer-race defect with the finite-size drop gives two impulses per passage
  *     (de-stressing at entry, re-stressing at the trailing edge), spaced by
  *     (W - 2 s_1/2) / (w_c R_o), i.e. close to W over the element's surface speed
- *     (reference.md 3 dwell identity); the same drop in rotor2dof;
+ *     (pure-rolling dwell identity, derived here); the same drop in rotor2dof;
  *  2. speed fluctuation moves the defect entries to tau^-1 of the constant-speed times;
  *  3. random slip: reproducible, and the spread of the entry intervals is sqrt(2) slip T_bp. */
 #include <math.h>
@@ -55,7 +55,7 @@ static void test_two_impulses(void)
     double rb = 0.5 * p.d, dh = d0 * (1.0 - pow(2.0, -2.0 / 3.0));
     double s_half = sqrt(rb * rb - (rb - dh) * (rb - dh));
     double pred = (W - 2 * s_half) / v, wv = W / v;
-    /* dwell identity (reference 3): W / (w_c R_o) = 2 W (D_i + D_e) / (w_i D_i D_e) */
+    /* dwell identity (derived here): W / (w_c R_o) = 2 W (D_i + D_e) / (w_i D_i D_e) */
     double Di = 2 * p.r_inner, De = 2 * p.r_outer;
     CHECK_CLOSE("W / (w_c R_o) equals the dwell identity 2W(D_i+D_e)/(w_i D_i D_e)",
                 2 * W * (Di + De) / (p.omega_i * Di * De), wv, 1e-12);
@@ -288,7 +288,7 @@ static void test_rotor2dof_finite(void)
     spall_model_destroy(&m);
 }
 
-/* Seed 003 (reference 8): the impact force is a non-linear function of the defect width
+/* Seed 003 (Niu et al. 2014): the impact force is a non-linear function of the defect width
  * (it rises, then falls; 1.0 and 3.0 mm give about the same force). Here: the peak element
  * load after the defect centre for W = 0.75, 1.0 and 1.5 mm (6205, 1797 rpm, 500 N). */
 static double impact_force(double W)

@@ -1,6 +1,6 @@
 /* Characteristic frequencies against seed S0 Table 2, seed S2 Table 2, the CWRU 6205
  * multipliers, the seed S3 H7018C BPFI and the pure-rolling dwell identity
- * (reference.md sections 3 and 3.1, 11 rows 9-12 and 16). */
+ * (Harris & Kotzalas 2006 ch. 8; Zhao et al. 2019; Ma et al. 2022; Niu et al. 2014; CWRU). */
 #include <math.h>
 
 #include "check.h"
@@ -18,7 +18,7 @@ static spall_bearing get(const char *name)
 
 static void test_s0(void)
 {
-    /* 12 000 rpm, f_s = 200 Hz, Z = 9, d_m = 23.5 mm (reference.md 3.1) */
+    /* 12 000 rpm, f_s = 200 Hz, Z = 9, d_m = 23.5 mm (Zhao et al. 2019 Table 2) */
     spall_bearing b = get("6002");
     spall_freqs f;
     CHECK_INT("6002 at 200 Hz", SPALL_OK, spall_kinematics(&b, 200.0, 0.0, b.alpha, &f));
@@ -46,7 +46,7 @@ static void test_s0(void)
 
 static void test_s2(void)
 {
-    /* seed S2 Table 2 at 200 km/h with R = 0.46 m (reference.md 3.1) */
+    /* seed S2 Table 2 at 200 km/h with R = 0.46 m (Ma et al. 2022; R derived here) */
     spall_bearing b = get("s2-trb");
     spall_freqs f;
     CHECK_INT("railway 200 km/h", SPALL_OK, spall_kinematics_railway(&b, 200.0 / 3.6, 0.46, &f));
@@ -94,7 +94,7 @@ static void test_cwru_h7018c(void)
 
 static void test_identities(void)
 {
-    /* pure-rolling dwell identity (reference.md 3): a ball crosses a W = 2 mm defect in the same
+    /* pure-rolling dwell identity (derived here): a ball crosses a W = 2 mm defect in the same
      * time on either race, t = 2W(D_i+D_e)/(omega_i D_i D_e) = 0.2825 ms for S0 at 12 000 rpm. */
     spall_bearing b = get("6002");
     spall_freqs f;

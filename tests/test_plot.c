@@ -16,7 +16,7 @@
 
 static char outdir[1024];
 
-/* Seed S0 Table 2 (reference.md section 3.1): SKF 6002 at 12 000 rpm, D = 4.760 mm. */
+/* Seed S0 (Zhao et al. 2019) Table 2: SKF 6002 at 12 000 rpm, D = 4.760 mm. */
 static spall_freqs s0_freqs(void)
 {
     spall_freqs fr;

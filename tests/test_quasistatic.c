@@ -50,7 +50,7 @@ static double bisect_x(double fr, int z, double k, double n, double u)
 
 static void test_seed0_static(void)
 {
-    /* reference.md 5.1: K = 7.055e9 N/m^1.5, u = 20 um, Z = 9, F_r = 6 N along +x, ball 1 at 0 */
+    /* Zhao et al. 2019; Rafsanjani et al. 2009: K = 7.055e9 N/m^1.5, u = 20 um, Z = 9, F_r = 6 N along +x, ball 1 at 0 */
     spall_bearing b = get("6002");
     spall_quasistatic_input in;
     spall_quasistatic_init(&in, &b);
@@ -71,7 +71,7 @@ static void test_seed0_static(void)
                 1e-12);
     CHECK_CLOSE("it carries the whole load", 6.0, r.q_max, 1e-9);
     CHECK_CLOSE("load-zone half-angle acos(u/x)", acos(20e-6 / x), r.zone_half_angle, 1e-9);
-    /* linearised stiffness n K delta^(n-1) = 1.00e7 N/m (reference.md 5.1) */
+    /* linearised stiffness n K delta^(n-1) = 1.00e7 N/m (derived here for the Zhao et al. 2019 set) */
     double d1 = r.el[0].delta;
     CHECK_CLOSE("static contact stiffness, ball at 0 deg (N/m)", 1.00e7, 1.5 * 7.055e9 * sqrt(d1),
                 5e-3);

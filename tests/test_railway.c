@@ -1,5 +1,5 @@
 /* Tests of the railway pieces (seed 002): German track spectra and their synthesis
- * (reference.md 7.1 test vectors), wheel flats (7.2), the double-row TRB law (2.2, 4.3, 5.5)
+ * (values computed here after Zhai), wheel flats, the double-row TRB law of Ma et al. 2022
  * against closed forms, an energy (virtual-work) check and the quasi-static solver. */
 #include <math.h>
 #include <stdlib.h>
@@ -14,7 +14,7 @@
 
 static void test_psd(void)
 {
-    /* reference 7.1, PSD point values [V] */
+    /* PSD point values computed here (after Zhai) [V] */
     static const struct {
         int level;
         double w, v[4];
@@ -26,7 +26,7 @@ static void test_psd(void)
     };
     for (size_t i = 0; i < sizeof pts / sizeof pts[0]; i++)
         for (int c = 0; c < 4; c++) CHECK_CLOSE("PSD point (ref 7.1)", pts[i].v[c], spall_track_psd(pts[i].level, c, pts[i].w), 2e-5);
-    /* band RMS (reference 7.1 table, 1-80 m) */
+    /* band RMS computed here (1-80 m) */
     static const struct {
         int level;
         double lmin, lmax, s[4];
@@ -53,7 +53,7 @@ static double mean_sq(const double *z, size_t n)
 
 static void test_synthesis(void)
 {
-    /* reference 7.1: IFFT, N = 2^18, dx = 0.25 m: mean(z^2) = sum S dOmega = 1.15167e-5 */
+    /* computed here: IFFT, N = 2^18, dx = 0.25 m: mean(z^2) = sum S dOmega = 1.15167e-5 */
     spall_track_opts o = spall_track_opts_default();
     o.dx = 0.25;
     o.length = 65536.0; /* 2^18 points */
@@ -79,7 +79,7 @@ static void test_synthesis(void)
         CHECK_CLOSE_ABS("rails: z_L - z_R = 2 b theta_c", 2 * 0.75 * zc, r[0] - r[1], 1e-15);
     }
     spall_track_free(t);
-    /* cosine sum, reference 7.1: N = 4000, 20 km record; sample 1.1554e-5 vs 1.1521e-5 */
+    /* cosine sum, computed here: N = 4000, 20 km record; sample 1.1554e-5 vs 1.1521e-5 */
     o.method = SPALL_TRACK_COSINE;
     o.length = 20000.0;
     o.channels = 1u << SPALL_TRACK_VERTICAL; /* the test vector is the vertical profile */
@@ -97,7 +97,7 @@ static void test_synthesis(void)
 
 static void test_flats(void)
 {
-    /* reference 7.2 test vectors, R = 0.46 m, d = 0.1 mm */
+    /* wheel flats (Ma et al. 2022 eqs. 41-43), values computed here, R = 0.46 m, d = 0.1 mm */
     const double R = 0.46, d = 0.1e-3, L0 = spall_flat_new_length(R, d);
     CHECK_CLOSE("new flat chord L0 (exact)", 19.1823e-3, L0, 2e-5);
     CHECK_CLOSE("old flat L1 = pi sqrt(2 R d)", 30.13e-3, spall_flat_old_min_length(R, d), 2e-4);
@@ -162,7 +162,7 @@ static void test_trb(void)
     CHECK_CLOSE("virtual work F_x = -dU/dx", -gx, f[0], 1e-5);
     CHECK_CLOSE("virtual work F_y = -dU/dy", -gy, f[1], 1e-5);
     CHECK_CLOSE("virtual work F_z = -dU/dz", -gz, f[2], 1e-5);
-    /* static distribution against the quasi-static solver (reference 5.5 law) */
+    /* static distribution against the quasi-static solver (Ma et al. 2022 row law) */
     double sy = 0, sz = 0;
     const double fr = 48.7e3, fa = 6.3e3;
     CHECK_INT("trb static", SPALL_OK, spall_trb_static(&t, fr, fa, 0.0, &sy, &sz));
@@ -200,7 +200,7 @@ static void test_case(void)
     CHECK_INT("bearing", SPALL_OK, spall_setup_bearing(&c, &b));
     CHECK_INT("model from case", SPALL_OK, spall_setup_model(&c, &b, &m));
     if (m.type) {
-        /* seed 002 Table 2 through the model (reference 3.1: R = 0.46 m) */
+        /* seed 002 Table 2 through the model (R = 0.46 m, derived here) */
         CHECK_CLOSE("model ARF 19.2216 Hz", 19.2216, m.freqs.shaft, 5e-6);
         CHECK_CLOSE("model FCFO 140.336 Hz", 140.336, m.freqs.bpfo, 5e-6);
         CHECK_CLOSE("model FCFI 186.432 Hz", 186.432, m.freqs.bpfi, 5e-6);

@@ -1,6 +1,6 @@
 /* Simulation checks of model trb-vehicle against seed 002's reported results:
  * impact rates of outer, inner and roller defects at 200 km/h (seed 002 section 3, Table 2,
- * reference 8: 0.0071 s, 0.0054 s with 19.2 Hz sidebands, 0.0152 s / 2 BSF with 8.3 Hz cage
+ * Ma et al. 2022: 0.0071 s, 0.0054 s with 19.2 Hz sidebands, 0.0152 s / 2 BSF with 8.3 Hz cage
  * sidebands), and the irregularity trend of seed 002 Table 4 (300 km/h). Lines are measured
  * by a direct DFT (independent of the library's FFT) of the rectified acceleration. */
 #include <math.h>

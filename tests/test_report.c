@@ -76,7 +76,7 @@ int main(void)
     CHECK_TRUE("report: no placeholder byte left", memchr(h, '\x01', n) == NULL, NULL);
     free(h);
 
-    /* the standard frequency table: seed S0 Table 2 (reference.md 3.1), orders = f / 200 Hz */
+    /* the standard frequency table: seed S0 Table 2 (Zhao et al. 2019), orders = f / 200 Hz */
     {
         spall_report *rf = NULL;
         spall_report_create("freqs", &rf);

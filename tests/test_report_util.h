@@ -23,7 +23,7 @@ static inline spall_status tr_build(const char *dir, const char *path)
     char base[3][1200];
     for (int i = 0; i < 3; i++)
         snprintf(base[i], sizeof base[i], "%s/%s", dir, tr_figs[i]);
-    /* seed S0 outer-race spectrum (reference.md 3.1): peaks at BPFO = 717.702 Hz harmonics */
+    /* seed S0 outer-race spectrum (Zhao et al. 2019 Table 2): peaks at BPFO = 717.702 Hz harmonics */
     enum { N = 3001 };
     static double f[N], a[N], ox[N], oy[N], bp[200 * 50], bv[200 * 50];
     for (int i = 0; i < N; i++) {

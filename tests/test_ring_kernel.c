@@ -5,9 +5,9 @@
  *  2. the implementations against each other (one summation order: expected to agree
  *     to the last bit; the check allows rounding, 1e-15 relative);
  *  3. the vectorised constant-drop window test against the per-element window test of
- *     rotor2dof.c (element_drop, reference.md 4.1: wrapped signed difference);
+ *     rotor2dof.c (element_drop, wrapped signed difference);
  *  4. a periodic trajectory: the seed 000 healthy rotor at 12000 rpm (period-1, seed 000
- *     Fig. / reference.md 8), RK4 h = T/1000 over 200 periods, run with each kernel
+ *     Fig., Zhao et al. 2019), RK4 h = T/1000 over 200 periods, run with each kernel
  *     (SPALL_KERNEL): the states agree to rounding. A periodic case does not amplify
  *     rounding as a chaotic one would (issue 7). */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* Traction curves (reference.md 6.2): the stated properties of the four-parameter form
+/* Traction curves (the form of Niu et al.): the stated properties of the four-parameter form
  * mu(0) = A + D, slope B - A C, peak at 1/C - A/B, odd symmetry, checked against independent
  * computations (finite differences, a brute-force grid search), and the [V] values of the
  * constructed set (a). */
@@ -27,7 +27,7 @@ static void test_registry(void)
 
 static void test_set_a_values(void)
 {
-    /* reference.md 6.2 [V], set (a): peak mu = 0.070 at s = 0.030; mu(0.01) = 0.0475,
+    /* set (a), constructed here [V]: peak mu = 0.070 at s = 0.030; mu(0.01) = 0.0475,
      * mu(0.1) = 0.0454, mu(0.5) = 0.0400 (printed to 3 significant digits). */
     const spall_traction_curve *t = NULL;
     spall_traction_find("illustrative-a", &t);

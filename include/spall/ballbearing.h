@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: dynamic model of a high-speed angular-contact (or deep-groove) ball bearing with
  * ball degrees of freedom (seed S3, Niu, Cao, He, Li, J. Manuf. Sci. Eng. 136 (2014)
- * 041015; reference.md sections 1, 4.2, 4.4, 5.4, 6.2). Registry name "ballbearing".
+ * 041015; Harris & Kotzalas 2006 ch. 6; Moazen Ahmadi et al. 2015; Sawalhi & Randall 2011). Registry name "ballbearing".
  *
  * Degrees of freedom (coordinates: x, y radial, the radial load along load_angle from x;
  * z axial; the inner ring turns at omega_s about +z; the outer ring sits in a pedestal):
@@ -41,7 +41,7 @@ extern "C" {
 #define SPALL_BB_MAX_BALLS 64
 #define SPALL_BB_MAX_DEFECTS 4
 
-/* One localized race defect: rectangular, finite ball size (reference.md 4.2). */
+/* One localized race defect: rectangular, finite ball size (Moazen Ahmadi et al. 2015). */
 typedef struct spall_bb_defect {
     int race;      /* 0 = inner race (turns with the shaft), 1 = outer race (fixed)      */
     double centre; /* angular position of the defect centre at t = 0, rad                */

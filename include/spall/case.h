@@ -60,7 +60,7 @@ typedef enum spall_case_spacing {
     SPALL_SPACING_RANDOM = 2
 } spall_case_spacing;
 
-/* Depth profile along the race (defect.profile), reference section 4.2. */
+/* Depth profile along the race (defect.profile), Moazen Ahmadi et al. 2015. */
 typedef enum spall_case_profile {
     SPALL_PROFILE_RECTANGULAR = 0,
     SPALL_PROFILE_TRIANGULAR = 1,
@@ -68,7 +68,7 @@ typedef enum spall_case_profile {
     SPALL_PROFILE_HALF_SINE = 3
 } spall_case_profile;
 
-/* How the element's drop into the defect is computed (defect.drop), reference 4.1/4.2. */
+/* How the element's drop into the defect is computed (defect.drop): Zhao et al. 2019 eq. 15 or after Moazen Ahmadi et al. 2015. */
 typedef enum spall_case_drop {
     SPALL_CASE_DROP_SEED000 = 0,    /* (D/2)(1 - cos(W/D)), seed 000 eq. (15)          */
     SPALL_CASE_DROP_CHORD = 1,      /* D/2 - sqrt(D^2/4 - W^2/4), flat race            */
@@ -269,7 +269,7 @@ typedef struct spall_case_vehicle {
     int roller_release; /* roller-defect release: derived | ring (seed 002)           derived */
 } spall_case_vehicle;
 
-/* [track]: track irregularity of model trb-vehicle (reference 7.1). */
+/* [track]: track irregularity of model trb-vehicle (Zhai, Vehicle-Track Coupled Dynamics). */
 typedef struct spall_case_track {
     int irregularity;   /* none | german-low | german-high                              none */
     int method;         /* fft | cosine                                                  fft */
@@ -280,7 +280,7 @@ typedef struct spall_case_track {
     int flexible;       /* bool: rail mass on pad/ballast springs under each wheel     false */
 } spall_case_track;
 
-/* [wheel]: wheel of model trb-vehicle (reference 7.2). */
+/* [wheel]: wheel of model trb-vehicle (Ma et al. 2022 eqs. 41-43). */
 typedef struct spall_case_wheel {
     int flat;           /* none | new | old                                             none */
     double flat_depth;  /* m                                                          0.1 mm */
@@ -385,7 +385,7 @@ SPALL_API spall_status spall_case_validate(const spall_case *c);
 SPALL_API spall_status spall_case_validate_integrator(const spall_case *c, int adaptive);
 
 /* Shaft angular speed in rad/s: operating.train_speed / operating.wheel_radius when the
- * train speed is set (reference section 3, railway form), else operating.speed. */
+ * train speed is set (Harris & Kotzalas 2006 ch. 8, railway form), else operating.speed. */
 SPALL_API double spall_case_shaft_speed(const spall_case *c);
 
 /* 1 if "section.key" (or "defectN.key") was set explicitly, else 0 (also for unknown keys). */

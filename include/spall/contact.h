@@ -2,7 +2,7 @@
 /* spall: Hertz point contact (ball bearings), Palmgren line contact (rollers), the seed S2
  * tapered-row constant, and the registry of contact laws chosen by name.
  *
- * Reference: reference.md sections 1 and 2; Harris & Kotzalas (2006) ch. 6;
+ * Reference: Harris & Kotzalas (2006) ch. 6;
  * Hamrock & Brewe (1983); Brewe & Hamrock (1977); Palmgren (1959). All quantities SI:
  * loads N, lengths m, stiffness constants N/m^n with Q = K delta^n. */
 #ifndef SPALL_CONTACT_H
@@ -89,7 +89,7 @@ SPALL_API double spall_palmgren_k(double length);
 /* Palmgren approach of one line contact, m: delta = 3.84e-5 Q^0.9 / l^0.8 (mm, N). */
 SPALL_API double spall_palmgren_deflection(double q, double length);
 
-/* Seed S2 tapered-roller row constant (reference.md 2.2, flange factor corrected). */
+/* Seed S2 tapered-roller row constant (Ma et al. 2022, flange factor corrected after Harris & Kotzalas 2006). */
 typedef struct spall_trb_row {
     double c_i;  /* Q_i / Q_o = sin(alpha_o + alpha_f) / sin(alpha_i + alpha_f), -       */
     double c_f;  /* Q_f / Q_o = sin(alpha_o - alpha_i) / sin(alpha_i + alpha_f), -       */

@@ -8,14 +8,14 @@
  *   - inner ring + shaft: (x_s, y_s), mass m_s, spins at the prescribed shaft speed w_s;
  *   - housing + outer ring: (x_h, y_h), mass m_h, spring k_h and damper c_h to ground;
  *   - a high-frequency resonator (x_r, y_r), mass m_r, sprung from the housing (the
- *     sensor/structure mode of Sawalhi & Randall 2008, reference.md 5.3);
+ *     sensor/structure mode of Sawalhi & Randall 2008);
  *   - the cage: angle theta_c and speed W_c (optional pocket contacts);
  *   - each roller j: orbital angle theta_j and speed W_j, radial position r_j and speed,
  *     spin angle psi_j (absolute) and spin speed w_j.
- * Contacts: Palmgren line contact Q = K_l pen^(10/9) at both races (reference 2.1), with a
+ * Contacts: Palmgren line contact Q = K_l pen^(10/9) at both races (Palmgren 1959), with a
  * normal damper while in contact; traction -mu(s) Q along the race tangent with s the
  * slide-to-roll ratio of the contact point computed from the bodies' velocities (the
- * four-parameter curve of traction.h, reference 6.2): slip comes from the dynamics.
+ * four-parameter curve of traction.h, after Niu et al.): slip comes from the dynamics.
  * Roller defect (rectangular notch, width L along the roller surface, depth H) on roller 0:
  * its angle on the roller is psi_0 + phase, so it follows the simulated spin. When the
  * line-of-centres point of a race falls inside the notch, the contact is searched on the
@@ -122,7 +122,7 @@ SPALL_API const spall_model_type *spall_crb_type(void);
 SPALL_API void spall_crb_state_scale(const spall_model *m, double *scale);
 
 /* Pure-rolling speeds (rad/s, absolute): cage/orbit W_c and roller spin w (negative for a
- * positive shaft speed); reference.md 3 with gamma = D/d_m. */
+ * positive shaft speed); Harris & Kotzalas 2006 ch. 8 with gamma = D/d_m. */
 SPALL_API void spall_crb_pure_rolling(const spall_crb_params *p, double *w_cage, double *w_spin);
 
 /* Re-derive the defect contact modes from a state (call after setting y by hand; the

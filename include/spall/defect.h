@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: localized defects — depth profiles (a registry chosen by name) and the drop of
- * a rolling element's centre as it passes over a defect (reference.md sections 4.1, 4.2).
+ * a rolling element's centre as it passes over a defect (Zhao et al. 2019 eq. 15; after Moazen Ahmadi et al. 2015).
  *
  * A defect occupies the arc [0, L] of a race (arc coordinate s along the race surface).
  * Its depth profile is h(s) = H p(s/L) with p one of the registered shapes. The drop

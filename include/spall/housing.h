@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: shaft, bearing, housing (pedestal) and a high-frequency resonator, in the style
- * of Sawalhi & Randall (2008, MSSP 22:1924-1951; reference.md 5.3), with the pedestal of
- * seed 003 (k_p = 15e6 N/m, f_el about 593 Hz; reference.md 5.4). See docs/models.md,
+ * of Sawalhi & Randall (2008, MSSP 22:1924-1951), with the pedestal of
+ * seed 003 (k_p = 15e6 N/m, f_el about 593 Hz; Niu et al. 2014). See docs/models.md,
  * "Housing model" (docs/parts/housing.md).
  *
  * Degrees of freedom: shaft + inner ring (x_s, y_s), pedestal + outer ring (x_p, y_p), and
@@ -38,7 +38,7 @@ extern "C" {
 #define SPALL_HOUSING_NDOF 5 /* x_s, y_s, x_p, y_p, u_r */
 
 /* Parameters. Defaults (spall_housing_params_default) in parentheses; "chosen" = no
- * published value (Sawalhi & Randall's table was not retrieved, reference.md 5.3). */
+ * published value (Sawalhi & Randall's 2008 table was not retrieved). */
 typedef struct spall_housing_params {
     int z;             /* number of rolling elements                         (bearing)     */
     double K;          /* contact stiffness, N/m^n                           (bearing)     */

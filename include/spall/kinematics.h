@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: characteristic (pure-rolling) frequencies of a rolling-element bearing.
- * Reference: reference.md section 3; Harris & Kotzalas (2006) ch. 8. */
+ * Reference: Harris & Kotzalas (2006) ch. 8. */
 #ifndef SPALL_KINEMATICS_H
 #define SPALL_KINEMATICS_H
 

@@ -9,7 +9,7 @@
  *    ch. 7); for alpha = 0 and no axial load it reduces exactly to seed S0's
  *    delta_j = x cos(phi_j) + y sin(phi_j) - u;
  *  - cylindrical rollers: line contact, delta_j = x cos(phi_j) + y sin(phi_j) - u, n = 10/9;
- *  - tapered rollers: seed S2's row law along the outer-race normal (reference.md 5.5).
+ *  - tapered rollers: seed S2's row law along the outer-race normal (Ma et al. 2022).
  * Coordinates: x, y radial (the radial load acts at fr_angle from x), z axial; the inner ring
  * moves, the outer ring is fixed. Element j (1-based) sits at phi_j = phi1 + 2 pi (j-1)/Z. */
 #ifndef SPALL_QUASISTATIC_H

@@ -5,10 +5,10 @@
  * by German track spectra and wheel flats. See docs/models.md, "Railway axle-box bearing".
  *
  * Pieces, each usable on its own:
- *  - track irregularity: German high/low-interference PSDs (reference.md 7.1), band
+ *  - track irregularity: German high/low-interference PSDs (after Zhai, Vehicle-Track Coupled Dynamics), band
  *    variances, reproducible synthesis by a random-phase cosine sum or an inverse FFT
  *    (FFTW) for both rails;
- *  - wheel flats: new (chord) and old (worn, cosine) flats (reference.md 7.2);
+ *  - wheel flats: new (chord) and old (worn, cosine) flats (Ma et al. 2022 eqs. 41-43);
  *  - the TRB row law: per-roller normal approach of both rows, Palmgren line contact via
  *    the S2 row constant, forces by virtual work, static load distribution;
  *  - the model "trb-vehicle": vehicle + one detailed axle-box bearing (the other seven axle
@@ -91,7 +91,7 @@ SPALL_API spall_status spall_track_create(const spall_track_opts *o, spall_track
 SPALL_API void spall_track_free(spall_track *t); /* NULL is a no-op */
 
 /* Rails at x (m, linear interpolation, as spall_track_eval): z_L,R = z_v +- b theta_c,
- * y_L,R = y_a +- g/2 (reference 7.1); out = {z_left, z_right, y_left, y_right}. */
+ * y_L,R = y_a +- g/2 (after Zhai); out = {z_left, z_right, y_left, y_right}. */
 SPALL_API void spall_track_rails(const spall_track *t, double x, double out[4]);
 
 /* Channel value and slope at x (linear interpolation; FFT tracks wrap around, cosine-sum
@@ -113,7 +113,7 @@ SPALL_API double spall_flat_new_length(double radius, double depth);
 SPALL_API double spall_flat_old_min_length(double radius, double depth);
 
 /* Wheel-centre drop over a new flat, x from the moment the leading edge reaches the rail
- * (0 outside [0, L0]): R - sqrt(R^2 - x^2), then mirrored (reference 7.2). */
+ * (0 outside [0, L0]): R - sqrt(R^2 - x^2), then mirrored (derived here). */
 SPALL_API double spall_flat_new_drop(double radius, double depth, double x);
 
 /* Radius reduction of an old flat, x from its centre: (d/2)(1 + cos(2 pi x / L)), |x| <= L/2. */
@@ -121,7 +121,7 @@ SPALL_API double spall_flat_old_drop(double depth, double length, double x);
 
 /* ------------------------------------------------------------- tapered roller bearing */
 
-/* Roller-defect release (reference 4.3). */
+/* Roller-defect release (Ma et al. 2022). */
 typedef enum spall_roller_release {
     SPALL_RELEASE_DERIVED = 0, /* roller sag +- race sag (our derivation, default)  */
     SPALL_RELEASE_RING = 1     /* seed 002: sag of the ring (D_ring = OD or bore)    */
@@ -150,7 +150,7 @@ SPALL_API spall_status spall_trb_from_bearing(const spall_bearing *b, spall_trb 
  * roller's normal approach (defects). q[0..2z-1] (or NULL) gets Q_o per roller (row-major).
  * f = force on the INNER ring (x, y, z), N; the outer ring gets -f. Returns the number of
  * loaded rollers. delta_r = dx sin + dz cos - c; delta_n = delta_r cos a_o +- dy sin a_o;
- * Q_o = k_ne delta_n^(10/9); f by virtual work with the same projection (reference 5.5). */
+ * Q_o = k_ne delta_n^(10/9); f by virtual work with the same projection (Ma et al. 2022). */
 SPALL_API int spall_trb_forces(const spall_trb *t, double dx, double dy, double dz, double phi1,
                                const double *release, double *q, double f[3]);
 
@@ -159,7 +159,7 @@ SPALL_API int spall_trb_forces(const spall_trb *t, double dx, double dy, double 
 SPALL_API spall_status spall_trb_static(const spall_trb *t, double fz, double fy, double phi1,
                                         double *dy, double *dz);
 
-/* Releases of a roller over a defect of width L (m), reference 4.3: H_max (roller sag); and
+/* Releases of a roller over a defect of width L (m), after Ma et al. 2022: H_max (roller sag); and
  * the roller-defect release against the inner (ri = 1) or outer (ri = 0) race. */
 SPALL_API double spall_trb_hmax(const spall_trb *t, double width);
 SPALL_API double spall_trb_roller_release(const spall_trb *t, double width, int inner, int mode,

@@ -1,13 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* spall: lubricant traction curves mu(s) chosen by name.
  *
- * The four-parameter (Kragelskii-type) curve of seeds S1 and S3, reference.md 6.2:
+ * The four-parameter (Kragelskii-type) curve of seeds S1 and S3 (Niu et al.):
  *     mu(s) = (A + B |s|) exp(-C |s|) + D,   applied with the sign of s (odd in s),
  * s = slide-to-roll ratio (sliding speed over mean rolling speed, dimensionless).
  * Properties: mu(0) = A + D, mu(inf) = D, slope at 0 = B - A C, peak at s* = 1/C - A/B.
  *
  * The published Niu coefficients (S1 Fig. 12, S3 Fig. 8) are NOT in the seeds. The named
- * sets "illustrative-a" and "illustrative-b" are the two sets CONSTRUCTED in reference.md 6.2
+ * sets "illustrative-a" and "illustrative-b" are the two sets CONSTRUCTED here (docs/models.md)
  * (peak 0.070 at s = 0.03, and 0.080 at s = 0.05); they are not Niu's values. "none" is a
  * frictionless contact (mu = 0). spall_traction_custom builds a curve from any A, B, C, D. */
 #ifndef SPALL_TRACTION_H

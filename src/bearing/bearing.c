@@ -97,11 +97,11 @@ static spall_status check_material(const spall_material *m, const char *which)
  *  2. sizes: D > 0, d_m > 0, finite; rollers need l > 0.
  *  3. contact angles: alpha in [0, 90) deg; cylindrical rollers need alpha = 0; tapered
  *     rollers need 0 <= alpha_i < alpha_o < 90 deg and 0 < alpha_f < 90 deg (the flange force
- *     factor c_f = sin(alpha_o - alpha_i)/sin(alpha_i + alpha_f) must be >= 0, ref. 2.2).
+ *     factor c_f = sin(alpha_o - alpha_i)/sin(alpha_i + alpha_f) must be >= 0, Harris & Kotzalas 2006).
  *  4. fit between the races: gamma = D cos(alpha)/d_m < 1 (the inner raceway diameter
  *     d_m - D cos(alpha) must stay positive; for alpha = 0 this is D < d_m).
  *  5. fit around the pitch circle: Z elements of diameter D on a circle of diameter d_m
- *     touch when D/d_m = sin(pi/Z), so D/d_m < sin(pi/Z) (reference 3.1, H7018C).
+ *     touch when D/d_m = sin(pi/Z), so D/d_m < sin(pi/Z) (H7018C, inferred from Niu et al. 2014).
  *  6. ball bearings: groove conformities f_i, f_o > 0.5 (a groove radius no larger than the
  *     ball radius cannot seat the ball), and A = (f_i + f_o - 1) D > 0 follows.
  *  7. clearance finite with |clearance| < D; preload >= 0; element_mass >= 0; materials. */

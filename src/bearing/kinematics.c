@@ -1,4 +1,4 @@
-/* spall: pure-rolling characteristic frequencies (reference.md section 3; Harris & Kotzalas
+/* spall: pure-rolling characteristic frequencies (Harris & Kotzalas
  * 2006, ch. 8). */
 #include "spall/kinematics.h"
 
@@ -11,7 +11,7 @@
  *   FTF   = [f_i (1 - gamma) + f_o (1 + gamma)] / 2
  *   BPFO  = Z |FTF - f_o|,  BPFI = Z |f_i - FTF|
  *   BSF   = (d_m / 2D)(1 - gamma^2) |f_i - f_o|,  2 BSF
- * For a fixed outer ring these reduce to the textbook forms (reference.md 3). Z is per row. */
+ * For a fixed outer ring these reduce to the textbook forms (Harris & Kotzalas 2006 ch. 8). Z is per row. */
 spall_status spall_kinematics(const spall_bearing *b, double f_inner, double f_outer, double alpha,
                               spall_freqs *out)
 {
@@ -44,7 +44,7 @@ spall_status spall_kinematics(const spall_bearing *b, double f_inner, double f_o
 
 /* Railway form: f_s = v / (2 pi r); inner ring turns with the axle, outer ring (axle box)
  * fixed; nominal contact angle b->alpha (for a tapered roller bearing the outer-race angle,
- * which reproduces seed S2 Table 2; reference.md 3.1). */
+ * which reproduces seed S2 (Ma et al. 2022) Table 2). */
 spall_status spall_kinematics_railway(const spall_bearing *b, double v, double r, spall_freqs *out)
 {
     if (!(r > 0.0) || !isfinite(r))

@@ -1119,7 +1119,7 @@ spall_status spall_case_validate(const spall_case *c)
             return conflict(c, K("defect", "seed"), d, K("defect", "spacing"), d, "seed applies only to spacing = random");
         if (df->profile != SPALL_PROFILE_RECTANGULAR && df->drop != SPALL_CASE_DROP_FINITE_SIZE)
             return conflict(c, K("defect", "profile"), d, K("defect", "drop"), d,
-                            "a depth profile matters only with drop = finite-size (reference 4.2)");
+                            "a depth profile matters only with drop = finite-size (Moazen Ahmadi et al. 2015)");
     }
     return SPALL_OK;
 }

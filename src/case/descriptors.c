@@ -402,7 +402,7 @@ const spall_case_key spall_case_keys_[] = {
 const size_t spall_case_n_keys_ = sizeof spall_case_keys_ / sizeof spall_case_keys_[0];
 
 /* The built-in default case (spall_case_default). Every number is from seed 000
- * (Zhao, Yin & Wang 2019), Table 1, and its solver protocol (reference section 5.1). */
+ * (Zhao, Yin & Wang 2019), Table 1, and its solver protocol. */
 const char spall_case_default_text_[] =
     "; spall built-in default case: seed 000 (Zhao, Yin & Wang, J. Mech. Sci. Technol. 33 (2019))\n"
     "; SKF 6002 at 12000 rpm with one 1 mm defect on the outer race at 0 deg (in the load zone).\n"

@@ -1,5 +1,5 @@
-/* spall: Hertz point contact of a ball on a grooved race (reference.md section 1;
- * Harris & Kotzalas 2006 ch. 6; Hamrock & Brewe 1983; Brewe & Hamrock 1977). */
+/* spall: Hertz point contact of a ball on a grooved race (Harris &
+ * Kotzalas 2006 ch. 6; Hamrock & Brewe 1983; Brewe & Hamrock 1977). */
 #include <math.h>
 
 #include <gsl/gsl_errno.h>
@@ -34,7 +34,7 @@ static double f_of_kappa(double kappa, void *p)
 }
 
 /* Steps: F = 0 gives kappa = 1 (circular contact). Otherwise bracket kappa in
- * [1 + 1e-9, 1000] (F is monotonic increasing in kappa, reference.md 1.2), check the sign
+ * [1 + 1e-9, 1000] (F is monotonic increasing in kappa, Harris & Kotzalas 2006 ch. 6), check the sign
  * change ourselves, and run GSL's Brent solver to an interval of 1e-14 relative. */
 spall_status spall_hertz_kappa(double f_rho, double *kappa)
 {
@@ -78,7 +78,7 @@ double spall_reduced_modulus(const spall_material *m1, const spall_material *m2)
     return 1.0 / ((1.0 - m1->nu * m1->nu) / m1->E + (1.0 - m2->nu * m2->nu) / m2->E);
 }
 
-/* Steps (reference.md 1.1-1.4):
+/* Steps (Harris & Kotzalas 2006 ch. 6; Hamrock & Brewe 1983):
  *  1. gamma = D cos(alpha)/d_m; curvatures rho_I1 = rho_I2 = 2/D,
  *     inner: rho_II1 = +(2/D) gamma/(1-gamma), outer: rho_II1 = -(2/D) gamma/(1+gamma),
  *     rho_II2 = -1/(f D); Sum_rho and F(rho); R_x = (D/2)(1 -+ gamma), R_y = f D/(2f-1).
@@ -89,7 +89,7 @@ double spall_reduced_modulus(const spall_material *m1, const spall_material *m2)
  *  3. a* = (2 kappa^2 E/pi)^(1/3), b* = (2E/(pi kappa))^(1/3),
  *     delta* = (2K/pi) (pi/(2 kappa^2 E))^(1/3).
  *  4. K_c = (4 sqrt(2)/3) E* Sum_rho^(-1/2) delta*^(-3/2) (seed S0 eqs. 7-8). With the
- *     approximate kappa, K, E this is the same as Hamrock's deflection formula (ref. 1.4). */
+ *     approximate kappa, K, E this is the same as Hamrock's deflection formula (Hamrock & Brewe 1983). */
 spall_status spall_point_contact_init(double d, double dm, double alpha, double f, spall_race race,
                                       const spall_material *ball, const spall_material *race_mat,
                                       spall_ellipticity method, spall_point_contact *out)
@@ -158,7 +158,7 @@ spall_status spall_point_contact_init(double d, double dm, double alpha, double 
 }
 
 /* c = [3Q/(2 Sum_rho E*)]^(1/3); a = a* c, b = b* c, p_max = 3Q/(2 pi a b),
- * delta = delta* (Sum_rho/2) c^2 (reference.md 1.3; Harris eqs. 6.35-6.43). */
+ * delta = delta* (Sum_rho/2) c^2 (Harris & Kotzalas 2006 ch. 6; Harris eqs. 6.35-6.43). */
 spall_status spall_point_contact_load(const spall_point_contact *c, double q,
                                       spall_contact_state *out)
 {

@@ -90,7 +90,7 @@ static spall_status law_palmgren(const spall_bearing *b, double alpha, spall_con
     return SPALL_OK;
 }
 
-/* Seed S2 tapered row: k = K_ne along the outer-race normal (reference.md 2.2). */
+/* Seed S2 tapered row: k = K_ne along the outer-race normal (Ma et al. 2022). */
 static spall_status law_trb(const spall_bearing *b, double alpha, spall_contact_stiffness *out)
 {
     if (b->kind != SPALL_BEARING_TAPERED_ROLLER)

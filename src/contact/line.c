@@ -1,5 +1,5 @@
 /* spall: line contact of rollers: Palmgren's law and the seed S2 tapered-row constant
- * (reference.md section 2; Palmgren 1959; Harris & Kotzalas 2006 ch. 6). */
+ * (Palmgren 1959; Harris & Kotzalas 2006 ch. 6; Ma et al. 2022). */
 #include <math.h>
 
 #include "spall/contact.h"
@@ -7,7 +7,7 @@
 #define PI 3.14159265358979323846
 
 /* Q = K delta^(10/9) with delta_mm = C Q^0.9 / l_mm^0.8 inverted:
- * K = C^(-10/9) l_mm^(8/9) N/mm^(10/9), times 1000^(10/9) for N/m^(10/9) (reference.md 2.1). */
+ * K = C^(-10/9) l_mm^(8/9) N/mm^(10/9), times 1000^(10/9) for N/m^(10/9) (Palmgren 1959). */
 double spall_palmgren_k(double length)
 {
     return pow(SPALL_PALMGREN_C, -10.0 / 9.0) * pow(1e3 * length, 8.0 / 9.0) * pow(1e3, 10.0 / 9.0);
@@ -18,7 +18,7 @@ double spall_palmgren_deflection(double q, double length)
     return 1e-3 * SPALL_PALMGREN_C * pow(q, 0.9) / pow(1e3 * length, 0.8);
 }
 
-/* Roller force balance (Harris; reference.md 2.2): outer-race force Q_o at alpha_o, inner
+/* Roller force balance (Harris & Kotzalas 2006; Ma et al. 2022): outer-race force Q_o at alpha_o, inner
  * Q_i at alpha_i, flange Q_f at alpha_f:
  *   c_i = sin(alpha_o + alpha_f)/sin(alpha_i + alpha_f),
  *   c_f = sin(alpha_o - alpha_i)/sin(alpha_i + alpha_f)   (seed S2 prints alpha_o - alpha_f:

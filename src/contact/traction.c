@@ -1,4 +1,4 @@
-/* spall: lubricant traction curves (reference.md 6.2), a const registry chosen by name. */
+/* spall: lubricant traction curves (the four-parameter form of Niu et al.), a const registry chosen by name. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -6,7 +6,7 @@
 
 #include "spall/traction.h"
 
-/* The registry. The two four-parameter sets are the ones constructed in reference.md 6.2
+/* The registry. The two four-parameter sets are the ones constructed here (docs/models.md)
  * [D, V]: they are NOT Niu's published coefficients (S1 Fig. 12, S3 Fig. 8, not in the seeds).
  *   (a) A = -0.04, B = 5.17833, C = 44.89238, D = 0.04: peak mu = 0.070 at s = 0.030;
  *   (b) A = -0.05, B = 3.45218, C = 28.15602, D = 0.05: peak mu = 0.080 at s = 0.050. */
@@ -69,7 +69,7 @@ spall_status spall_traction_custom(double a, double b, double c, double d,
     return SPALL_OK;
 }
 
-/* mu(s) = sign(s) [(A + B|s|) exp(-C|s|) + D]; the odd extension (reference.md 6.2: "apply it
+/* mu(s) = sign(s) [(A + B|s|) exp(-C|s|) + D]; the odd extension ("apply it
  * with sign(s)|s|") makes the traction oppose sliding in either direction. */
 double spall_traction_mu(const spall_traction_curve *t, double s)
 {

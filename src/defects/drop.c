@@ -1,5 +1,5 @@
 /* spall: the drop of a rolling element's centre over a localized defect.
- * Sources: seed 000 eq. (15); reference.md section 4.1 (chord, race-curvature correction,
+ * Sources: seed 000 eq. (15); derived here (chord, race-curvature correction,
  * [D]); section 4.2 (finite element size, after Moazen Ahmadi, Petersen & Howard 2015). */
 #include <math.h>
 #include <string.h>
@@ -26,7 +26,7 @@ spall_status spall_drop_model_parse(const char *s, spall_drop_model *out)
 }
 
 /* Constant drop of the window models, before the depth limit. Curvature correction
- * (reference.md 4.1 [D]): defect edges on the race circle of radius R at +-beta,
+ * (derived here [D]): defect edges on the race circle of radius R at +-beta,
  * beta = L/(2R), r = D/2:
  *   outer (concave): r - sqrt(r^2 - R^2 sin^2 beta) - R (1 - cos beta)
  *   inner (convex):  r - sqrt(r^2 - R^2 sin^2 beta) + R (1 - cos beta) */

@@ -1,6 +1,6 @@
-/* spall: defect depth profiles, a registry of shapes p(xi) on [0, 1] (reference.md 4.2).
+/* spall: defect depth profiles, a registry of shapes p(xi) on [0, 1] (Moazen Ahmadi et al. 2015).
  * rectangular: seed 000 eq. (15); triangular, parabolic, half-sine: seed 000 Appendix A
- * and reference.md section 4.2. */
+ * and Moazen Ahmadi et al. 2015. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>

@@ -1,5 +1,6 @@
 /* spall: dynamic ball-bearing model with ball degrees of freedom (see
- * include/spall/ballbearing.h; seed S3 = Niu et al. 2014; reference.md 1, 4.2, 4.4, 5.4, 6.2).
+ * include/spall/ballbearing.h; seed S3 = Niu et al. 2014;
+ * Harris & Kotzalas 2006 ch. 6; Moazen Ahmadi et al. 2015; Sawalhi & Randall 2011).
  *
  * Frames. For ball j at orbital angle theta: r_hat = (cos, sin, 0), t_hat = (-sin, cos, 0),
  * z_hat. Every contact quantity is computed in the ball's (r, z) plane; ring forces are
@@ -27,7 +28,7 @@
  *     v_b = r theta' + (D/2)(wZ e_r - wR e_z),  the race speed v_r = w_race rho_k,
  *     rho_k = r + (D/2) e_r, contact-point speed v_c = theta' rho_k,
  *     s = (v_b - v_r) / max(|v_b + v_r - 2 v_c| / 2, u_min),  force on ball -mu(s) Q t_hat.
- * Defects (reference.md 4.2): while ball j is inside the window of a defect on race k the
+ * Defects (Moazen Ahmadi et al. 2015): while ball j is inside the window of a defect on race k the
  * deflection loses the finite-size drop Delta(s_c) (spall_defect_drop) and, while the ball
  * rides an edge (Delta < depth), the contact normal tilts by psi, sin psi = e / r, e the
  * distance from the ball centre to the edge along the race: the force gets a tangential
@@ -194,7 +195,7 @@ static int rhs(double t, const double *y, double *dy, void *ctx)
          * from E through the ball centre, and the penetration along it is exactly
          * r - |c - E| = r - sqrt(e^2 + h^2), with h = r - delta0 the height of the centre
          * above the race surface (delta0 = the deflection without the defect) and
-         * sin psi = e / |c - E| (reference.md 4.2, contact normal through the edge). The
+         * sin psi = e / |c - E| (Moazen Ahmadi et al. 2015, contact normal through the edge). The
          * drop form delta0 - Delta(e), Delta = r - sqrt(r^2 - e^2), agrees with it only to
          * first order: it overstates the penetration by 1/cos psi. */
         double sin_i = 0.0, sin_o = 0.0; /* signed sin psi of the force on the ball along t_hat */

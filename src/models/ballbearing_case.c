@@ -2,7 +2,7 @@
  * [bearing] gives the geometry, [operating] the speed and loads, [ballbearing] the rings,
  * pedestal, traction and cage, [defect] sections the race defects (inner or outer,
  * rectangular, finite ball size: the drop key is not used, the model always applies the
- * finite-size envelope of reference.md 4.2). */
+ * finite-size envelope of Moazen Ahmadi et al. 2015). */
 #include <math.h>
 #include <string.h>
 

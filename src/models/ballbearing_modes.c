@@ -1,5 +1,5 @@
 /* spall: resonances f_el and f_eh of the seed-003 ball-bearing model (include/spall/ballbearing.h;
- * seed S3 = Niu et al. 2014, section 3.5, Tables 2 and 3; reference.md 5.4).
+ * seed S3 = Niu et al. 2014, section 3.5, Tables 2 and 3).
  *
  * Seed S3 reads its two resonances off the frequency spectrum of the simulated pedestal
  * acceleration under the defect impacts: f_el (pedestal dominated) and f_eh (contact

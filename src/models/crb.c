@@ -13,7 +13,7 @@
  *   pen = R_i - |X - S| (inner, convex),  pen = |X - H| - R_o (outer, concave)
  *   Q = max(0, K_l pen^(10/9) + c pen'),  normal along m = (X - C)/|X - C|
  *   v_slip = (v_X - v_race(X)) . (z x m),  s = v_slip / max(rr |w - W|, u_min)
- *   F_t = -scale mu(s) Q (z x m)          (reference 6.2; mu odd in s)
+ *   F_t = -scale mu(s) Q (z x m)          (form of Niu et al.; mu odd in s)
  * Nominal contact point rho = +-rr n (line of centres). For the defective roller see
  * contact_point(). */
 #include <math.h>
@@ -74,7 +74,7 @@ static inline double pow109(double x)
 
 void spall_crb_pure_rolling(const spall_crb_params *p, double *w_cage, double *w_spin)
 {
-    /* reference 3 with alpha = 0: W_c = w_s (1 - gamma)/2; outer contact without slip
+    /* Harris & Kotzalas 2006 ch. 8 with alpha = 0: W_c = w_s (1 - gamma)/2; outer contact without slip
      * r0 W_c + rr w = 0, so w = -W_c d_m / D. */
     double gamma = p->d / p->dm;
     double wc = 0.5 * p->omega_s * (1.0 - gamma);
@@ -607,10 +607,10 @@ spall_status spall_crb_params_from_bearing(const spall_bearing *b, double omega_
     p->u_roll_min = 0.05;     /* chosen */
     p->shaft_mass = 2.0;      /* chosen */
     p->housing_mass = 4.0;    /* chosen */
-    p->housing_k = 15e6;      /* seed 003 pedestal k_py = k_pz (reference 5.4) */
+    p->housing_k = 15e6;      /* seed 003 pedestal k_py = k_pz (Niu et al. 2014) */
     p->housing_c = 2.0 * 0.05 * sqrt(p->housing_k * p->housing_mass); /* chosen 5 % */
     p->res_mass = 0.05;       /* chosen */
-    double wr = 2.0 * M_PI * 6000.0; /* chosen resonance 6 kHz (reference 5.3: kHz range) */
+    double wr = 2.0 * M_PI * 6000.0; /* chosen resonance 6 kHz (Sawalhi & Randall 2008: kHz range) */
     p->res_k = p->res_mass * wr * wr;
     p->res_c = 2.0 * 0.05 * sqrt(p->res_k * p->res_mass); /* chosen 5 % */
     p->cage = 1;
@@ -792,7 +792,7 @@ spall_status spall_crb_create(const spall_crb_params *p, spall_model *mm)
     mm->period_shaft = 1.0 / fs;
     mm->period_ballpass = 1.0 / mm->freqs.bpfo;
     mm->period_cage = 1.0 / fc;
-    mm->analysis_output = O_AYR; /* the sensor acceleration carries the impacts (reference 5.3) */
+    mm->analysis_output = O_AYR; /* the sensor acceleration carries the impacts (Sawalhi & Randall 2008) */
     mm->n_forcings = 0;
     mm->forcing_periods[mm->n_forcings++] = mm->period_ballpass;
     if (p->defect) mm->forcing_periods[mm->n_forcings++] = mm->period_cage;

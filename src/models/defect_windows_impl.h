@@ -5,7 +5,7 @@
  * on the race surface of radius R). Element j (0-based) is inside the window of a race
  * defect k when the wrapped relative angle
  *     a_jk = phase0 + 2 pi j / Z + eps_j + rate_k tau - centre_k
- * lies within +-half_k (reference.md 4.1: a wrapped signed difference, never the printed
+ * lies within +-half_k (derived here: a wrapped signed difference, never the printed
  * zeta^1 <= phi <= zeta^2 inequality). rate_k = w_c - w_o (outer) or w_c - w_i (inner);
  * element defects use the spin phase centre_k + w_b tau, facing the outer race at 0 and
  * the inner race at pi. tau is the kinematic time: the model's time t at constant speed,

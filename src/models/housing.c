@@ -1,5 +1,5 @@
 /* spall: the housing model — shaft, bearing, pedestal and a high-frequency resonator
- * (Sawalhi & Randall 2008, reference.md 5.3; pedestal of seed 003, reference.md 5.4).
+ * (Sawalhi & Randall 2008; pedestal of seed 003, Niu et al. 2014).
  * Equations: include/spall/housing.h and docs/parts/housing.md.
  *
  * Defect windows, their edges and the once-per-interval in/out decision are the shared
@@ -87,11 +87,11 @@ void spall_housing_params_default(spall_housing_params *p)
     p->ms = 0.6;              /* seed 000 Table 1, M */
     p->cb = 200.0;            /* seed 000 Table 1, C (here between shaft and housing) */
     p->mp = 0.41;             /* inferred: seed 003 f_el = 593.1 Hz at k_p = 15e6 N/m (docs) */
-    p->kp_x = p->kp_y = 15e6; /* seed 003 (reference 5.4) */
-    p->zeta_p = 0.05;         /* chosen (reference 5.3 placeholder 2-5 %) */
+    p->kp_x = p->kp_y = 15e6; /* seed 003 (Niu et al. 2014) */
+    p->zeta_p = 0.05;         /* chosen (placeholder 2-5 %, not Sawalhi & Randall's) */
     p->mr = 0.05;             /* chosen */
     p->f_res = 4624.0;        /* chosen: the dominant line of seed 003's measured spectrum */
-    p->zeta_r = 0.05;         /* chosen (reference 5.3 placeholder) */
+    p->zeta_r = 0.05;         /* chosen (placeholder, not Sawalhi & Randall's) */
     p->fr = 6.0;
     p->slip_seed = 1;
     p->d = 4.7625e-3;

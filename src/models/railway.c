@@ -24,7 +24,7 @@
  *
  * Detailed bearing (railway_trb.c): Palmgren row law along the outer normal, forces by
  * virtual work; outer-race, inner-race and roller defects with seed 002's narrow-defect
- * release in centred windows of half-width arcsin(L / D_race) (reference 4.3). */
+ * release in centred windows of half-width arcsin(L / D_race) (Ma et al. 2022). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -46,7 +46,7 @@ enum {
     NP = 69           /* positions; the state is (q, q')      */
 };
 #define MAXL 160
-/* seed 002 Table 1 "outer/inner race diameter": the bearing OD and bore (reference 4.3),
+/* seed 002 Table 1 "outer/inner race diameter": the bearing OD and bore (Ma et al. 2022),
  * used only by seed 002's ring-sag roller release */
 #define S2_OD 0.240
 #define RAMP_T 0.1 /* s: fade-in of the track irregularity (chosen) */
@@ -104,7 +104,7 @@ spall_status spall_railway_params_default(const spall_bearing *b, spall_railway_
     spall_status st = spall_trb_from_bearing(b, &p->trb);
     if (st) return st;
     p->speed = 200.0 / 3.6;
-    p->wheel_radius = 0.46; /* reference 3.1: R = 0.46 m reproduces S2 Table 2 */
+    p->wheel_radius = 0.46; /* derived here: R = 0.46 m reproduces S2 Table 2 */
     p->gravity = 9.81;
     /* CRH6 intercity EMU, Adv. Civ. Eng. 2020 art. 4515319 Table 1 (t -> kg, t m^2 -> kg m^2) */
     p->m_c = 37200;
@@ -230,7 +230,7 @@ static double lin_eval(const int *idx, const double *c, int n, const double *q)
 
 /* ---------------------------------------------------------------- defects */
 
-/* Defect windows (reference 4.3, fixed): centred, half-width arcsin(L/D_race). td decides
+/* Defect windows (Ma et al. 2022, fixed): centred, half-width arcsin(L/D_race). td decides
  * in/out (the middle of the current edge-free interval), so every stage of a step sees the
  * same branch. Fills m->release. */
 static void defect_release(railway *m, double td)
@@ -531,7 +531,7 @@ spall_status spall_railway_create(const spall_railway_params *pp, spall_model *m
         if (p->flat == SPALL_FLAT_OLD && p->flat_length < spall_flat_old_min_length(p->wheel_radius, p->flat_depth))
             return SPALL_ERROR(SPALL_EGEOM,
                                "wheel.flat_length = %.4g mm: an old flat of depth %.4g mm on R = %.4g m must be at "
-                               "least pi sqrt(2 R d) = %.4g mm long for the wheel to stay convex (reference 7.2)",
+                               "least pi sqrt(2 R d) = %.4g mm long for the wheel to stay convex (derived in docs/models.md)",
                                p->flat_length * 1e3, p->flat_depth * 1e3, p->wheel_radius,
                                spall_flat_old_min_length(p->wheel_radius, p->flat_depth) * 1e3);
     }
@@ -541,7 +541,7 @@ spall_status spall_railway_create(const spall_railway_params *pp, spall_model *m
     if (!m) return SPALL_ERROR(SPALL_ENOMEM, "trb-vehicle: out of memory");
     m->p = *p;
     const spall_trb *tr = &m->p.trb;
-    /* kinematics (reference 3): shaft V/R, cage, roller spin */
+    /* kinematics (Harris & Kotzalas 2006 ch. 8): shaft V/R, cage, roller spin */
     double gam = tr->d * cos(tr->alpha_o) / tr->dm;
     m->w_s = p->speed / p->wheel_radius;
     m->w_c = 0.5 * m->w_s * (1.0 - gam);

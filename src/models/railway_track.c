@@ -1,5 +1,5 @@
 /* spall: track irregularity (German high/low-interference spectra) and wheel flats for the
- * railway model (reference.md sections 7.1 and 7.2; seed 002 section 6 and eqs. 41-43).
+ * railway model (after Zhai, Vehicle-Track Coupled Dynamics; seed 002 = Ma et al. 2022, section 6 and eqs. 41-43).
  *
  * Synthesis, both reproducible from a seed (GSL mt19937, channel c seeded with seed*4+c):
  *  - cosine sum: z(x) = sum_k sqrt(2 S(W_k) dW) cos(W_k x + phi_k), W_k the N midpoints of
@@ -18,7 +18,7 @@
 #include "signal/signal_impl.h"
 #include "spall/railway.h"
 
-/* German spectra constants (reference 7.1, after Zhai; low and high interference). */
+/* German spectra constants (after Zhai, Vehicle-Track Coupled Dynamics; low and high interference). */
 static const struct {
     double wc, wr, ws, av, aa, ag, b;
 } german[3] = {
@@ -80,7 +80,7 @@ spall_track_opts spall_track_opts_default(void)
     o.level = SPALL_TRACK_GERMAN_HIGH; /* seed 002 uses the high-interference set */
     o.method = SPALL_TRACK_FFT;
     o.seed = 1;
-    o.lambda_min = 1.0;  /* chosen: the 1-80 m band of reference 7.1 */
+    o.lambda_min = 1.0;  /* chosen: a 1-80 m band */
     o.lambda_max = 80.0;
     o.length = 1000.0;
     o.dx = 0.05;         /* chosen: lambda_min / 20 */
@@ -247,7 +247,7 @@ void spall_track_rails(const spall_track *t, double x, double out[4])
     out[3] = ya - 0.5 * g;
 }
 
-/* ---- wheel flats (reference 7.2; seed 002 eqs. 41-43 with the exact chord) */
+/* ---- wheel flats (seed 002 = Ma et al. 2022, eqs. 41-43 with the exact chord) */
 
 double spall_flat_new_length(double r, double d)
 {

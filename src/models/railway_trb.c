@@ -4,13 +4,13 @@
  *   delta_r  = dx sin(theta_j) + dz cos(theta_j) - c            (c: centred gap per roller)
  *   delta_n  = delta_r cos(alpha_o) +- dy sin(alpha_o) - release_j
  *   Q_o      = k_ne delta_n^(10/9) for delta_n > 0                 (Palmgren line contact,
- *              k_ne the S2 row constant of reference 2.2 with the inner contact projected)
+ *              k_ne the S2 row constant of Ma et al. 2022, with the inner contact projected)
  *   Q_i = c_i Q_o, Q_f = c_f Q_o, c_f = sin(alpha_o - alpha_i)/sin(alpha_i + alpha_f)
  *              (the corrected flange factor; seed 002 prints sin(alpha_o - alpha_f))
  * Force on the inner ring by virtual work, F = -sum Q_o d(delta_n)/d(dx, dy, dz):
  *   F_x = -sum Q cos(a_o) sin(theta), F_z = -sum Q cos(a_o) cos(theta),
  *   F_y = -sum (Q_row0 - Q_row1) sin(a_o)
- * (seed 002 eq. 17 swaps sin and cos relative to its eq. 13; reference 5.5). The centred
+ * (seed 002 eq. 17 swaps sin and cos relative to its eq. 13; Ma et al. 2022). The centred
  * gap c = h/2 is the same as S2's h_i = (h/2)(1 - cos theta) with dz shifted by h/2. */
 #include <math.h>
 #include <string.h>
@@ -40,7 +40,7 @@ spall_status spall_trb_from_bearing(const spall_bearing *b, spall_trb *t)
     t->k_ne = row.k_ne;
     t->c_i = row.c_i;
     t->c_f = row.c_f;
-    t->r_in = 0.5 * (b->dm - b->d * cos(b->alpha));  /* reference 9: raceway, not bore */
+    t->r_in = 0.5 * (b->dm - b->d * cos(b->alpha));  /* derived here: raceway, not bore */
     t->r_out = 0.5 * (b->dm + b->d * cos(b->alpha));
     return SPALL_OK;
 }
@@ -132,7 +132,7 @@ static double sag(double r, double w)
     return w < 2.0 * r ? r - sqrt(r * r - 0.25 * w * w) : r;
 }
 
-/* Roller defect (reference 4.3): seed 002 releases the sag of the ring (ring_diameter =
+/* Roller defect (Ma et al. 2022; release derived here): seed 002 releases the sag of the ring (ring_diameter =
  * its OD 240 mm / bore 130 mm); the derivation [D] gives roller sag + inner-race sag on the
  * convex inner race and roller sag - outer-race sag on the concave outer race. */
 double spall_trb_roller_release(const spall_trb *t, double w, int inner, int mode, double dring)

@@ -1,7 +1,7 @@
 /* spall: the element-loop kernel of ring models: portable scalar, SSE2 and AVX
  * implementations with one summation order (see src/models/ring_kernel_impl.h).
- * Sources: seed 000 eqs. 9-13 (contact deflection and Hertz force); reference.md 1.7
- * (delta^1.5 as delta sqrt(delta)); 5.1 (the force sums). */
+ * Sources: seed 000 eqs. 9-13 (contact deflection and Hertz force), delta^1.5
+ * computed as delta sqrt(delta), and the force sums of Zhao et al. 2019 / Rafsanjani et al. 2009. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

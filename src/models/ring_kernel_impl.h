@@ -1,7 +1,7 @@
 /* spall: the element-loop kernel of ring models (internal, never installed).
  *
  * One evaluation of the contact forces of Z rolling elements on a ring whose centre is
- * displaced by (x, y) (seed 000 eqs. 9-13; reference.md 1.7 and 5.1):
+ * displaced by (x, y) (seed 000 = Zhao et al. 2019, eqs. 9-13; Rafsanjani et al. 2009):
  *
  *   cos phi_j = c1 cj[j] - s1 sj[j],  sin phi_j = s1 cj[j] + c1 sj[j]
  *   delta_j   = (x cos phi_j + y sin phi_j) - (off[j] + drop[j])

@@ -1,5 +1,5 @@
 /* spall: the 2-DOF ball-bearing rotor (seed 000 eqs. 1-15; seed 004 with support
- * stiffness and damping; reference.md sections 4.1, 5.1, 5.2, 6.1).
+ * stiffness and damping; Zhao et al. 2019; Rafsanjani et al. 2009; Nan et al. 2016).
  *
  * Hot-loop design: one cos/sin pair per distinct evaluation time (element 1's azimuth;
  * RK stages that share a time share it); the other elements follow from tabulated cos/sin
@@ -78,7 +78,7 @@ void spall_rotor2dof_params_seed000(spall_rotor2dof_params *p)
     p->mass = 0.6;
     p->damping = 200.0;
     p->fr = 6.0;
-    p->d = 4.7625e-3;    /* reference.md 1.6: 3/16 in ball */
+    p->d = 4.7625e-3;    /* Zhao et al. 2019 Table 1, derived here: 3/16 in ball */
     p->r_inner = 9.369e-3;
     p->r_outer = 14.131e-3;
 }

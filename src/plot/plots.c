@@ -49,7 +49,7 @@ static int mark_cmp(const void *a, const void *b)
 
 /* Steps: for each selected family (shaft, FTF, BPFO, BPFI, BSF) and harmonic k = 1..nharm,
  * keep k * f when it lies in (0, fmax]; label "NAME" for k = 1 and "kxNAME" above; sort by
- * frequency. 2 x BSF (the impact rate of an element defect, reference.md section 3) is the
+ * frequency. 2 x BSF (the impact rate of an element defect, Harris & Kotzalas 2006 ch. 8) is the
  * second BSF harmonic. */
 spall_status spall_plot_marks_bearing(const spall_freqs *fr, unsigned families, int nharm,
                                       double fmax, spall_plot_mark *out, size_t cap, size_t *n_out)

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Issue 2 acceptance through the CLI's JSON: `spall freq --bearing 6002 --rpm 12000 --json`
-# reproduces seed 000 Table 2 to 0.02 % (the seed rounded D to 4.76 mm: reference 3.1), and
-# `spall stiffness --bearing harris-209 --load 1000 --json` the reference section 1.5 numbers
-# to 4 digits; `spall static` gives Stribeck's ~5 F_r/Z with clearance.
+# reproduces seed 000 Table 2 to 0.02 % (the seed, Zhao et al. 2019, rounded D to 4.76 mm), and
+# `spall stiffness --bearing harris-209 --load 1000 --json` the numbers of Harris's 209
+# example (Harris & Kotzalas 2006) to 4 digits; `spall static` gives Stribeck's ~5 F_r/Z with clearance.
 set -u
 SPALL=$1
 tmp=$(mktemp -d)
@@ -20,7 +20,7 @@ checks = [
     ("cage FTF (Hz), seed 000 Table 2", 79.74, f["ftf_hz"], 2e-4),
     ("BPFO (Hz), seed 000 Table 2", 717.71, f["bpfo_hz"], 2e-4),
     ("BPFI (Hz), seed 000 Table 2", 1082.30, f["bpfi_hz"], 2e-4),
-    ("Harris 209 K (N/m^1.5), reference 1.5", 1.17412e10, k["k"], 1e-4),
+    ("Harris 209 K (N/m^1.5), Harris & Kotzalas 2006", 1.17412e10, k["k"], 1e-4),
     ("Harris 209 K_i (N/m^1.5)", 3.23061e10, k["k_inner"], 1e-4),
     ("Harris 209 K_o (N/m^1.5)", 3.41552e10, k["k_outer"], 1e-4),
     ("Harris 209 inner a at 1000 N (mm)", 1.5388, k["inner"]["a_m"] * 1e3, 1e-4),

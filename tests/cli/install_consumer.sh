@@ -2,7 +2,7 @@
 # The installed library is usable (issue 2: install rules, pkg-config file, CMake package):
 # install into a temporary prefix, then build a small program against it with pkg-config and
 # with find_package(spall), and run both: BPFO of the 6002 at 12000 rpm (717.606 Hz,
-# reference 3.1 with D = 4.7625 mm). Runs from the build folder.
+# Harris & Kotzalas 2006 ch. 8 with D = 4.7625 mm). Runs from the build folder.
 set -u
 pass=0; fail=0
 tmp=$(mktemp -d)
