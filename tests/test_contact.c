@@ -38,7 +38,7 @@ static spall_bearing harris209(void)
 
 static void test_elliptic(void)
 {
-    /* Harris & Kotzalas 2006 ch. 6 [V]: kappa = 9.2849 -> K = 3.622313, E = 1.018129;
+    /* Harris's 209 example (Harris & Kotzalas 2006), computed here [V]: kappa = 9.2849 -> K = 3.622313, E = 1.018129;
      * kappa = 7.2951 -> K = 3.384758, E = 1.027151 */
     double K, E;
     double kap[2] = {9.2849, 7.2951}, eK[2] = {3.622313, 3.384758}, eE[2] = {1.018129, 1.027151};

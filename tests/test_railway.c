@@ -25,7 +25,7 @@ static void test_psd(void)
         {SPALL_TRACK_GERMAN_LOW, 1.0, {1.63126e-7, 8.57301e-8, 2.43322e-7, 1.80590e-8}},
     };
     for (size_t i = 0; i < sizeof pts / sizeof pts[0]; i++)
-        for (int c = 0; c < 4; c++) CHECK_CLOSE("PSD point (ref 7.1)", pts[i].v[c], spall_track_psd(pts[i].level, c, pts[i].w), 2e-5);
+        for (int c = 0; c < 4; c++) CHECK_CLOSE("PSD point (computed here)", pts[i].v[c], spall_track_psd(pts[i].level, c, pts[i].w), 2e-5);
     /* band RMS computed here (1-80 m) */
     static const struct {
         int level;
@@ -40,7 +40,7 @@ static void test_psd(void)
         for (int c = 0; c < 4; c++) {
             double var = 0;
             CHECK_INT("band variance status", SPALL_OK, spall_track_band_variance(bands[i].level, c, bands[i].lmin, bands[i].lmax, &var));
-            CHECK_CLOSE("band RMS (ref 7.1)", bands[i].s[c], sqrt(var), 1.5e-3);
+            CHECK_CLOSE("band RMS (computed here)", bands[i].s[c], sqrt(var), 1.5e-3);
         }
 }
 
@@ -62,7 +62,7 @@ static void test_synthesis(void)
     if (t) {
         CHECK_INT("FFT points 2^18", 262144, (long)t->n);
         CHECK_CLOSE("FFT: mean square = sum S dOmega (Parseval)", t->target_var[0], mean_sq(t->ch[0], t->n), 1e-10);
-        CHECK_CLOSE("FFT: sum S dOmega (ref 7.1)", 1.15167e-5, t->target_var[0], 1e-4);
+        CHECK_CLOSE("FFT: sum S dOmega (computed here)", 1.15167e-5, t->target_var[0], 1e-4);
         double var = 0;
         for (int c = 0; c < 4; c++) {
             spall_track_band_variance(o.level, c, 1, 80, &var);
@@ -131,28 +131,28 @@ static void test_trb(void)
     }
     spall_trb t;
     CHECK_INT("trb from s2-trb", SPALL_OK, spall_trb_from_bearing(&b, &t));
-    CHECK_CLOSE("c_i (ref 2.2)", 1.10978, t.c_i, 1e-5);
-    CHECK_CLOSE("c_f corrected, positive (ref 2.2)", 0.119, t.c_f, 5e-3);
-    CHECK_CLOSE("K_ne (ref 2.2)", 2.24785e9, t.k_ne, 1e-5);
+    CHECK_CLOSE("c_i (Ma et al. 2022 angles, computed here)", 1.10978, t.c_i, 1e-5);
+    CHECK_CLOSE("c_f corrected, positive (after Harris & Kotzalas 2006)", 0.119, t.c_f, 5e-3);
+    CHECK_CLOSE("K_ne (Ma et al. 2022 angles, computed here)", 2.24785e9, t.k_ne, 1e-5);
     /* roller equilibrium in the axial plane (seed 002 eq. 34 with the corrected c_f): the
      * outer, inner and flange forces sum to zero; seed 002's printed c_f leaves a residual */
     double ao = t.alpha_o, ai = t.alpha_i, af = t.alpha_f;
     CHECK_CLOSE_ABS("roller radial balance, corrected c_f", 0.0, -cos(ao) + t.c_i * cos(ai) - t.c_f * cos(af), 1e-15);
     CHECK_CLOSE_ABS("roller axial balance, corrected c_f", 0.0, -sin(ao) + t.c_i * sin(ai) + t.c_f * sin(af), 1e-15);
     double cf_print = sin(ao - af) / sin(ai + af);
-    CHECK_CLOSE("seed 002's printed c_f (ref 2.2: -0.190)", -0.190, cf_print, 5e-3);
+    CHECK_CLOSE("seed 002's printed c_f (-0.190)", -0.190, cf_print, 5e-3);
     CHECK_TRUE("printed c_f breaks the roller balance", fabs(-cos(ao) + t.c_i * cos(ai) - cf_print * cos(af)) > 0.1, NULL);
-    CHECK_CLOSE("H_max roller sag, L = 1 mm (ref 4.3)", 9.437e-6, spall_trb_hmax(&t, 1e-3), 1e-3);
-    CHECK_CLOSE("derived roller release, inner race (ref 4.3)", 11.011e-6, spall_trb_roller_release(&t, 1e-3, 1, SPALL_RELEASE_DERIVED, 0), 1e-3);
-    CHECK_CLOSE("derived roller release, outer race (ref 4.3)", 8.253e-6, spall_trb_roller_release(&t, 1e-3, 0, SPALL_RELEASE_DERIVED, 0), 1e-3);
-    CHECK_CLOSE("seed 002 ring sag, 130 mm (ref 4.3)", 1.923e-6, spall_trb_roller_release(&t, 1e-3, 1, SPALL_RELEASE_RING, 0.130), 1e-3);
-    CHECK_CLOSE("seed 002 ring sag, 240 mm (ref 4.3)", 1.042e-6, spall_trb_roller_release(&t, 1e-3, 0, SPALL_RELEASE_RING, 0.240), 1e-3);
+    CHECK_CLOSE("H_max roller sag, L = 1 mm (computed here)", 9.437e-6, spall_trb_hmax(&t, 1e-3), 1e-3);
+    CHECK_CLOSE("derived roller release, inner race (computed here)", 11.011e-6, spall_trb_roller_release(&t, 1e-3, 1, SPALL_RELEASE_DERIVED, 0), 1e-3);
+    CHECK_CLOSE("derived roller release, outer race (computed here)", 8.253e-6, spall_trb_roller_release(&t, 1e-3, 0, SPALL_RELEASE_DERIVED, 0), 1e-3);
+    CHECK_CLOSE("seed 002 ring sag, 130 mm (computed here)", 1.923e-6, spall_trb_roller_release(&t, 1e-3, 1, SPALL_RELEASE_RING, 0.130), 1e-3);
+    CHECK_CLOSE("seed 002 ring sag, 240 mm (computed here)", 1.042e-6, spall_trb_roller_release(&t, 1e-3, 0, SPALL_RELEASE_RING, 0.240), 1e-3);
     CHECK_CLOSE("raceway radius inner (d_m - D cos a)/2", 79.45e-3, t.r_in, 2e-4);
     CHECK_CLOSE("raceway radius outer", 105.55e-3, t.r_out, 2e-4);
-    /* single roller: Q_o = 10 kN needs delta_n = 15.25 um (ref 2.2) */
+    /* single roller: Q_o = 10 kN needs delta_n = 15.25 um (Ma et al. 2022, corrected) */
     double dn = 15.25e-6, f[3], q[34];
     spall_trb_forces(&t, 0, 0, dn / cos(t.alpha_o) + t.clearance, 0.0, NULL, q, f);
-    CHECK_CLOSE("Q_o at delta_n = 15.25 um (ref 2.2)", 10e3, q[0], 2e-3);
+    CHECK_CLOSE("Q_o at delta_n = 15.25 um (Ma et al. 2022, corrected)", 10e3, q[0], 2e-3);
     /* virtual work: f = -grad U (finite differences, an independent computation) */
     double x = 3.1e-6, y = 4.7e-6, z = 61.3e-6, h = 1e-10, phi = 0.1234;
     spall_trb_forces(&t, x, y, z, phi, NULL, NULL, f);

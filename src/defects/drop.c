@@ -1,6 +1,6 @@
 /* spall: the drop of a rolling element's centre over a localized defect.
  * Sources: seed 000 eq. (15); derived here (chord, race-curvature correction,
- * [D]); section 4.2 (finite element size, after Moazen Ahmadi, Petersen & Howard 2015). */
+ * [D]); finite element size after Moazen Ahmadi, Petersen & Howard 2015. */
 #include <math.h>
 #include <string.h>
 

@@ -24,7 +24,7 @@
  *
  * Detailed bearing (railway_trb.c): Palmgren row law along the outer normal, forces by
  * virtual work; outer-race, inner-race and roller defects with seed 002's narrow-defect
- * release in centred windows of half-width arcsin(L / D_race) (Ma et al. 2022). */
+ * release in centred windows of half-width arcsin(L / D_race) (after Ma et al. 2022). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -46,7 +46,7 @@ enum {
     NP = 69           /* positions; the state is (q, q')      */
 };
 #define MAXL 160
-/* seed 002 Table 1 "outer/inner race diameter": the bearing OD and bore (Ma et al. 2022),
+/* seed 002 Table 1 "outer/inner race diameter": the bearing OD and bore (inferred here),
  * used only by seed 002's ring-sag roller release */
 #define S2_OD 0.240
 #define RAMP_T 0.1 /* s: fade-in of the track irregularity (chosen) */
@@ -230,7 +230,7 @@ static double lin_eval(const int *idx, const double *c, int n, const double *q)
 
 /* ---------------------------------------------------------------- defects */
 
-/* Defect windows (Ma et al. 2022, fixed): centred, half-width arcsin(L/D_race). td decides
+/* Defect windows (after Ma et al. 2022, fixed here): centred, half-width arcsin(L/D_race). td decides
  * in/out (the middle of the current edge-free interval), so every stage of a step sees the
  * same branch. Fills m->release. */
 static void defect_release(railway *m, double td)
