@@ -1,5 +1,5 @@
 /* Tests of the railway pieces (seed 002): German track spectra and their synthesis
- * (reference.md 7.1 test vectors), wheel flats (7.2), the double-row TRB law (2.2, 4.3, 5.5)
+ * (values computed here after Zhai), wheel flats, the double-row TRB law of Ma et al. 2022
  * against closed forms, an energy (virtual-work) check and the quasi-static solver. */
 #include <math.h>
 #include <stdlib.h>
@@ -14,7 +14,7 @@
 
 static void test_psd(void)
 {
-    /* reference 7.1, PSD point values [V] */
+    /* PSD point values computed here (after Zhai) [V] */
     static const struct {
         int level;
         double w, v[4];
@@ -25,8 +25,8 @@ static void test_psd(void)
         {SPALL_TRACK_GERMAN_LOW, 1.0, {1.63126e-7, 8.57301e-8, 2.43322e-7, 1.80590e-8}},
     };
     for (size_t i = 0; i < sizeof pts / sizeof pts[0]; i++)
-        for (int c = 0; c < 4; c++) CHECK_CLOSE("PSD point (ref 7.1)", pts[i].v[c], spall_track_psd(pts[i].level, c, pts[i].w), 2e-5);
-    /* band RMS (reference 7.1 table, 1-80 m) */
+        for (int c = 0; c < 4; c++) CHECK_CLOSE("PSD point (computed here)", pts[i].v[c], spall_track_psd(pts[i].level, c, pts[i].w), 2e-5);
+    /* band RMS computed here (1-80 m) */
     static const struct {
         int level;
         double lmin, lmax, s[4];
@@ -40,7 +40,7 @@ static void test_psd(void)
         for (int c = 0; c < 4; c++) {
             double var = 0;
             CHECK_INT("band variance status", SPALL_OK, spall_track_band_variance(bands[i].level, c, bands[i].lmin, bands[i].lmax, &var));
-            CHECK_CLOSE("band RMS (ref 7.1)", bands[i].s[c], sqrt(var), 1.5e-3);
+            CHECK_CLOSE("band RMS (computed here)", bands[i].s[c], sqrt(var), 1.5e-3);
         }
 }
 
@@ -53,7 +53,7 @@ static double mean_sq(const double *z, size_t n)
 
 static void test_synthesis(void)
 {
-    /* reference 7.1: IFFT, N = 2^18, dx = 0.25 m: mean(z^2) = sum S dOmega = 1.15167e-5 */
+    /* computed here: IFFT, N = 2^18, dx = 0.25 m: mean(z^2) = sum S dOmega = 1.15167e-5 */
     spall_track_opts o = spall_track_opts_default();
     o.dx = 0.25;
     o.length = 65536.0; /* 2^18 points */
@@ -62,7 +62,7 @@ static void test_synthesis(void)
     if (t) {
         CHECK_INT("FFT points 2^18", 262144, (long)t->n);
         CHECK_CLOSE("FFT: mean square = sum S dOmega (Parseval)", t->target_var[0], mean_sq(t->ch[0], t->n), 1e-10);
-        CHECK_CLOSE("FFT: sum S dOmega (ref 7.1)", 1.15167e-5, t->target_var[0], 1e-4);
+        CHECK_CLOSE("FFT: sum S dOmega (computed here)", 1.15167e-5, t->target_var[0], 1e-4);
         double var = 0;
         for (int c = 0; c < 4; c++) {
             spall_track_band_variance(o.level, c, 1, 80, &var);
@@ -79,7 +79,7 @@ static void test_synthesis(void)
         CHECK_CLOSE_ABS("rails: z_L - z_R = 2 b theta_c", 2 * 0.75 * zc, r[0] - r[1], 1e-15);
     }
     spall_track_free(t);
-    /* cosine sum, reference 7.1: N = 4000, 20 km record; sample 1.1554e-5 vs 1.1521e-5 */
+    /* cosine sum, computed here: N = 4000, 20 km record; sample 1.1554e-5 vs 1.1521e-5 */
     o.method = SPALL_TRACK_COSINE;
     o.length = 20000.0;
     o.channels = 1u << SPALL_TRACK_VERTICAL; /* the test vector is the vertical profile */
@@ -97,7 +97,7 @@ static void test_synthesis(void)
 
 static void test_flats(void)
 {
-    /* reference 7.2 test vectors, R = 0.46 m, d = 0.1 mm */
+    /* wheel flats (Ma et al. 2022 eqs. 41-43), values computed here, R = 0.46 m, d = 0.1 mm */
     const double R = 0.46, d = 0.1e-3, L0 = spall_flat_new_length(R, d);
     CHECK_CLOSE("new flat chord L0 (exact)", 19.1823e-3, L0, 2e-5);
     CHECK_CLOSE("old flat L1 = pi sqrt(2 R d)", 30.13e-3, spall_flat_old_min_length(R, d), 2e-4);
@@ -131,28 +131,28 @@ static void test_trb(void)
     }
     spall_trb t;
     CHECK_INT("trb from s2-trb", SPALL_OK, spall_trb_from_bearing(&b, &t));
-    CHECK_CLOSE("c_i (ref 2.2)", 1.10978, t.c_i, 1e-5);
-    CHECK_CLOSE("c_f corrected, positive (ref 2.2)", 0.119, t.c_f, 5e-3);
-    CHECK_CLOSE("K_ne (ref 2.2)", 2.24785e9, t.k_ne, 1e-5);
+    CHECK_CLOSE("c_i (Ma et al. 2022 angles, computed here)", 1.10978, t.c_i, 1e-5);
+    CHECK_CLOSE("c_f corrected, positive (after Harris & Kotzalas 2006)", 0.119, t.c_f, 5e-3);
+    CHECK_CLOSE("K_ne (Ma et al. 2022 angles, computed here)", 2.24785e9, t.k_ne, 1e-5);
     /* roller equilibrium in the axial plane (seed 002 eq. 34 with the corrected c_f): the
      * outer, inner and flange forces sum to zero; seed 002's printed c_f leaves a residual */
     double ao = t.alpha_o, ai = t.alpha_i, af = t.alpha_f;
     CHECK_CLOSE_ABS("roller radial balance, corrected c_f", 0.0, -cos(ao) + t.c_i * cos(ai) - t.c_f * cos(af), 1e-15);
     CHECK_CLOSE_ABS("roller axial balance, corrected c_f", 0.0, -sin(ao) + t.c_i * sin(ai) + t.c_f * sin(af), 1e-15);
     double cf_print = sin(ao - af) / sin(ai + af);
-    CHECK_CLOSE("seed 002's printed c_f (ref 2.2: -0.190)", -0.190, cf_print, 5e-3);
+    CHECK_CLOSE("seed 002's printed c_f (-0.190)", -0.190, cf_print, 5e-3);
     CHECK_TRUE("printed c_f breaks the roller balance", fabs(-cos(ao) + t.c_i * cos(ai) - cf_print * cos(af)) > 0.1, NULL);
-    CHECK_CLOSE("H_max roller sag, L = 1 mm (ref 4.3)", 9.437e-6, spall_trb_hmax(&t, 1e-3), 1e-3);
-    CHECK_CLOSE("derived roller release, inner race (ref 4.3)", 11.011e-6, spall_trb_roller_release(&t, 1e-3, 1, SPALL_RELEASE_DERIVED, 0), 1e-3);
-    CHECK_CLOSE("derived roller release, outer race (ref 4.3)", 8.253e-6, spall_trb_roller_release(&t, 1e-3, 0, SPALL_RELEASE_DERIVED, 0), 1e-3);
-    CHECK_CLOSE("seed 002 ring sag, 130 mm (ref 4.3)", 1.923e-6, spall_trb_roller_release(&t, 1e-3, 1, SPALL_RELEASE_RING, 0.130), 1e-3);
-    CHECK_CLOSE("seed 002 ring sag, 240 mm (ref 4.3)", 1.042e-6, spall_trb_roller_release(&t, 1e-3, 0, SPALL_RELEASE_RING, 0.240), 1e-3);
+    CHECK_CLOSE("H_max roller sag, L = 1 mm (computed here)", 9.437e-6, spall_trb_hmax(&t, 1e-3), 1e-3);
+    CHECK_CLOSE("derived roller release, inner race (computed here)", 11.011e-6, spall_trb_roller_release(&t, 1e-3, 1, SPALL_RELEASE_DERIVED, 0), 1e-3);
+    CHECK_CLOSE("derived roller release, outer race (computed here)", 8.253e-6, spall_trb_roller_release(&t, 1e-3, 0, SPALL_RELEASE_DERIVED, 0), 1e-3);
+    CHECK_CLOSE("seed 002 ring sag, 130 mm (computed here)", 1.923e-6, spall_trb_roller_release(&t, 1e-3, 1, SPALL_RELEASE_RING, 0.130), 1e-3);
+    CHECK_CLOSE("seed 002 ring sag, 240 mm (computed here)", 1.042e-6, spall_trb_roller_release(&t, 1e-3, 0, SPALL_RELEASE_RING, 0.240), 1e-3);
     CHECK_CLOSE("raceway radius inner (d_m - D cos a)/2", 79.45e-3, t.r_in, 2e-4);
     CHECK_CLOSE("raceway radius outer", 105.55e-3, t.r_out, 2e-4);
-    /* single roller: Q_o = 10 kN needs delta_n = 15.25 um (ref 2.2) */
+    /* single roller: Q_o = 10 kN needs delta_n = 15.25 um (Ma et al. 2022, corrected) */
     double dn = 15.25e-6, f[3], q[34];
     spall_trb_forces(&t, 0, 0, dn / cos(t.alpha_o) + t.clearance, 0.0, NULL, q, f);
-    CHECK_CLOSE("Q_o at delta_n = 15.25 um (ref 2.2)", 10e3, q[0], 2e-3);
+    CHECK_CLOSE("Q_o at delta_n = 15.25 um (Ma et al. 2022, corrected)", 10e3, q[0], 2e-3);
     /* virtual work: f = -grad U (finite differences, an independent computation) */
     double x = 3.1e-6, y = 4.7e-6, z = 61.3e-6, h = 1e-10, phi = 0.1234;
     spall_trb_forces(&t, x, y, z, phi, NULL, NULL, f);
@@ -162,7 +162,7 @@ static void test_trb(void)
     CHECK_CLOSE("virtual work F_x = -dU/dx", -gx, f[0], 1e-5);
     CHECK_CLOSE("virtual work F_y = -dU/dy", -gy, f[1], 1e-5);
     CHECK_CLOSE("virtual work F_z = -dU/dz", -gz, f[2], 1e-5);
-    /* static distribution against the quasi-static solver (reference 5.5 law) */
+    /* static distribution against the quasi-static solver (Ma et al. 2022 row law) */
     double sy = 0, sz = 0;
     const double fr = 48.7e3, fa = 6.3e3;
     CHECK_INT("trb static", SPALL_OK, spall_trb_static(&t, fr, fa, 0.0, &sy, &sz));
@@ -200,7 +200,7 @@ static void test_case(void)
     CHECK_INT("bearing", SPALL_OK, spall_setup_bearing(&c, &b));
     CHECK_INT("model from case", SPALL_OK, spall_setup_model(&c, &b, &m));
     if (m.type) {
-        /* seed 002 Table 2 through the model (reference 3.1: R = 0.46 m) */
+        /* seed 002 Table 2 through the model (R = 0.46 m, derived here) */
         CHECK_CLOSE("model ARF 19.2216 Hz", 19.2216, m.freqs.shaft, 5e-6);
         CHECK_CLOSE("model FCFO 140.336 Hz", 140.336, m.freqs.bpfo, 5e-6);
         CHECK_CLOSE("model FCFI 186.432 Hz", 186.432, m.freqs.bpfi, 5e-6);
