@@ -166,7 +166,20 @@ def main():
     ap.add_argument("--spall", default=os.path.join(ROOT, "build", "spall"))
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--from-csv", action="store_true",
+                    help="only rewrite the doc section and figure from validation/diagnosis_mc.csv")
     a = ap.parse_args()
+    if a.from_csv:
+        rows = []
+        for r in csv.DictReader(open(os.path.join(HERE, "diagnosis_mc.csv"))):
+            for k in ("clear", "confident", "weak"):
+                r[k] = int(r[k])
+            for k in ("p_min", "p_truth", "snr_db"):
+                if r.get(k) not in (None, ""):
+                    r[k] = float(r[k])
+            rows.append(r)
+        write_doc(rows, [], a.quick)
+        return
     spall = os.path.abspath(a.spall)
     tmp = tempfile.mkdtemp(prefix="spall-mc-")
     rows = []
@@ -274,9 +287,15 @@ def write_doc(rows, errors, quick):
         fig.savefig(os.path.join(ROOT, "docs", "figures", "diagnosis_roc.png"), dpi=110)
         lines += ["", "![ROC of the family p-value](figures/diagnosis_roc.png)", "",
                   "The ROC thresholds the benchmark method's family p-value alone (no line rule, no "
-                  "depth): healthy records by their smallest p over the four families, faulty ones by "
-                  "the true family's p. The verdict adds the line rule and the depth, so its rates are "
-                  "the tables' above."]
+                  "modulation depth): healthy records by their smallest p over the four families, "
+                  "faulty ones by the true family's p. It cannot reach a false-alarm rate below that "
+                  "of the noise-free healthy simulations (rotor2dof, crb, trb-vehicle): their families "
+                  "are significant at any p, since there is no noise to be confused with; what keeps "
+                  "most of them from a verdict is the line rule, the modulation depth and the removal "
+                  "of periodic components, so the verdict's rates are the tables' above. The false "
+                  "alarms left are healthy rotor2dof and crb runs whose contacts impact at the "
+                  "ball-pass rate (clearance rattle, roller entry): docs/models.md, \"What it cannot "
+                  "tell apart\"."]
     except ImportError:
         lines += ["", "(ROC figure not drawn: python3-matplotlib is not installed)"]
     lines += ["", "<!-- diagnosis-mc:end -->"]
