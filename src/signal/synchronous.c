@@ -73,13 +73,14 @@ spall_status spall_synchronous_remove(const double *x, size_t n, double fs, doub
     size_t L = next_fast(n + K);
     fftw_complex *A = fftw_malloc(L * sizeof *A), *Ba = fftw_malloc(L * sizeof *Ba),
                  *Bs = fftw_malloc(L * sizeof *Bs);
-    double *w = malloc(n * sizeof *w);
+    size_t nt = n > K + 1 ? n : K + 1; /* chirp table e^(j theta m^2 / 2), m < nt */
+    double *w = malloc(n * sizeof *w), *cr = malloc(nt * sizeof *cr), *ci = malloc(nt * sizeof *ci);
     fftw_plan fwd = NULL, bwd = NULL;
     spall_status st = SPALL_OK;
-    if (!A || !Ba || !Bs || !w) {
+    if (!A || !Ba || !Bs || !w || !cr || !ci) {
         st = SPALL_ERROR(SPALL_ENOMEM,
                          "synchronous removal of %zu samples: out of memory (%zu bytes asked)", n,
-                         3 * L * sizeof *A + n * sizeof *w);
+                         3 * L * sizeof *A + (n + 2 * nt) * sizeof *w);
         goto done;
     }
     fwd = spall_plan_make_locked(SPALL_PLAN_C2C_FWD, L, A, A);
@@ -95,11 +96,11 @@ spall_status spall_synchronous_remove(const double *x, size_t n, double fs, doub
     }
     /* kernels, placed circularly and transformed once: analysis b_m = e^(+j theta m^2/2) for
      * m = -(n-1) .. K; synthesis conj(b_m) for m = -K .. n-1 */
+    for (size_t m = 0; m < nt; m++) chirp(theta, (double)m, 1.0, &cr[m], &ci[m]);
     memset(Ba, 0, L * sizeof *Ba);
     memset(Bs, 0, L * sizeof *Bs);
     for (size_t m = 0; m < n || m <= K; m++) {
-        double re, im;
-        chirp(theta, (double)m, 1.0, &re, &im);
+        double re = cr[m], im = ci[m];
         if (m <= K) {
             Ba[m][0] = re;
             Ba[m][1] = im;
@@ -122,11 +123,9 @@ spall_status spall_synchronous_remove(const double *x, size_t n, double fs, doub
     for (int pass = 0; pass < 2; pass++) {
         /* analysis: X_k = e^(-j theta k^2/2) sum_i (w_i y_i e^(-j theta i^2/2)) b_(k-i) */
         memset(A, 0, L * sizeof *A);
-        for (size_t i = 0; i < n; i++) {
-            double re, im;
-            chirp(theta, (double)i, -1.0, &re, &im);
-            A[i][0] = w[i] * y[i] * re;
-            A[i][1] = w[i] * y[i] * im;
+        for (size_t i = 0; i < n; i++) { /* e^(-j theta i^2/2) = conj of the table */
+            A[i][0] = w[i] * y[i] * cr[i];
+            A[i][1] = -w[i] * y[i] * ci[i];
         }
         convolve(fwd, bwd, A, Ba, L);
         /* c_k = 2 X_k / sum w (k >= 1); the synthesis input a'_k = c_k e^(+j theta k^2/2):
@@ -140,11 +139,7 @@ spall_status spall_synchronous_remove(const double *x, size_t n, double fs, doub
         memset(A + K + 1, 0, (L - K - 1) * sizeof *A);
         /* synthesis: s_i = Re e^(j theta i^2/2) sum_k a'_k conj(b)_(i-k) */
         convolve(fwd, bwd, A, Bs, L);
-        for (size_t i = 0; i < n; i++) {
-            double re, im;
-            chirp(theta, (double)i, 1.0, &re, &im);
-            y[i] -= A[i][0] * re - A[i][1] * im;
-        }
+        for (size_t i = 0; i < n; i++) y[i] -= A[i][0] * cr[i] - A[i][1] * ci[i];
     }
 done:
     spall_plan_destroy_locked(fwd);
@@ -153,5 +148,7 @@ done:
     fftw_free(Ba);
     fftw_free(Bs);
     free(w);
+    free(cr);
+    free(ci);
     return st;
 }
