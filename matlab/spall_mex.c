@@ -482,12 +482,15 @@ static void do_freq(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     (void)nlhs;
 }
 
-static void do_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+/* Run `spall CMD CASE [options] --out TMP --no-plots --quiet` (simulate, sweep) into a fresh
+ * temporary folder out[cap]; the result struct with its summary field. */
+static mxArray *run_case_command(const char *cmd, int nrhs, const mxArray *prhs[], char *out,
+                                 size_t cap)
 {
-    char out[4200], path[4400];
+    char path[4400];
     argv_t a = {0};
-    make_tmp(out, sizeof out);
-    add(&a, "simulate");
+    make_tmp(out, cap);
+    add(&a, cmd);
     int first = add_case(&a, nrhs, prhs);
     add_options(&a, nrhs, prhs, first);
     add(&a, "--out");
@@ -498,6 +501,13 @@ static void do_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs
     mxArray *r = mxCreateStructMatrix(1, 1, 0, NULL);
     snprintf(path, sizeof path, "%s/summary.json", out);
     set_field(r, "summary", json_file(path));
+    return r;
+}
+
+static void do_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    char out[4200], path[4400];
+    mxArray *r = run_case_command("simulate", nrhs, prhs, out, sizeof out);
     mxArray *units = NULL;
     snprintf(path, sizeof path, "%s/timeseries.csv", out);
     mxArray *ts = read_table(path, &units);
@@ -579,20 +589,8 @@ static void do_analyze(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[
 
 static void do_sweep(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
-    char out[4200], path[4400];
-    argv_t a = {0};
-    make_tmp(out, sizeof out);
-    add(&a, "sweep");
-    int first = add_case(&a, nrhs, prhs);
-    add_options(&a, nrhs, prhs, first);
-    add(&a, "--out");
-    add(&a, out);
-    add(&a, "--no-plots");
-    add(&a, "--quiet");
-    run_cli(&a, NULL);
-    mxArray *r = mxCreateStructMatrix(1, 1, 0, NULL);
-    snprintf(path, sizeof path, "%s/summary.json", out);
-    set_field(r, "summary", json_file(path));
+    char out[4200];
+    mxArray *r = run_case_command("sweep", nrhs, prhs, out, sizeof out);
     static const char *const names[] = {"sweep", "bifurcation"};
     mxArray *t = tables_of(out, names, 2);
     set_field(r, "points", get_path(t, "sweep", NULL));

@@ -456,6 +456,9 @@ static void cat(char *buf, size_t cap, const char *fmt, ...)
     va_end(ap);
 }
 
+/* "<" for a p-value at the floor of the pooled test (1e-300), "=" otherwise. */
+static const char *p_rel(double p) { return p > 1e-300 ? "=" : "<"; }
+
 static void cat_methods(char *buf, size_t cap, unsigned mask)
 {
     int first = 1;
@@ -504,7 +507,7 @@ static void describe(char *buf, size_t cap, const spall_diagnosis *d, int combin
         cat(buf, cap, " - %s line at %.2f Hz (kinematic %.2f Hz), %d harmonics, %d sidebands, SNR %.1f dB, "
             "p %s %.1e, modulation depth %.2f",
             L == &hl->extra ? "bsf" : hl->key, L->f, L->f_expected,
-            hl->harmonics_found, hl->sidebands_found, L->snr_db, h->p_family > 1e-300 ? "=" : "<",
+            hl->harmonics_found, hl->sidebands_found, L->snr_db, p_rel(h->p_family),
             h->p_family, h->depth);
     } else {
         cat(buf, cap, "no fault detected: no line family is clear");
@@ -520,10 +523,10 @@ static void describe(char *buf, size_t cap, const spall_diagnosis *d, int combin
             cat(buf, cap, ", not once the discrete components are removed)");
         } else if (h->level == SPALL_EVIDENCE_CLEAR) {
             cat(buf, cap, "; also clear: %s family (p %s %.1e)", family_word(h),
-                h->p_family > 1e-300 ? "=" : "<", h->p_family);
+                p_rel(h->p_family), h->p_family);
         } else if (h->level == SPALL_EVIDENCE_WEAK) {
             cat(buf, cap, "; weak: %s family (p %s %.1e", family_word(h),
-                h->p_family > 1e-300 ? "=" : "<", h->p_family);
+                p_rel(h->p_family), h->p_family);
             if (combined && h->methods_weak) {
                 cat(buf, cap, ", ");
                 cat_methods(buf, cap, h->methods_weak);
