@@ -127,6 +127,60 @@ static void test_synchronous(void)
     free(y);
 }
 
+/* Period-n motion: a waveform of period 4 / f1 (the lines k f1 / 4) plus white noise at 1e-3
+ * of its rms is found at order 4 and removed to the noise; white noise alone, and impacts at f1
+ * with 1 % slip, give no order (closed forms: the synthesis, and 1.5 / N of white noise). */
+static void test_subharmonic(void)
+{
+    uint64_t rng_saved = rng_state; /* the later scenarios keep their own noise */
+    size_t n = 50000;
+    double fs = 50000.0, f1 = 213.0; /* 213 periods of 1/f1, 53.25 of 4/f1 */
+    double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y), fr[2] = {59.4, 23.8};
+    double ex = 0.0, ey = 0.0, en = 0.0, removed = 0.0;
+    int order = 0;
+    for (size_t i = 0; i < n; i++) {
+        double t = (double)i / fs, v = 0.0;
+        for (int k = 1; k <= 200; k++) /* lines at k f1 / 4 up to 10.65 kHz */
+            v += sin(2.0 * PI * k * 0.25 * f1 * t + 0.3 * k * k) / (1.0 + 0.05 * k);
+        x[i] = v;
+        ex += v * v;
+    }
+    double rms = sqrt(ex / (double)n);
+    for (size_t i = 0; i < n; i++) {
+        double e = 1e-3 * rms * grand();
+        x[i] += e;
+        en += e * e;
+    }
+    CHECK_INT("period-4 waveform: periodic removal runs", SPALL_OK,
+              spall_periodic_remove(x, n, fs, fr, 2, f1, 12, y, &removed, &order));
+    for (size_t i = 0; i < n; i++) ey += y[i] * y[i];
+    printf("period-4 waveform: order %d, share removed %.6f, left / noise energy %.3f\n", order,
+           removed, ey / en);
+    CHECK_INT("period-4 waveform: sub-harmonic order found", 4, order);
+    CHECK_TRUE("period-4 waveform: what is left is the noise (energy < 1.5 x the noise's)",
+               ey < 1.5 * en, NULL);
+    for (size_t i = 0; i < n; i++) x[i] = grand();
+    ex = 0.0;
+    for (size_t i = 0; i < n; i++) ex += x[i] * x[i];
+    CHECK_INT("white noise: periodic removal runs", SPALL_OK,
+              spall_periodic_remove(x, n, fs, fr, 2, f1, 12, y, &removed, &order));
+    /* expected share: 1.5 / N summed over the three periods, twice (two passes) at most */
+    double Tr = (double)n / fs, bound = 2.0 * 1.5 * (1.0 / (fr[0] * Tr) + 1.0 / (fr[1] * Tr) + 1.0 / (f1 * Tr));
+    printf("white noise: order %d, share removed %.4f (bound %.4f)\n", order, removed, bound);
+    CHECK_INT("white noise: no sub-harmonic order", 1, order);
+    CHECK_TRUE("white noise: removed share within twice 1.5 / N per period", removed < bound, NULL);
+    impulses(x, n, fs, f1, 0.01, 0.5);
+    CHECK_INT("impacts with slip: periodic removal runs", SPALL_OK,
+              spall_periodic_remove(x, n, fs, fr, 2, f1, 12, y, &removed, &order));
+    printf("impacts at f1 with 1 %% slip: order %d, share removed %.4f\n", order, removed);
+    CHECK_INT("impacts with slip: no sub-harmonic order", 1, order);
+    CHECK_INT("sub-harmonic orders above the limit are refused", SPALL_ERANGE,
+              spall_periodic_remove(x, n, fs, fr, 2, f1, SPALL_PERIODIC_MAX, y, NULL, NULL));
+    free(x);
+    free(y);
+    rng_state = rng_saved;
+}
+
 static void test_discrete(void)
 {
     size_t n = 65536;
@@ -172,6 +226,7 @@ int main(void)
 {
     setvbuf(stdout, NULL, _IOLBF, 0);
     test_synchronous();
+    test_subharmonic();
     test_discrete();
 
     double fs = 12000.0;
@@ -193,6 +248,43 @@ int main(void)
                   a->method[SPALL_METHOD_KURTOGRAM].diag.hyp[SPALL_FAULT_OUTER].level);
     }
     spall_analysis_free(a);
+    {
+        /* impacts every ball pass whose strength repeats every 4 passes (a period-4 rattle),
+         * noise-free: periodic, so not a fault, and the order is found. Each impact a 3.7 kHz
+         * burst under a Gaussian of 0.3 ms: its spectrum is 80 dB down at fs / 2, so nothing
+         * aliases (a sampled sharp onset would fold lines off the k BPFO / 4 grid) */
+        double T = 1.0 / f.bpfo, sg = 3e-4, amp[4] = {1.0, 0.3, 0.7, 0.45};
+        memset(x, 0, n * sizeof *x);
+        int j = 0;
+        for (double tj = 0.01; tj < (double)n / fs + 0.01; tj += T, j++) {
+            size_t i0 = tj > 6.0 * sg ? (size_t)((tj - 6.0 * sg) * fs) : 0;
+            for (size_t i = i0; i < n && (double)i / fs < tj + 6.0 * sg; i++) {
+                double tau = (double)i / fs - tj;
+                x[i] += amp[j % 4] * exp(-0.5 * tau * tau / (sg * sg)) * sin(2.0 * PI * 3700.0 * tau);
+            }
+        }
+        a = analyse("period-4 impacts at BPFO (noise-free)", x, n, fs, &f);
+        if (a) {
+            CHECK_INT("period-4 impacts: sub-harmonic order 4", 4, a->subharmonic_order);
+            CHECK_INT("period-4 impacts: no fault detected", -1, a->diag.fault);
+        }
+        spall_analysis_free(a);
+        /* a ball-pass waveform whose amplitude drifts by 1 % over the record (a simulation
+         * still settling), noise-free: the removal leaves its drift, near the floor */
+        for (size_t i = 0; i < n; i++) {
+            double t = (double)i / fs, v = 0.0;
+            for (int k = 1; k <= 30; k++) v += sin(2.0 * PI * k * f.bpfo * t + 0.4 * k) / k;
+            x[i] = (1.0 + 0.01 * t / ((double)n / fs)) * v;
+        }
+        a = analyse("drifting ball-pass waveform (noise-free)", x, n, fs, &f);
+        if (a) {
+            printf("drifting waveform: residual %.1f dB over the floor\n", a->residual_over_floor_db);
+            CHECK_TRUE("drifting waveform: residual within 20 dB of the floor",
+                       a->residual_over_floor_db < 20.0, NULL);
+            CHECK_INT("drifting waveform: no fault detected", -1, a->diag.fault);
+        }
+        spall_analysis_free(a);
+    }
     impulses(x, n, fs, f.bpfo, 0.01, 1.0);
     a = analyse("BPFO impacts with 1 % random slip", x, n, fs, &f);
     if (a) {

@@ -170,9 +170,14 @@ typedef struct spall_analysis {
     spall_method_result method[SPALL_METHOD_COUNT]; /* each method's band, SES and evidence */
     int primary;                   /* the method whose band, SES and map are the fields above */
     double floor_rms;              /* standard deviation of the instrument floor added        */
-    double synchronous_fraction;   /* share of the record's energy periodic at the shaft or
-                                      cage period (removed for the benchmark method)          */
+    double synchronous_fraction;   /* share of the record's energy periodic at the shaft, cage
+                                      or n ball-pass periods (removed for the benchmark method) */
     double discrete_fraction;      /* share of the rest in other discrete lines               */
+    int subharmonic_order;         /* n of a period-n part of n ball-pass periods found and
+                                      removed (1: none)                                       */
+    double residual_over_floor_db; /* energy left for the benchmark method over the
+                                      instrument floor's, dB (inf: no floor); below 20 dB its
+                                      families count as weak at most                          */
 } spall_analysis;
 
 /* Set the defaults listed in spall_diag_options. */

@@ -173,6 +173,30 @@ SPALL_API spall_status spall_discrete_remove(spall_whitener *w, const double *x,
 SPALL_API spall_status spall_synchronous_remove(const double *x, size_t n, double fs, double f0,
                                                 double *y);
 
+/* Twice the most fundamentals, and twice the largest sub-harmonic order, that
+ * spall_periodic_remove takes. */
+#define SPALL_PERIODIC_MAX 32
+
+/* Sub-harmonic lines pass the screen when the spectrum at their bins holds this many times
+ * its level at the midpoints between them (chosen) ... */
+#define SPALL_SUBHARMONIC_RATIO 4.0
+
+/* ... and are removed when that takes this many times the share of white noise (chosen). */
+#define SPALL_SUBHARMONIC_GAIN 2.0
+
+/* y = x with its parts periodic at each of the nf fundamentals f0[q] removed, one
+ * spall_synchronous_remove each. With sub_max >= 2, also the part periodic at sub_f, or at
+ * m / sub_f for each order m = 2 .. sub_max whose sub-harmonic lines (k sub_f / m, k not a
+ * multiple of m) the Hann-windowed spectrum holds at SPALL_SUBHARMONIC_RATIO times the level
+ * midway between them (a period-m motion driven at sub_f); an m dividing a larger one taken
+ * is left out. The removals go in the order of the energy the spectrum holds at their
+ * harmonics, largest first; a fundamental with fewer than two periods in the record is
+ * skipped. *removed (may be NULL): the share of the energy taken; *sub_order (may be NULL):
+ * the largest m taken, 1 if none. y may equal x. */
+SPALL_API spall_status spall_periodic_remove(const double *x, size_t n, double fs, const double *f0,
+                                             int nf, double sub_f, int sub_max, double *y,
+                                             double *removed, int *sub_order);
+
 /* ---------------------------------------------------------------- fast kurtogram */
 
 /* The whole kurtogram: rows of levels 0, 1, 1.6, 2, 2.6, ..., L (Antoni 2007 fig. 4). */

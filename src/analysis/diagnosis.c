@@ -46,6 +46,14 @@ void spall_diag_options_init(spall_diag_options *o)
     o->floor_db = 70.0;
 }
 
+/* the longest sub-harmonic period of the ball-pass rate removed as periodic, in ball-pass
+ * periods (chosen: the doubling cascade 2, 4, 8 and the periodic windows up to 12) */
+#define SPALL_SUBHARMONIC_MAX 12
+
+/* the benchmark method's residual (periodic and discrete parts removed) must stand this far
+ * over the instrument floor to carry impacts of its own (chosen) */
+#define SPALL_RESIDUAL_MARGIN_DB 20.0
+
 static const char *const method_names[SPALL_METHOD_COUNT] = {"kurtogram", "cpw", "benchmark"};
 static const char *const level_names[3] = {"absent", "weak", "clear"};
 
@@ -855,23 +863,45 @@ spall_status spall_analysis_run(const double *x, size_t n, double fs, const spal
     if (want & (1u << SPALL_METHOD_BENCHMARK)) {
         /* benchmark: the parts periodic at the shaft period and at the cage period (whose
          * harmonics hold the ball-pass rate Z f_c, where varying compliance lives) go first, by
-         * synchronous removal at the kinematic periods; then every other discrete line */
+         * synchronous removal at the kinematic periods; then every other discrete line.
+         * A rotor rattling in its clearance responds to the ball-pass forcing with period-n
+         * motion (period doubling, n-periodic windows: Nan et al. 2016; Zhao et al. 2019
+         * fig. 7) of period n ball-pass periods, whose spectrum holds lines at k BPFO / n:
+         * periodic too, so removed at the period n / BPFO where those lines are present
+         * (n <= SPALL_SUBHARMONIC_MAX; the test keeps a fault's impacts with slip, which
+         * have no such lines, from a removal over few, long periods). */
         for (size_t i = 0; i < nu; i++) w[i] = xs[i] - a->stats.mean;
         {
             /* BPFO = Z f_c exactly in the kinematics, not always in published multipliers */
-            double e0 = 0.0, e1 = 0.0, fper[3] = {fabs(f->shaft - f->outer), f->ftf, f->bpfo};
-            for (size_t i = 0; i < nu; i++) e0 += w[i] * w[i];
-            for (int q = 0; q < 3; q++)
-                if (fper[q] > 0.0 && fper[q] * (double)nu / fs >= 2.0 &&
-                    (st = spall_synchronous_remove(w, nu, fs, fper[q], w)))
-                    goto fail;
-            for (size_t i = 0; i < nu; i++) e1 += w[i] * w[i];
-            a->synchronous_fraction = e0 > 0.0 ? 1.0 - e1 / e0 : 0.0;
+            double fper[2];
+            int np = 0;
+            if (fabs(f->shaft - f->outer) > 0.0) fper[np++] = fabs(f->shaft - f->outer);
+            if (f->ftf > 0.0) fper[np++] = f->ftf;
+            if ((st = spall_periodic_remove(w, nu, fs, fper, np, f->bpfo,
+                                            f->bpfo > 0.0 ? SPALL_SUBHARMONIC_MAX : 0, w,
+                                            &a->synchronous_fraction, &a->subharmonic_order)))
+                goto fail;
         }
-        if ((st = spall_discrete_remove(wh, w, opt->discrete_db, w, &a->discrete_fraction)) ||
-            (st = run_method(&ws, a, SPALL_METHOD_BENCHMARK, w, f, opt, cage_direct,
+        if ((st = spall_discrete_remove(wh, w, opt->discrete_db, w, &a->discrete_fraction)))
+            goto fail;
+        /* what the removals leave, over the instrument floor: a residual within
+         * SPALL_RESIDUAL_MARGIN_DB of the floor is the leftover of the periodic parts (their
+         * slow change over the record, the estimates' error), modulated as they are, not a
+         * random part of its own; the method's families then count as weak at most */
+        double er = 0.0;
+        for (size_t i = 0; i < nu; i++) er += w[i] * w[i];
+        a->residual_over_floor_db = a->floor_rms > 0.0
+                                        ? 10.0 * log10(er / ((double)nu * a->floor_rms * a->floor_rms))
+                                        : INFINITY;
+        if ((st = run_method(&ws, a, SPALL_METHOD_BENCHMARK, w, f, opt, cage_direct,
                              &maps[SPALL_METHOD_BENCHMARK])))
             goto fail;
+        if (a->residual_over_floor_db < SPALL_RESIDUAL_MARGIN_DB) {
+            spall_diagnosis *bd = &a->method[SPALL_METHOD_BENCHMARK].diag;
+            for (int k = 0; k < SPALL_FAULT_COUNT; k++)
+                if (bd->hyp[k].level == SPALL_EVIDENCE_CLEAR) bd->hyp[k].level = SPALL_EVIDENCE_WEAK;
+            set_verdict(bd);
+        }
     }
     if (want & (1u << SPALL_METHOD_KURTOGRAM)) a->highpass = hp;
     combine(a->method, opt, cage_direct, &a->diag);

@@ -361,6 +361,8 @@ spall_status cli_analysis(const double *x, size_t n, double fs, const char *chan
     cli_json_num(o, "instrument_floor_rms", a->floor_rms);
     cli_json_num(o, "synchronous_energy_fraction", a->synchronous_fraction);
     cli_json_num(o, "discrete_energy_fraction", a->discrete_fraction);
+    cli_json_num(o, "residual_over_floor_db", a->residual_over_floor_db);
+    cJSON_AddNumberToObject(o, "subharmonic_order", a->subharmonic_order);
     cJSON_AddStringToObject(o, "primary_method", spall_method_name(a->primary));
     cJSON_AddItemToObject(o, "diagnosis", cli_diagnosis_json(&a->diag, 1));
     cJSON *ms = cJSON_AddArrayToObject(o, "methods");

@@ -152,3 +152,160 @@ done:
     free(ci);
     return st;
 }
+
+/* Energy of the Hann-windowed spectrum P at the bins nearest the harmonics k f0 (k >= 1,
+ * below fs / 2): the share of x that a removal at f0 would take, for ordering. */
+static double comb_energy(const double *P, size_t nb, size_t n, double fs, double f0)
+{
+    double e = 0.0, d = f0 * (double)n / fs; /* harmonic spacing in bins */
+    for (double b = d; b < (double)(nb - 1); b += d) {
+        size_t k = (size_t)(b + 0.5);
+        e += P[k];
+    }
+    return e;
+}
+
+static int gcd(int a, int b)
+{
+    while (b) {
+        int t = a % b;
+        a = b;
+        b = t;
+    }
+    return a;
+}
+
+/* Sub-harmonic lines of f1 at order m: the Hann spectrum P summed at the bins of k f1 / m
+ * for k prime to m (the lines of a motion of period m / f1 that no shorter period holds),
+ * over its sum at the midpoints (k + 1/2) f1 / m. Near 1 without such lines; 0 when they are
+ * closer than two bins. A screen only: a few strong lines of other origin near the grid
+ * can pass it. */
+static double subharmonic_ratio(const double *P, size_t nb, size_t n, double fs, double f1, int m)
+{
+    double d = f1 / (double)m * (double)n / fs, on = 0.0, off = 0.0;
+    if (d < 2.0) return 0.0;
+    int k = 1;
+    for (double b = d; b + 0.5 * d < (double)(nb - 1); b += d, k++) {
+        if (gcd(k, m) != 1) continue;
+        on += P[(size_t)(b + 0.5)];
+        off += P[(size_t)(b + 0.5 * d + 0.5)];
+    }
+    return off > 0.0 ? on / off : 0.0;
+}
+
+static double energy(const double *y, size_t n)
+{
+    double e = 0.0;
+    for (size_t i = 0; i < n; i++) e += y[i] * y[i];
+    return e;
+}
+
+spall_status spall_periodic_remove(const double *x, size_t n, double fs, const double *f0, int nf,
+                                   double sub_f, int sub_max, double *y, double *removed,
+                                   int *sub_order)
+{
+    if (sub_order) *sub_order = 1;
+    if (!x || !y || (nf > 0 && !f0))
+        return SPALL_ERROR(SPALL_EINVAL, "NULL argument (x %p, f0 %p, y %p)", (const void *)x,
+                           (const void *)f0, (void *)y);
+    if (nf < 0 || nf > SPALL_PERIODIC_MAX / 2 || sub_max < 0 || sub_max > SPALL_PERIODIC_MAX / 2)
+        return SPALL_ERROR(SPALL_ERANGE,
+                           "periodic removal at %d periods and sub-harmonics up to %d: need 0 .. %d each",
+                           nf, sub_max, SPALL_PERIODIC_MAX / 2);
+    if (n < 16) return SPALL_ERROR(SPALL_EINVAL, "periodic removal of %zu samples: need >= 16", n);
+    for (int q = 0; q < nf; q++)
+        if (!(f0[q] > 0.0) || !isfinite(f0[q]))
+            return SPALL_ERROR(SPALL_ERANGE, "periodic removal: fundamental %d is %g Hz, need > 0", q,
+                               f0[q]);
+    if (sub_max > 0 && (!(sub_f > 0.0) || !isfinite(sub_f)))
+        return SPALL_ERROR(SPALL_ERANGE, "periodic removal: sub-harmonic base %g Hz, need > 0", sub_f);
+    if (x != y) memmove(y, x, n * sizeof *y);
+    double e0 = 0.0;
+    for (size_t i = 0; i < n; i++) e0 += y[i] * y[i];
+    size_t nb = n / 2 + 1;
+    double *buf = fftw_malloc(n * sizeof *buf), *P = malloc(nb * sizeof *P);
+    fftw_complex *X = fftw_malloc(nb * sizeof *X);
+    fftw_plan p = NULL;
+    double *t = NULL;
+    spall_status st = SPALL_OK;
+    if (!buf || !P || !X) {
+        st = SPALL_ERROR(SPALL_ENOMEM, "periodic removal of %zu samples: out of memory", n);
+        goto done;
+    }
+    if (!(p = spall_plan_make_locked(SPALL_PLAN_R2C, n, buf, X))) {
+        st = SPALL_ERROR(SPALL_EINTERNAL, "FFTW could not plan a transform of length %zu", n);
+        goto done;
+    }
+    for (size_t i = 0; i < n; i++)
+        buf[i] = y[i] * (0.5 - 0.5 * cos(2.0 * SPALL_PI * ((double)i + 0.5) / (double)n));
+    fftw_execute(p);
+    for (size_t k = 0; k < nb; k++) P[k] = X[k][0] * X[k][0] + X[k][1] * X[k][1];
+    /* period-m parts of sub_f: an order m whose sub-harmonic lines the spectrum shows
+     * (screen), taken when removing the part periodic at m / sub_f from the record with the
+     * parts periodic at 1 / sub_f and at every order already taken gone takes more than
+     * SPALL_SUBHARMONIC_GAIN times what it takes of white noise, 1.5 / N of the energy for N
+     * periods of m / sub_f in the record (a Hann-weighted estimate of each of the fs / (2 f)
+     * harmonics takes 3 sigma^2 / n of n sigma^2): what m adds beyond its divisors. Smallest
+     * m first; in the end only the orders no larger taken order is a multiple of. */
+    int taken[SPALL_PERIODIC_MAX / 2 + 1] = {0}, top = 1;
+    for (int m = 2; m <= sub_max; m++) {
+        double fm = sub_f / (double)m, periods = fm * (double)n / fs;
+        if (periods < 2.0 || subharmonic_ratio(P, nb, n, fs, sub_f, m) < SPALL_SUBHARMONIC_RATIO)
+            continue;
+        if (!t) {
+            if (!(t = malloc(2 * n * sizeof *t))) {
+                st = SPALL_ERROR(SPALL_ENOMEM, "periodic removal of %zu samples: out of memory", n);
+                goto done;
+            }
+            if ((st = spall_synchronous_remove(y, n, fs, sub_f, t))) goto done;
+        }
+        double *t1 = t + n;
+        if ((st = spall_synchronous_remove(t, n, fs, fm, t1))) goto done;
+        double e1 = energy(t, n), e2 = energy(t1, n);
+        if (!(e1 > 0.0 && (e1 - e2) / e1 > SPALL_SUBHARMONIC_GAIN * 1.5 / periods)) continue;
+        memcpy(t, t1, n * sizeof *t);
+        taken[m] = 1;
+        top = m;
+    }
+    for (int m = 2; m <= sub_max; m++)
+        for (int u = m + 1; u <= sub_max && taken[m]; u++)
+            if (taken[u] && u % m == 0) taken[m] = 0;
+    if (sub_order) *sub_order = top;
+    double fl[SPALL_PERIODIC_MAX];
+    int nl = 0;
+    for (int q = 0; q < nf; q++) fl[nl++] = f0[q];
+    for (int m = sub_max; m >= 2; m--)
+        if (taken[m]) fl[nl++] = sub_f / (double)m;
+    if (sub_max > 0 && top == 1) fl[nl++] = sub_f;
+    /* order: the fundamental whose harmonics hold the most energy first, so that a weak set
+     * is not estimated through the leakage of a strong one it does not contain */
+    int order[SPALL_PERIODIC_MAX];
+    double ce[SPALL_PERIODIC_MAX];
+    for (int q = 0; q < nl; q++) {
+        order[q] = q;
+        ce[q] = comb_energy(P, nb, n, fs, fl[q]);
+    }
+    for (int i = 1; i < nl; i++) /* insertion sort, descending comb energy */
+        for (int j = i; j > 0 && ce[order[j]] > ce[order[j - 1]]; j--) {
+            int o = order[j];
+            order[j] = order[j - 1];
+            order[j - 1] = o;
+        }
+    for (int i = 0; i < nl; i++) {
+        double fq = fl[order[i]];
+        if (fq * (double)n / fs < 2.0) continue; /* fewer than two periods: nothing to average */
+        if ((st = spall_synchronous_remove(y, n, fs, fq, y))) goto done;
+    }
+    if (removed) {
+        double e1 = 0.0;
+        for (size_t i = 0; i < n; i++) e1 += y[i] * y[i];
+        *removed = e0 > 0.0 ? 1.0 - e1 / e0 : 0.0;
+    }
+done:
+    free(t);
+    spall_plan_destroy_locked(p);
+    fftw_free(buf);
+    fftw_free(X);
+    free(P);
+    return st;
+}
