@@ -107,6 +107,17 @@ typedef struct spall_report_plot {
     size_t nlines;                  /* lines per group (0 = none)                      */
     const double *line_f, *line_a;  /* [ngroups * nlines]; line_f 0 = no line          */
     const char *line_label;         /* the amplitude's label with unit                 */
+    /* and each group's amplitude spectrum, drawn on a click as an interactive lines plot
+     * (zoom, readout, log toggle): spec_n[g] bins from 0 Hz at spacing spec_df[g] Hz in
+     * spec + spec_off[g] (spec_n[g] = 0: none). The page keeps at most
+     * SPALL_REPORT_SPECTRUM_BUDGET values of all groups together: above that, a long
+     * spectrum is reduced to the minimum and maximum of each run of adjacent bins (one
+     * per column of the page's budget share, at least 64 columns). */
+    const size_t *spec_n;   /* [ngroups] or NULL                                */
+    const double *spec_df;  /* [ngroups]                                        */
+    const size_t *spec_off; /* [ngroups]                                        */
+    const float *spec;      /* the bins of every group                          */
+    const char *spec_label; /* the amplitude's label with unit                  */
     /* BANDS: row r holds nbands[r] bands of width fmax / nbands[r], at level levels[r] */
     size_t nrows;
     const size_t *nbands;
@@ -114,6 +125,10 @@ typedef struct spall_report_plot {
     const double *levels;
     double fmax; /* Hz */
 } spall_report_plot;
+
+/* Values of the sweep spectra a page embeds at most (spall_report_plot.spec_n): float32 in
+ * base64, about 5.3 bytes each, so about 2.8 MB of page. */
+#define SPALL_REPORT_SPECTRUM_BUDGET ((size_t)1 << 19)
 
 /* Make the figure added last interactive: the page draws p with the vendored uPlot
  * library (embedded into the page, no network) and keeps the figure's PNG/SVG for print
@@ -127,6 +142,11 @@ SPALL_API spall_status spall_report_plot_encode(const spall_report_plot *p, char
 
 /* spall_report_figure_plot with p already encoded by spall_report_plot_encode (copied). */
 SPALL_API spall_status spall_report_figure_plot_encoded(spall_report *r, const char *json);
+
+/* on = 0: the page gets no <script> at all (`--no-js`): the figures are the static
+ * pictures, plots given with spall_report_figure_plot are left out, and <body> carries no
+ * image-load check. Default on. */
+SPALL_API void spall_report_set_scripts(spall_report *r, int on);
 
 /* A note of the given kind. */
 SPALL_API spall_status spall_report_note(spall_report *r, spall_report_note_kind kind,

@@ -7,7 +7,8 @@
  * first axis varies slowest). For every point it simulates with the case's protocol
  * (N_t periods, the first N_q discarded, or durations), and keeps the Poincare points of
  * one section (the state and every model output at those instants), RMS and peak-to-peak
- * of every output, the strongest spectral lines of one output, the motion type
+ * of every output, the amplitude spectrum of one output (a bounded number of bins,
+ * SPALL_SWEEP_SPECTRUM_BINS) and its strongest lines, the motion type
  * (period-n, quasi-periodic, chaotic) and, on request, the largest Lyapunov exponent
  * (Benettin, on the model's own ODE).
  *
@@ -43,6 +44,13 @@ extern "C" {
 #define SPALL_SWEEP_MAX_AXES 4          /* --param flags per sweep                 */
 #define SPALL_SWEEP_MAX_FREQS 8         /* spectral lines kept per point           */
 #define SPALL_SWEEP_MAX_POINTS 10000000 /* grid points per sweep (sanity bound) */
+/* The amplitude spectrum kept per point (of the --freq-output output, the spectrum its
+ * lines come from): from 0 Hz up to SPALL_SWEEP_SPECTRUM_ORDERS times the frequency of
+ * the Poincare section (capped at the Nyquist frequency), in at most
+ * SPALL_SWEEP_SPECTRUM_BINS bins; a longer range keeps the largest of each run of
+ * adjacent bins (peaks keep their height; the bin spacing grows by the run length). */
+#define SPALL_SWEEP_SPECTRUM_BINS 2048
+#define SPALL_SWEEP_SPECTRUM_ORDERS 32
 
 /* One axis of the grid: a case key and its values. */
 typedef struct spall_sweep_axis {
@@ -120,6 +128,9 @@ typedef struct spall_sweep_point {
     double *y_final;       /* owned, n_state: state at t_final (continuation)        */
     double t_final;        /* s                                                      */
     long steps, rhs_calls; /* integrator work                                        */
+    size_t n_spec;         /* bins of the kept amplitude spectrum (0 = none)           */
+    double spec_df;        /* Hz: its bin spacing (bin k at k spec_df)                 */
+    float *spec;           /* owned, n_spec: amplitude, unit of --freq-output          */
 } spall_sweep_point;
 
 /* Free a point's arrays (safe on a zeroed point). */
@@ -178,6 +189,10 @@ typedef struct spall_sweep_summary {
     char freq_output[32];    /* the output they are of                                  */
     char freq_unit[16];      /* its unit                                                */
     double *freq, *amp;      /* owned, n_rows x n_freqs: Hz and amplitude (0 = none)    */
+    size_t *spec_n;          /* owned, n_rows: bins of each row's kept spectrum (0 none) */
+    double *spec_df;         /* owned, n_rows: their spacing, Hz                         */
+    size_t *spec_off;        /* owned, n_rows: where row r's bins start in spec          */
+    float *spec;             /* owned: every row's bins, one after the other             */
 } spall_sweep_summary;
 
 /* Assemble dir's tables (sweep.*, bifurcation.*, summary.json) from its manifest and

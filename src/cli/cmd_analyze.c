@@ -62,13 +62,14 @@ int cmd_analyze(int argc, char **argv)
 {
     const char *input = NULL, *channel = NULL, *out = "spall-analysis", *bearing_name = NULL;
     double fs = NAN, rpm = NAN, tol_pct = NAN, band_lo = NAN, band_hi = NAN, floor_db = NAN;
-    int force = 0, no_plots = 0, json = 0, quiet = 0, no_prewhiten = 0;
+    int force = 0, no_plots = 0, no_js = 0, json = 0, quiet = 0, no_prewhiten = 0;
     unsigned methods = 0;
     spall_status st;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (cli_is(a, "--force")) { force = 1; continue; }
         if (cli_is(a, "--no-plots")) { no_plots = 1; continue; }
+        if (cli_is(a, "--no-js")) { no_js = 1; continue; }
         if (cli_is(a, "--json")) { json = 1; continue; }
         if (cli_is(a, "--quiet") || cli_is(a, "-q")) { quiet = 1; continue; }
         if (cli_is(a, "--no-prewhiten")) { no_prewhiten = 1; continue; }
@@ -231,6 +232,7 @@ int cmd_analyze(int argc, char **argv)
     memset(&F, 0, sizeof F);
     F.dir = out;
     F.od = d;
+    F.no_js = no_js;
     F.formats = SPALL_PLOT_PNG | SPALL_PLOT_SVG;
     const char *unit = rec->unit[0] ? rec->unit : "1";
     if (!no_plots) {

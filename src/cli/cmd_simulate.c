@@ -59,7 +59,7 @@ static void progress(double t, double t_end, void *user)
 int cmd_simulate(int argc, char **argv)
 {
     const char *case_path = NULL, *out = "spall-out";
-    int force = 0, no_plots = 0, json = 0, quiet = 0;
+    int force = 0, no_plots = 0, no_js = 0, json = 0, quiet = 0;
     spall_case *c = calloc(1, sizeof *c);
     if (!c) return cli_fail("simulate", SPALL_ERROR(SPALL_ENOMEM, "out of memory"));
     char **sets = calloc((size_t)argc + 1, sizeof *sets);
@@ -69,6 +69,7 @@ int cmd_simulate(int argc, char **argv)
         const char *a = argv[i];
         if (cli_is(a, "--force")) force = 1;
         else if (cli_is(a, "--no-plots")) no_plots = 1;
+        else if (cli_is(a, "--no-js")) no_js = 1;
         else if (cli_is(a, "--json")) json = 1;
         else if (cli_is(a, "--quiet") || cli_is(a, "-q")) quiet = 1;
         else if (cli_is(a, "--out") || cli_is(a, "-o") || cli_is(a, "--set")) {
@@ -105,6 +106,7 @@ int cmd_simulate(int argc, char **argv)
     ro.out_dir = out;
     ro.force = force;
     ro.plots = !no_plots;
+    ro.no_js = no_js;
     ro.quiet = quiet;
     ro.json = json;
     char label[1024];

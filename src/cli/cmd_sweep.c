@@ -133,7 +133,8 @@ int cmd_sweep(int argc, char **argv)
              computed, now_s() - ps.t_start, a.o.threads, a.o.shard_index, a.o.shard_count);
     st = spall_sweep_assemble(a.out, extra, &s);
     if (!st && a.plots)
-        st = spall_sweep_figures(a.out, &s, a.case_path ? a.case_path : "built-in case");
+        st = spall_sweep_figures_ex(a.out, &s, a.case_path ? a.case_path : "built-in case",
+                                    !a.no_js);
     if (st) {
         int rc = cli_fail("sweep", st);
         spall_sweep_summary_free(&s);
@@ -156,7 +157,7 @@ int cmd_sweep(int argc, char **argv)
 int cmd_merge(int argc, char **argv)
 {
     const char *out = NULL;
-    int force = 0, plots = 1, quiet = 0;
+    int force = 0, plots = 1, quiet = 0, no_js = 0;
     const char **dirs = calloc((size_t)argc + 1, sizeof *dirs);
     size_t nd = 0;
     if (!dirs) return cli_fail("merge", SPALL_ERROR(SPALL_ENOMEM, "out of memory"));
@@ -164,10 +165,12 @@ int cmd_merge(int argc, char **argv)
         const char *f = argv[i];
         if (cli_is(f, "--help") || cli_is(f, "-h")) {
             fputs(
-                "usage: spall merge DIR1 DIR2 ... --out DIR [--force] [--no-plots] [--quiet]\n\n"
+                "usage: spall merge DIR1 DIR2 ... --out DIR [--force] [--no-plots] [--no-js]\n"
+                "                   [--quiet]\n\n"
                 "Combines the shard folders of one sweep (spall sweep --shard I/N, or MPI ranks)\n"
                 "into DIR: the manifests must carry the same hash; the point records are copied\n"
-                "and the tables assembled exactly as one run would (byte-identical CSV).\n",
+                "and the tables assembled exactly as one run would (byte-identical CSV).\n"
+                "--no-js writes report.html with the static figures only (no script).\n",
                 stdout);
             free(dirs);
             return 0;
@@ -183,6 +186,8 @@ int cmd_merge(int argc, char **argv)
             force = 1;
         else if (cli_is(f, "--no-plots"))
             plots = 0;
+        else if (cli_is(f, "--no-js"))
+            no_js = 1;
         else if (cli_is(f, "--quiet") || cli_is(f, "-q"))
             quiet = 1;
         else if (f[0] == '-' && f[1]) {
@@ -198,7 +203,7 @@ int cmd_merge(int argc, char **argv)
     spall_sweep_summary s;
     memset(&s, 0, sizeof s);
     spall_status st = spall_sweep_merge(dirs, nd, out, force, &s);
-    if (!st && plots) st = spall_sweep_figures(out, &s, "merged shards");
+    if (!st && plots) st = spall_sweep_figures_ex(out, &s, "merged shards", !no_js);
     free(dirs);
     if (st) {
         spall_sweep_summary_free(&s);

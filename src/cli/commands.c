@@ -72,25 +72,27 @@ const cli_command cli_commands[] = {
      cmd_case},
     {"simulate", "simulate a case: time series, summary.json, plots, report.html",
      "usage: spall simulate [CASE.ini] [--set section.key=value ...] [--out DIR] [--force]\n"
-     "                      [--no-plots] [--json] [--quiet]\n\n"
+     "                      [--no-plots] [--no-js] [--json] [--quiet]\n\n"
      "Simulates the case (with no CASE, the built-in default: seed 000's SKF 6002 at 12000 rpm\n"
      "with a 1 mm outer-race defect) and writes into DIR (default spall-out):\n"
      "  timeseries.csv, timeseries.mat   every model output on the sample grid (names, units)\n"
      "  poincare_<section>.csv           Poincare points of each section (ballpass, shaft, ...)\n"
      "  summary.json                     case echo, frequencies, counters, statistics, Poincare\n"
      "                                   points, motion type, analysis (written last)\n"
-     "  *.png, *.svg, report.html        figures and the one-page report (unless --no-plots)\n\n"
+     "  *.png, *.svg, report.html        figures and the one-page report (unless --no-plots);\n"
+     "                                   its plots are interactive (zoom, readout, fault-\n"
+     "                                   frequency layers); --no-js: static figures, no script\n\n"
      "An existing non-empty DIR is refused unless --force. Bad input is reported before any\n"
      "file is written (exit 2); a run that fails leaves no files (exit 1). SIGINT/SIGTERM stop\n"
      "cleanly with a result marked \"partial\": true (exit 1). --json prints summary.json.\n"
      "Keys: spall case --explain; format: docs/case-format.md.\n",
-     "--set=* --out|-o= --force --no-plots --json --quiet|-q",
+     "--set=* --out|-o= --force --no-plots --no-js --json --quiet|-q",
      cmd_simulate},
     {"analyze", "envelope analysis and fault diagnosis of a record",
      "usage: spall analyze INPUT --bearing NAME [--rpm N] [--fs HZ] [--channel VAR] [--out DIR]\n"
      "                     [--band LO:HI] [--tolerance PCT] [--no-prewhiten] [--force]\n"
      "                     [--method kurtogram,cpw,benchmark|all] [--floor DB]\n"
-     "                     [--no-plots] [--json] [--quiet]\n\n"
+     "                     [--no-plots] [--no-js] [--json] [--quiet]\n\n"
      "INPUT is CSV (column by name or number; a t/time column gives fs), WAV or any libsndfile\n"
      "format (channel number), a MATLAB .mat (variable such as X105_DE_time, or a struct field\n"
      "bearing.gs with the rate in bearing.sr), or a spall result folder (timeseries.csv; the\n"
@@ -115,8 +117,10 @@ const cli_command cli_commands[] = {
      "Writes spectrum.csv, envelope_spectrum.csv, kurtogram.csv, figures, report.html and\n"
      "summary.json (keys: input, bearing, frequencies, analysis{statistics, demodulation_band,\n"
      "methods[...], diagnosis{verdict, fault, confident, evidence, ranked[{level, p_family,\n"
-     "modulation_depth, clear_in, weak_in, periodic, ...}]}}) into DIR (default spall-analysis).\n",
-     "--bearing= --rpm= --fs= --channel= --out|-o= --band= --tolerance= --method= --floor= --no-prewhiten --force --no-plots --json --quiet|-q",
+     "modulation_depth, clear_in, weak_in, periodic, ...}]}}) into DIR (default spall-analysis).\n"
+     "report.html's spectra and kurtogram are interactive; --no-js writes it with the static\n"
+     "figures only (no script).\n",
+     "--bearing= --rpm= --fs= --channel= --out|-o= --band= --tolerance= --method= --floor= --no-prewhiten --force --no-plots --no-js --json --quiet|-q",
      cmd_analyze},
     {"plot", "re-render the figures and report.html of a result folder",
      "usage: spall plot DIR [--formats png,svg,pdf|all] [--no-js]\n\n"
@@ -127,14 +131,14 @@ const cli_command cli_commands[] = {
      "with PLplot (PNG and PDF through cairo, SVG with text as text). report.html shows the\n"
      "spectra, time histories, orbits, Poincare maps, kurtogram and bifurcation diagram as\n"
      "interactive plots (zoom, cursor readout, fault-frequency layers; uPlot, embedded);\n"
-     "--no-js writes it with the static figures only.\n",
+     "--no-js writes it with the static figures only (no script).\n",
      "--formats= --no-js",
      cmd_plot},
     {"sweep", "parameter sweeps: bifurcation diagrams, RMS, motion type; threads, resume, shards",
-     spall_sweep_usage, "--param=* --set=* --out|-o= --section= --freq-output= --freqs= --threads= --shard= --lyapunov-periods= --continuation --lyapunov --resume --force --no-plots --quiet|-q",
+     spall_sweep_usage, "--param=* --set=* --out|-o= --section= --freq-output= --freqs= --threads= --shard= --lyapunov-periods= --continuation --lyapunov --resume --force --no-plots --no-js --quiet|-q",
      cmd_sweep},
     {"merge", "merge the shard folders of one sweep into one result",
-     "usage: spall merge DIR1 DIR2 ... --out DIR [--force] [--no-plots] [--quiet]\n", "--out|-o= --force --no-plots --quiet|-q",
+     "usage: spall merge DIR1 DIR2 ... --out DIR [--force] [--no-plots] [--no-js] [--quiet]\n", "--out|-o= --force --no-plots --no-js --quiet|-q",
      cmd_merge},
 };
 

@@ -691,6 +691,7 @@ spall_status cli_report_from_summary(const char *dir, const cJSON *s, cli_figs *
         figs_release(F);
         return st;
     }
+    if (F->no_js) spall_report_set_scripts(r, 0);
     if (cJSON_IsTrue(jget(s, "partial")))
         spall_report_note(r, SPALL_NOTE_WARNING, "PARTIAL RESULT: the run was interrupted before its end.");
     if (in) {

@@ -452,6 +452,7 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
     memset(&F, 0, sizeof F);
     F.dir = o->out_dir;
     F.od = d;
+    F.no_js = o->no_js;
     F.formats = SPALL_PLOT_PNG | SPALL_PLOT_SVG;
     if (o->plots) run_figures(&F, &m, &r, &ss, c, &b);
     if (F.fatal) {

@@ -9,6 +9,7 @@ typedef struct run_output_opts {
     const char *case_label;  /* what to call the case in the report    */
     int force;               /* overwrite an existing folder           */
     int plots;               /* write plots and report.html            */
+    int no_js;               /* report.html without scripts (--no-js)  */
     int quiet;               /* no summary on stdout                   */
     int json;                /* print summary.json on stdout           */
     volatile int *stop_flag; /* set by SIGINT/SIGTERM                  */

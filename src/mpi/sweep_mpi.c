@@ -97,7 +97,8 @@ int main(int argc, char **argv)
         snprintf(extra, sizeof extra, "{\"mpi_ranks\": %d, \"computed_points\": %llu}", size, all);
         st = spall_sweep_assemble(a.out, extra, &s);
         if (!st && a.plots)
-            st = spall_sweep_figures(a.out, &s, a.case_path ? a.case_path : "built-in case");
+            st = spall_sweep_figures_ex(a.out, &s, a.case_path ? a.case_path : "built-in case",
+                                        !a.no_js);
         if (st) {
             fprintf(stderr, "spall-sweep-mpi: error: %s\n", spall_last_error());
             rc = spall_status_exit_code(st);

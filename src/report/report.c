@@ -8,7 +8,8 @@
  * loaded (data-images="ok", data-images-loaded="k/n"), which tests read back through
  * headless Chromium. A figure with a plot (spall_report_figure_plot) also gets its data as
  * JSON with float32 base64 arrays; a page with any plot then inlines uPlot (with its MIT
- * licence) and src/report/viewer.js, which draw the plots above the static pictures. */
+ * licence) and src/report/viewer.js, which draw the plots above the static pictures. A page
+ * without scripts (spall_report_set_scripts, --no-js) has no <script> element at all. */
 #include "spall/report.h"
 
 #include <errno.h>
@@ -172,6 +173,7 @@ struct spall_report {
     report_fig *figs; /* owned */
     size_t nfigs, capfigs;
     int in_section, in_kv;
+    int no_scripts; /* spall_report_set_scripts(r, 0): no <script> in the page */
 };
 
 static char *dupstr(const char *s)
@@ -212,6 +214,11 @@ void spall_report_free(spall_report *r)
     }
     free(r->figs);
     free(r);
+}
+
+void spall_report_set_scripts(spall_report *r, int on)
+{
+    if (r) r->no_scripts = !on;
 }
 
 static spall_status status_of(const spall_report *r, const char *what)
@@ -473,6 +480,87 @@ static double get_size(const void *p, size_t i)
     return (double)((const size_t *)p)[i];
 }
 
+static double get_flt(const void *p, size_t i)
+{
+    return (double)((const float *)p)[i];
+}
+
+/* A JSON array of n numbers read by get. */
+static void sb_jarr(sbuf *b, size_t n, double (*get)(const void *, size_t), const void *src)
+{
+    sb_puts(b, "[");
+    for (size_t i = 0; i < n; i++) {
+        if (i) sb_puts(b, ",");
+        sb_jnum(b, get(src, i));
+    }
+    sb_puts(b, "]");
+}
+
+/* The sweep spectra of a points plot (spec_*): all groups' values as one float32 base64
+ * string. Within SPALL_REPORT_SPECTRUM_BUDGET values in all, every bin; beyond it, each
+ * group longer than 2 cols bins becomes cols columns of w adjacent bins, each written as
+ * its minimum and maximum in the order they occur (the viewer puts them at the column's
+ * first and last bin), cols = budget / (2 ngroups), at least 64. */
+static void spectra_json(const spall_report_plot *p, sbuf *b)
+{
+    size_t total = 0, ng = p->ngroups;
+    for (size_t g = 0; g < ng; g++)
+        total += p->spec_n[g];
+    size_t cols = (size_t)-1;
+    if (total > SPALL_REPORT_SPECTRUM_BUDGET) {
+        cols = SPALL_REPORT_SPECTRUM_BUDGET / (2 * ng);
+        if (cols < 64) cols = 64;
+    }
+    size_t *w = calloc(ng ? ng : 1, sizeof *w), m = 0;
+    float *v = NULL;
+    if (!w) {
+        b->failed = 1;
+        return;
+    }
+    for (size_t g = 0; g < ng; g++) {
+        size_t n = p->spec_n[g];
+        w[g] = n > 2 * cols ? (n + cols - 1) / cols : 1;
+        m += w[g] > 1 ? 2 * ((n + w[g] - 1) / w[g]) : n;
+    }
+    v = malloc((m ? m : 1) * sizeof *v);
+    if (!v) {
+        free(w);
+        b->failed = 1;
+        return;
+    }
+    size_t k = 0;
+    for (size_t g = 0; g < ng; g++) {
+        const float *a = p->spec + p->spec_off[g];
+        size_t n = p->spec_n[g];
+        if (w[g] == 1) {
+            memcpy(v + k, a, n * sizeof *v);
+            k += n;
+            continue;
+        }
+        for (size_t c = 0; c * w[g] < n; c++) {
+            size_t i0 = c * w[g], i1 = i0 + w[g] < n ? i0 + w[g] : n, imn = i0, imx = i0;
+            for (size_t i = i0; i < i1; i++) {
+                if (a[i] < a[imn]) imn = i;
+                if (a[i] > a[imx]) imx = i;
+            }
+            v[k++] = a[imn <= imx ? imn : imx];
+            v[k++] = a[imn <= imx ? imx : imn];
+        }
+    }
+    sb_puts(b, ",\"spec_label\":");
+    sb_jstr(b, p->spec_label ? p->spec_label : "amplitude");
+    sb_puts(b, ",\"spec_df\":");
+    sb_jarr(b, ng, get_dbl, p->spec_df);
+    sb_puts(b, ",\"spec_n\":");
+    sb_jarr(b, ng, get_size, p->spec_n);
+    sb_puts(b, ",\"spec_w\":");
+    sb_jarr(b, ng, get_size, w);
+    sb_puts(b, ",\"spec\":");
+    sb_f32_b64(b, k, get_flt, v);
+    free(v);
+    free(w);
+}
+
 /* The plot's JSON (read by src/report/viewer.js). Steps: check the fields the kind needs;
  * write labels and flags; write x as x0/dx when it is given as NULL or found uniform to
  * 1e-9 of its span (so bin frequencies stay exact), else as float32; then the series, the
@@ -507,6 +595,17 @@ static spall_status plot_json(const spall_report_plot *p, sbuf *b)
         if (p->group && p->nlines && (!p->line_f || !p->line_a))
             return SPALL_ERROR(SPALL_EINVAL, "report plot: nlines = %zu without line_f/line_a",
                                p->nlines);
+        if (p->group && p->spec_n) {
+            if (!p->spec_df || !p->spec_off)
+                return SPALL_ERROR(SPALL_EINVAL,
+                                   "report plot: spec_n given without spec_df and spec_off");
+            for (size_t g = 0; g < p->ngroups; g++)
+                if (p->spec_n[g] && (!p->spec || !(p->spec_df[g] > 0.0) || p->spec_n[g] < 2))
+                    return SPALL_ERROR(SPALL_EINVAL,
+                                       "report plot: spectrum of group %zu: %zu bins at %g Hz: "
+                                       "need spec set, >= 2 bins and a spacing > 0",
+                                       g, p->spec_n[g], p->spec_df[g]);
+        }
     } else {
         if (p->nrows < 1 || !p->nbands || !p->rows || !p->levels || !(p->fmax > 0.0))
             return SPALL_ERROR(SPALL_EINVAL,
@@ -614,6 +713,7 @@ static spall_status plot_json(const spall_report_plot *p, sbuf *b)
             sb_puts(b, ",\"line_label\":");
             sb_jstr(b, p->line_label ? p->line_label : "");
         }
+        if (p->spec_n) spectra_json(p, b);
     }
     sb_puts(b, "}");
     return SPALL_OK;
@@ -764,7 +864,8 @@ static int file_exists_near(const char *report_path, const char *rel)
     return stat(full, &st) == 0 && S_ISREG(st.st_mode);
 }
 
-static void render_figure(sbuf *b, const report_fig *f, size_t idx, const char *path)
+static void render_figure(sbuf *b, const report_fig *f, size_t idx, const char *path,
+                          int scripts)
 {
     static const struct {
         unsigned bit;
@@ -774,7 +875,7 @@ static void render_figure(sbuf *b, const report_fig *f, size_t idx, const char *
     char rel[4096];
     snprintf(rel, sizeof rel, "%s.%s", f->base, shown);
     sb_puts(b, "<figure>\n");
-    if (f->plot) {
+    if (f->plot && scripts) {
         /* the interactive plot (drawn by viewer.js from the JSON of script #spall-plot-idx);
          * the static picture stays below it for print and for pages without JavaScript */
         sb_printf(b, "<div class=\"iplot\" data-plot=\"%zu\"></div>\n", idx);
@@ -828,15 +929,16 @@ spall_status spall_report_write(const spall_report *r, const char *path)
     sb_esc(&b, r->title);
     sb_puts(&b, "</title>\n<style>\n");
     sb_puts(&b, page_css);
-    int live = 0;
-    for (size_t i = 0; i < r->nfigs; i++)
+    int live = 0, scripts = !r->no_scripts;
+    for (size_t i = 0; scripts && i < r->nfigs; i++)
         if (r->figs[i].plot) live++;
     if (live) {
         sb_add(&b, (const char *)spall_asset_uplot_css, spall_asset_uplot_css_len);
         sb_puts(&b, "\n");
         sb_add(&b, (const char *)spall_asset_viewer_css, spall_asset_viewer_css_len);
     }
-    sb_puts(&b, "</style>\n</head>\n<body data-images=\"pending\"");
+    sb_puts(&b, scripts ? "</style>\n</head>\n<body data-images=\"pending\""
+                        : "</style>\n</head>\n<body");
     if (live) sb_printf(&b, " data-plots=\"pending\" data-plots-expected=\"%d\"", live);
     sb_puts(&b, ">\n<header><h1>");
     sb_esc(&b, r->title);
@@ -862,7 +964,7 @@ spall_status spall_report_write(const spall_report *r, const char *path)
         char *end = NULL;
         unsigned long idx = strtoul(q + 1, &end, 10);
         if (end && *end == '\x01' && idx < r->nfigs)
-            render_figure(&b, &r->figs[idx], (size_t)idx, path);
+            render_figure(&b, &r->figs[idx], (size_t)idx, path, scripts);
         p = end && *end == '\x01' ? end + 1 : q + 1;
     }
     if (r->in_kv) sb_puts(&b, "</tbody></table>\n");
@@ -873,7 +975,7 @@ spall_status spall_report_write(const spall_report *r, const char *path)
         sb_puts(&b, "; the interactive plots are drawn by uPlot " SPALL_UPLOT_VERSION
                     " (MIT licence), inside this page");
     sb_puts(&b, ".</footer>\n");
-    sb_puts(&b, page_script);
+    if (scripts) sb_puts(&b, page_script);
     if (live) {
         /* uPlot (MIT licence, third_party/uplot/LICENSE, reproduced here as the licence
          * asks), then the viewer that builds the plots */

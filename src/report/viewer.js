@@ -9,8 +9,8 @@
  * and the largest sample within 6 pixels ("peak"); spectra get a log/linear toggle,
  * fault-frequency layers (harmonics, sidebands, tolerance band) and a draggable harmonic
  * cursor with a sideband cursor. Points (orbit, Poincare, bifurcation): drawn once per
- * pixel; a sweep's bifurcation diagram shows a clicked point's motion, Poincare section and
- * spectral lines. Bands (kurtogram): one rectangle per band, coloured by value.
+ * pixel; a sweep's bifurcation diagram shows a clicked point's motion, Poincare section,
+ * strongest lines and its amplitude spectrum (a lines plot like the others). Bands (kurtogram): one rectangle per band, coloured by value.
  *
  * State for tests: <body data-plots="ok|error" data-plots-rendered="k">, window.spallPlots
  * (one entry per plot: the uPlot instance, its spec, reset(), the readout element). */
@@ -132,9 +132,10 @@
       return;
     }
     var n = s.n;
-    P.y = s.y.map(f32);
+    // arrays come as float32 base64 from the page, or as typed arrays (a sweep point's spectrum)
+    P.y = s.y.map(function (a) { return typeof a === 'string' ? f32(a) : a; });
     if (s.x != null) {
-      P.x = f32(s.x);
+      P.x = typeof s.x === 'string' ? f32(s.x) : s.x;
     } else {
       P.x = new Float64Array(n);
       for (i = 0; i < n; i++) P.x[i] = s.x0 + i * s.dx;
@@ -652,7 +653,7 @@
   Plot.prototype.setupGroups = function () {
     var P = this, s = P.spec;
     P.panel = el('div', 'iplot-panel');
-    P.panel.appendChild(el('p', 'iplot-help', 'Click a point of the diagram: its sweep point\u2019s motion type, Poincar\u00e9 section and spectral lines appear here.'));
+    P.panel.appendChild(el('p', 'iplot-help', 'Click a point of the diagram: its sweep point\u2019s motion type, Poincar\u00e9 section, strongest lines and amplitude spectrum appear here.'));
     P.host.appendChild(P.panel);
     P.onClick = function (px, py) {
       var u = P.u, X = P.x, Y = P.y[P.active], n = X.length, best = -1, bd = 64;
@@ -664,8 +665,8 @@
       P.showGroup(P.group[best]);
     };
     P.showGroup = function (g) {
-      [P.sub1, P.sub2].forEach(function (q) { if (q && q.u) q.u.destroy(); });
-      P.sub1 = P.sub2 = null;
+      [P.sub1, P.sub2, P.sub3].forEach(function (q) { if (q && q.u) q.u.destroy(); });
+      P.sub1 = P.sub2 = P.sub3 = null;
       P.sel = g;
       P.u.redraw(false);
       P.panel.textContent = '';
@@ -697,12 +698,50 @@
           wrap.appendChild(b);
           P.sub2 = new Plot(b, {
             kind: 'points', stems: true, xlabel: 'frequency f (Hz)', ylabel: s.line_label || 'amplitude', n: fx.length,
-            note: 'the ' + (fx.length - 1) + ' strongest spectral line(s) the sweep keeps for this point (not the full spectrum)',
+            note: 'the ' + (fx.length - 1) + ' strongest spectral line(s) of this point',
             y: null, names: ['lines']
           }, { height: 300, width: half, raw: { x: fx, y: [fa] } });
         }
       }
+      var sp = P.spectrumOf(g);
+      if (sp) {
+        var c = el('div', 'iplot-subplot iplot-spectrum');
+        P.panel.appendChild(c);
+        P.sub3 = new Plot(c, sp, { height: 320, width: P.width });
+      }
     };
+  };
+
+  /* the amplitude spectrum kept for sweep point g, as a lines plot spec (or null): the
+   * page holds every point's bins in one float32 string (spec), spec_n[g] bins at spec_df[g]
+   * Hz each; with spec_w[g] > 1 each column of spec_w[g] bins is its minimum and maximum,
+   * placed at the column's first and last bin */
+  Plot.prototype.spectrumOf = function (g) {
+    var P = this, s = P.spec;
+    if (!s.spec || !s.spec_n || !(s.spec_n[g] >= 2)) return null;
+    if (!P.specAll) {
+      P.specAll = f32(s.spec);
+      P.specOff = [];
+      for (var q = 0, o = 0; q < s.spec_n.length; q++) {
+        P.specOff.push(o);
+        var w = s.spec_w[q], nb = s.spec_n[q];
+        o += w > 1 ? 2 * Math.ceil(nb / w) : nb;
+      }
+    }
+    var n = s.spec_n[g], df = s.spec_df[g], w = s.spec_w[g], m = w > 1 ? 2 * Math.ceil(n / w) : n;
+    var y = P.specAll.subarray(P.specOff[g], P.specOff[g] + m);
+    var spec = {
+      kind: 'lines', xlabel: 'frequency f (Hz)', ylabel: s.spec_label || 'amplitude', n: m, y: [y],
+      names: [s.spec_label || 'amplitude'], logy: true,
+      note: 'amplitude spectrum of this point: ' + n + ' bins of ' + fmt(df) + ' Hz up to ' + fmt((n - 1) * df) + ' Hz' +
+        (w > 1 ? ' (shown as the minimum and maximum of every ' + w + ' bins)' : '')
+    };
+    if (w > 1) {
+      var x = new Float64Array(m);
+      for (var c = 0; 2 * c < m; c++) { x[2 * c] = c * w * df; x[2 * c + 1] = Math.min(n - 1, (c + 1) * w - 1) * df; }
+      spec.x = x;
+    } else { spec.x0 = 0; spec.dx = df; }
+    return spec;
   };
 
   // a Plot from plain arrays (the click panel's sub-plots)

@@ -124,6 +124,10 @@ void spall_sweep_summary_free(spall_sweep_summary *s)
     free(s->bif_row);
     free(s->freq);
     free(s->amp);
+    free(s->spec_n);
+    free(s->spec_df);
+    free(s->spec_off);
+    free(s->spec);
     memset(s, 0, sizeof *s);
 }
 
@@ -204,9 +208,13 @@ spall_status spall_sweep_assemble(const char *dir, const char *extra_json, spall
     S.n_freqs = nf;
     S.freq = calloc(mf.n_total * (nf ? nf : 1), sizeof *S.freq);
     S.amp = calloc(mf.n_total * (nf ? nf : 1), sizeof *S.amp);
+    S.spec_n = calloc(mf.n_total, sizeof *S.spec_n);
+    S.spec_df = calloc(mf.n_total, sizeof *S.spec_df);
+    S.spec_off = calloc(mf.n_total, sizeof *S.spec_off);
+    size_t spec_len = 0, spec_cap = 0;
     row = calloc(64 + 2 * nf + 3 * no, sizeof *row);
     if (!S.output_name || !S.output_unit || !S.param0 || !S.direction || !S.rms || !S.motion ||
-        !S.period || !S.freq || !S.amp || !row) {
+        !S.period || !S.freq || !S.amp || !S.spec_n || !S.spec_df || !S.spec_off || !row) {
         st = SPALL_ERROR(SPALL_ENOMEM, "out of memory");
         goto fail;
     }
@@ -372,6 +380,27 @@ spall_status spall_sweep_assemble(const char *dir, const char *extra_json, spall
         for (size_t k = 0; k < nf && k < p.n_freqs; k++) {
             S.freq[r * nf + k] = p.freq[k];
             S.amp[r * nf + k] = p.amp[k];
+        }
+        S.spec_off[r] = spec_len;
+        if (p.n_spec && p.spec) {
+            if (spec_len + p.n_spec > spec_cap) {
+                size_t nc = spec_cap ? 2 * spec_cap : 4 * SPALL_SWEEP_SPECTRUM_BINS;
+                while (nc < spec_len + p.n_spec)
+                    nc *= 2;
+                float *q = realloc(S.spec, nc * sizeof *q);
+                if (!q) {
+                    st = SPALL_ERROR(SPALL_ENOMEM, "out of memory");
+                } else {
+                    S.spec = q;
+                    spec_cap = nc;
+                }
+            }
+            if (!st) {
+                memcpy(S.spec + spec_len, p.spec, p.n_spec * sizeof *p.spec);
+                S.spec_n[r] = p.n_spec;
+                S.spec_df[r] = p.spec_df;
+                spec_len += p.n_spec;
+            }
         }
         if (p.n_poincare) {
             size_t nb = S.n_bif + p.n_poincare;

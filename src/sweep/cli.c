@@ -17,7 +17,8 @@ const char spall_sweep_usage[] =
     "usage: spall sweep [CASE.ini] --param KEY=START:STOP:STEP | KEY=a,b,c [--param ...]\n"
     "                   --out DIR [--set section.key=value ...] [--continuation] [--lyapunov]\n"
     "                   [--lyapunov-periods N] [--section NAME] [--freq-output NAME] [--freqs N]\n"
-    "                   [--threads N] [--shard I/N] [--resume] [--force] [--no-plots] [--quiet]\n\n"
+    "                   [--threads N] [--shard I/N] [--resume] [--force] [--no-plots] [--no-js]\n"
+    "                   [--quiet]\n\n"
     "Runs the case (default: the built-in seed 000 case) at every point of the grid of --param\n"
     "values: KEY is any case key (spall case --explain), START:STOP:STEP a range with units on\n"
     "each part or on the last one only (operating.speed=7000rpm:16000rpm:50rpm, or\n"
@@ -40,7 +41,8 @@ const char spall_sweep_usage[] =
     "DIR: manifest.json, points/ (one record per point), sweep.csv/.mat (one row per point),\n"
     "bifurcation.csv/.mat (one row per Poincare point), summary.json (written last; \"partial\"\n"
     "marks missing points), bifurcation*.png/svg (x, y, vx, vy), rms.png/svg and report.html (unless\n"
-    "--no-plots). Ctrl-C/SIGTERM: no new point starts, the points in flight finish, the\n"
+    "--no-plots; its bifurcation diagram is interactive: a click on a point shows that point's\n"
+    "motion, Poincare section and amplitude spectrum; --no-js: static figures, no script). Ctrl-C/SIGTERM: no new point starts, the points in flight finish, the\n"
     "result is assembled and marked partial (exit 1); --resume completes it. Bad input is\n"
     "reported before any file is written (exit 2).\n";
 
@@ -159,6 +161,8 @@ spall_status spall_sweep_cli_parse(int argc, char **argv, spall_sweep_cli *a)
             a->force = 1;
         else if (is(flag, "--no-plots"))
             a->plots = 0;
+        else if (is(flag, "--no-js"))
+            a->no_js = 1;
         else if (is(flag, "--quiet") || is(flag, "-q"))
             a->quiet = 1;
         else if (f[0] == '-' && f[1])
@@ -219,8 +223,8 @@ static void motion_label(int motion, size_t period, char *buf, size_t n)
 /* The interactive bifurcation diagram of report.html: every Poincare point of the first
  * four outputs against the first axis (one output shown at a time), each tagged with its
  * sweep point, whose label (axis value, motion type, direction), section (output 1
- * against output 2) and strongest spectral lines the page shows on a click. A failure
- * leaves the static figure alone. */
+ * against output 2), strongest spectral lines and kept amplitude spectrum the page shows
+ * on a click. A failure leaves the static figure alone. */
 static void bifurcation_plot(spall_report *rep, const spall_sweep_summary *s, const char *xl)
 {
     if (!s->bif_row || s->n_bif < 2 || s->n_rows < 1) return;
@@ -278,6 +282,13 @@ static void bifurcation_plot(spall_report *rep, const spall_sweep_summary *s, co
     p.line_f = s->freq;
     p.line_a = s->amp;
     p.line_label = ll;
+    if (s->spec_n && s->spec) {
+        p.spec_n = s->spec_n;
+        p.spec_df = s->spec_df;
+        p.spec_off = s->spec_off;
+        p.spec = s->spec;
+        p.spec_label = ll;
+    }
     spall_report_figure_plot(rep, &p);
 done:
     free(blk);
@@ -421,6 +432,7 @@ static spall_status sweep_figures(const char *dir, const spall_sweep_summary *s,
     snprintf(tl, sizeof tl, "spall sweep%s%s", title ? ": " : "", title ? title : "");
     st = spall_report_create(tl, &rep);
     if (st) return st;
+    if (!interactive) spall_report_set_scripts(rep, 0);
     spall_report_section(rep, "Sweep");
     for (size_t a = 0; a < s->n_axes; a++) {
         char k[32];

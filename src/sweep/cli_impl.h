@@ -12,7 +12,7 @@ typedef struct spall_sweep_cli {
     spall_sweep_axis axes[SPALL_SWEEP_MAX_AXES];
     spall_sweep_opts o; /* o.axes points into axes                         */
     const char *out;    /* --out DIR                                      */
-    int resume, force, plots, quiet, help;
+    int resume, force, plots, no_js, quiet, help;
 } spall_sweep_cli;
 
 /* Parse the arguments argv[1..argc-1] of `spall sweep`; errors are input errors with

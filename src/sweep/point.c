@@ -6,8 +6,10 @@
  * (continuation) or the model's initial state, with the transient of the case (seed
  * 000: N_t = 500 periods, N_q = 450 discarded); a sink keeps the steady-state samples
  * of one output for its spectrum; 4. the outputs at the Poincare instants of the chosen
- * section (exact states, see sim.h); 5. the strongest spectral lines (Hann window,
- * spall_spectrum_amplitude, local maxima refined by a parabola through three bins);
+ * section (exact states, see sim.h); 5. the amplitude spectrum (Hann window,
+ * spall_spectrum_amplitude): its strongest lines (local maxima refined by a parabola
+ * through three bins) and its bins up to SPALL_SWEEP_SPECTRUM_ORDERS x the section
+ * frequency, at most SPALL_SWEEP_SPECTRUM_BINS (keep_spectrum);
  * 6. optionally the largest Lyapunov exponent by Benettin's method on the model's ODE,
  * from the final state, renormalised once per section period; 7. the motion type from
  * the Poincare points (spall_motion_classify). Every step is deterministic and depends
@@ -103,6 +105,34 @@ static void top_lines(const double *amp, size_t nb, double df, size_t n_lines, d
         a_out[i] = b;
     }
     *n_found = nf;
+}
+
+/* The spectrum kept with a point: bins 0 .. up to SPALL_SWEEP_SPECTRUM_ORDERS / T (T the
+ * section period; all nb bins when that is beyond them), and when more than
+ * SPALL_SWEEP_SPECTRUM_BINS, the largest of each run of g adjacent bins, g the smallest
+ * run length that fits (bin j then stands for raw bins j g .. j g + g - 1, at j g df). */
+static spall_status keep_spectrum(const double *amp, size_t nb, double df, double T,
+                                  spall_sweep_point *p)
+{
+    size_t n = nb;
+    if (T > 0.0 && df > 0.0) {
+        double k = floor(SPALL_SWEEP_SPECTRUM_ORDERS / (T * df) + 1e-9) + 1.0;
+        if (k < (double)n) n = k < 2.0 ? 2 : (size_t)k;
+    }
+    if (n > nb) n = nb;
+    size_t g = (n + SPALL_SWEEP_SPECTRUM_BINS - 1) / SPALL_SWEEP_SPECTRUM_BINS;
+    size_t m = (n + g - 1) / g;
+    p->spec = malloc(m * sizeof *p->spec);
+    if (!p->spec) return SPALL_ERROR(SPALL_ENOMEM, "sweep: out of memory");
+    for (size_t j = 0; j < m; j++) {
+        double v = amp[j * g];
+        for (size_t i = j * g + 1; i < (j + 1) * g && i < n; i++)
+            if (amp[i] > v) v = amp[i];
+        p->spec[j] = (float)v;
+    }
+    p->n_spec = m;
+    p->spec_df = (double)g * df;
+    return SPALL_OK;
 }
 
 /* Index of the section named name in the options (the first when name is ""), or -1. */
@@ -298,8 +328,9 @@ spall_status spall_sweep_point_run(const spall_case *base, const spall_sweep_opt
             goto done;
         }
     }
-    /* spectral lines of the chosen output */
-    if (ks.n >= 16 && o->n_freqs > 0) {
+    /* the amplitude spectrum of the chosen output: its strongest lines, and the bins
+     * kept with the point (keep_spectrum) */
+    if (ks.n >= 16) {
         st = spall_spectrum_create(ks.n, "hann", &sp);
         if (st) goto done;
         size_t nb = spall_spectrum_bins(sp);
@@ -311,7 +342,9 @@ spall_status spall_sweep_point_run(const spall_case *base, const spall_sweep_opt
         st = spall_spectrum_amplitude(sp, ks.x, amp);
         if (st) goto done;
         double df = 1.0 / (s.so.dt_out * (double)ks.n);
-        top_lines(amp, nb, df, o->n_freqs, p->freq, p->amp, &p->n_freqs);
+        if (o->n_freqs > 0) top_lines(amp, nb, df, o->n_freqs, p->freq, p->amp, &p->n_freqs);
+        st = keep_spectrum(amp, nb, df, s.so.section_period[s.sec], p);
+        if (st) goto done;
     }
     /* largest Lyapunov exponent (Benettin) from the final state */
     double T = s.so.section_period[s.sec];

@@ -1,7 +1,8 @@
 /* spall: sweep point records and the manifest.
  *
  * A point record (DIR/points/pNNNNNNNN.bin) is a small binary file: the magic
- * "SPALLSW1", the point's integers and doubles in native byte order (records are read
+ * "SPALLSW2", the point's integers and doubles in native byte order, its kept spectrum
+ * as float32 (at most SPALL_SWEEP_SPECTRUM_BINS values) (records are read
  * back by the machine family that wrote them; the tables are the portable result), and
  * an FNV-1a 64 checksum of everything before it. It is written under a temporary name
  * and renamed, so a killed sweep leaves either a complete record or none; a record that
@@ -22,7 +23,10 @@
 #include "spall/setup.h"
 #include "sweep/sweep_impl.h"
 
-static const char magic[8] = {'S', 'P', 'A', 'L', 'L', 'S', 'W', '1'};
+/* "SPALLSW2" records carry the kept spectrum (after the Poincare points); "SPALLSW1"
+ * records (spall before the spectrum was kept) are still read, with no spectrum. */
+static const char magic[8] = {'S', 'P', 'A', 'L', 'L', 'S', 'W', '2'};
+static const char magic_v1[8] = {'S', 'P', 'A', 'L', 'L', 'S', 'W', '1'};
 
 uint64_t spall_sweep_fnv(uint64_t h, const void *data, size_t len)
 {
@@ -152,6 +156,10 @@ spall_status spall_sweep_record_encode(const spall_sweep_point *p, unsigned char
         put_f64(&b, p->freq, p->n_freqs);
         put_f64(&b, p->amp, p->n_freqs);
         put_f64(&b, p->poincare, p->n_poincare * p->n_outputs);
+        size_t ns = p->spec ? p->n_spec : 0;
+        put_u64(&b, ns);
+        put_f64(&b, &p->spec_df, 1);
+        if (ns) put(&b, p->spec, ns * sizeof *p->spec);
     }
     put_f64(&b, p->y_final, p->y_final ? p->n_state : 0);
     uint64_t h = spall_sweep_fnv(SPALL_FNV_INIT, b.p, b.n);
@@ -249,7 +257,8 @@ spall_status spall_sweep_record_read(const char *path, uint64_t index, spall_swe
     fclose(f);
     spall_status st = SPALL_OK;
     uint64_t h = 0;
-    if (n < sizeof magic + 8 || memcmp(buf, magic, sizeof magic) != 0) {
+    int v1 = n >= sizeof magic + 8 && memcmp(buf, magic_v1, sizeof magic_v1) == 0;
+    if (n < sizeof magic + 8 || (!v1 && memcmp(buf, magic, sizeof magic) != 0)) {
         st = SPALL_EFORMAT;
         goto done;
     }
@@ -301,6 +310,21 @@ spall_status spall_sweep_record_read(const char *path, uint64_t index, spall_swe
             b.bad = 1;
         else
             p->poincare = get_f64(&b, p->n_poincare * p->n_outputs);
+        if (!v1) {
+            uint64_t ns = get_u64(&b);
+            get(&b, &p->spec_df, sizeof p->spec_df);
+            if (ns > SPALL_SWEEP_SPECTRUM_BINS || ns * sizeof(float) > b.n - b.at)
+                b.bad = 1;
+            else if (ns) {
+                p->spec = malloc((size_t)ns * sizeof *p->spec);
+                if (!p->spec)
+                    b.bad = 1;
+                else {
+                    get(&b, p->spec, (size_t)ns * sizeof *p->spec);
+                    p->n_spec = (size_t)ns;
+                }
+            }
+        }
     }
     if (b.at < b.n) p->y_final = get_f64(&b, p->n_state);
     if (b.bad || b.at != b.n) st = SPALL_EFORMAT;
@@ -318,7 +342,10 @@ void spall_sweep_point_free(spall_sweep_point *p)
     free(p->mean);
     free(p->poincare);
     free(p->y_final);
+    free(p->spec);
     p->rms = p->p2p = p->mean = p->poincare = p->y_final = NULL;
+    p->spec = NULL;
+    p->n_spec = 0;
 }
 
 /* ---------------------------------------------------------------- manifest */

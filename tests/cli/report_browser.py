@@ -13,7 +13,11 @@ the network switched off, and check the interactive plots like a user would:
   * dragging the harmonic cursor's 2nd line to 2 x BPFO sets its fundamental to BPFO;
   * the log/linear toggle switches the y scale's distribution;
   * a sweep report: the bifurcation diagram zooms, and a click on a point shows that
-    point's motion label, its Poincare section and its spectral lines;
+    point's motion label, its Poincare section, its spectral lines and its amplitude
+    spectrum, an interactive lines plot whose bin count is SPALL_SWEEP_SPECTRUM_ORDERS x
+    the steady-state periods + 1 (from manifest.json's case) and whose readout peak at the
+    point's strongest line (sweep.csv f1_hz) is within one bin of it; the spectrum zooms,
+    its log/linear toggle works and a double-click resets it;
   * print media and a page without JavaScript show the static PNG figures instead;
   * --perf: a 2^20-point spectrum and a 181 x 500-point bifurcation diagram pan in under
     PAN_MS per step.
@@ -182,7 +186,7 @@ def main():
         shots = os.environ.get('SPALL_SCREENSHOTS')  # for a person: one PNG per plot
         screenshots(b, shots, len(ink), 'plot')
         if sweep:
-            sweep_checks(b, S)
+            sweep_checks(b, S, summary)
         else:
             spectrum_checks(b, S)
         screenshots(b, shots, len(ink), 'after')
@@ -488,7 +492,7 @@ def perf_checks(b):
     check('181 x 500-point pan step median %.2f ms < %.0f ms' % (r['pan2'], PAN_MS), r['pan2'] < PAN_MS)
 
 
-def sweep_checks(b, S):
+def sweep_checks(b, S, summary_path):
     k = find_plot(b, 'Poincare points of')
     check('the bifurcation diagram is interactive (plot index %s)' % k, k is not None and k >= 0)
     if k is None or k < 0:
@@ -534,8 +538,9 @@ def sweep_checks(b, S):
         var d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data, k = 0;
         for (var i = 0; i < d.length; i += 4) if (d[i + 3] > 0 && d[i + 2] > 80 && d[i] < 60) k++;
         return k; })''' % k)
-    check('the panel draws its Poincare section and spectral lines (series-coloured pixels per canvas: %s)' % sub,
-          len(sub) == 2 and all(v > 20 for v in sub))
+    check('the panel draws its Poincare section, spectral lines and spectrum (series-coloured pixels per canvas, 3 canvases expected: %s)' % sub,
+          len(sub) == 3 and all(v > 20 for v in sub))
+    spectrum_panel_checks(b, k, grp, os.path.dirname(os.path.abspath(summary_path)))
     # a second click, on the first sweep point, replaces the panel
     gx, gy = b.eval('''(function () { var p = spallPlots[%d];
         for (var i = 0; i < p.x.length; i++) if (p.group[i] === 0) return [p.x[i], p.y[0][i]]; })()''' % k)
@@ -546,8 +551,92 @@ def sweep_checks(b, S):
     time.sleep(0.3)
     shown = b.eval('spallPlots[%d].panel.dataset.group' % k)
     n2 = b.eval('spallPlots[%d].panel.querySelectorAll("canvas").length' % k)
-    check('a second click shows the first sweep point instead (group %s, %d canvases)' % (shown, n2),
-          shown == '0' and n2 == 2)
+    check('a second click shows the first sweep point instead (group %s, %d canvases, expected 3)' % (shown, n2),
+          shown == '0' and n2 == 3)
+
+SPECTRUM_ORDERS = 32  # SPALL_SWEEP_SPECTRUM_ORDERS (include/spall/sweep.h)
+
+
+def spectrum_panel_checks(b, k, grp, folder):
+    """The clicked point's spectrum: its size and peak against what the sweep folder says."""
+    import csv
+    import re
+    man = json.load(open(os.path.join(folder, 'manifest.json')))
+
+    def key(name):
+        m = re.search(r'^%s = ([0-9.eE+-]+)' % name, man['case'], re.M)
+        return float(m.group(1)) if m else None
+    periods, transient = key('periods'), key('transient_periods')
+    rows = list(csv.DictReader(open(os.path.join(folder, 'sweep.csv'))))
+    f1 = float(rows[grp]['f1_hz [Hz]'])
+    ref = 'spallPlots[%d].sub3' % k
+    have = b.eval('!!(%s && %s.u)' % (ref, ref))
+    check('the clicked point has an interactive spectrum plot (expected true, got %s)' % have, have is True)
+    if not have:
+        return
+    n, df, kind = b.eval('[%s.x.length, %s.spec.dx, %s.kind]' % (ref, ref, ref))
+    expected = int(round(SPECTRUM_ORDERS * (periods - transient))) + 1
+    print('spectrum of group %d: %d bins of %.6g Hz; strongest line (sweep.csv) %.6g Hz' % (grp, n, df, f1))
+    check('spectrum plot kind: expected lines, got %s' % kind, kind == 'lines')
+    check('spectrum bins: expected %d (= %d orders x (%g - %g) steady periods + 1), got %d' % (
+        expected, SPECTRUM_ORDERS, periods, transient, n), n == expected)
+    check('spectrum range: expected to contain the strongest line %.6g Hz, got 0..%.6g Hz' % (f1, (n - 1) * df),
+          0 < f1 < (n - 1) * df)
+    b.eval('%s.u.root.scrollIntoView({block: "center"})' % ref)
+    time.sleep(0.1)
+
+    def geom():
+        return b.eval('(function () { var p = %s, r = p.u.over.getBoundingClientRect();'
+                      'return {left: r.left, top: r.top, width: r.width, height: r.height,'
+                      'x: p.u.scales.x.min, X: p.u.scales.x.max}; })()' % ref)
+
+    def px(xv):
+        return b.eval('(function () { var p = %s, r = p.u.over.getBoundingClientRect();'
+                      'return [r.left + p.u.valToPos(%r, "x"), r.top + r.height / 2]; })()' % (ref, xv))
+    g0 = geom()
+    # box zoom (a real drag) from 0.5 f1 to 1.5 f1
+    a, y = px(0.5 * f1)
+    z, _ = px(1.5 * f1)
+    b.mouse('mouseMoved', a, y)
+    b.mouse('mousePressed', a, y, clickCount=1, buttons=1)
+    for i in range(1, 11):
+        b.mouse('mouseMoved', a + (z - a) * i / 10, y + 5, buttons=1)
+    b.mouse('mouseReleased', z, y + 5, clickCount=1)
+    time.sleep(0.2)
+    g1 = geom()
+    tol = 2 * (g0['X'] - g0['x']) / g0['width']
+    check('spectrum box zoom: expected x %.6g..%.6g Hz (+-%.3g), got %.6g..%.6g Hz' % (
+        0.5 * f1, 1.5 * f1, tol, g1['x'], g1['X']),
+        abs(g1['x'] - 0.5 * f1) < tol and abs(g1['X'] - 1.5 * f1) < tol)
+    # the readout with the pointer on the strongest line
+    qx, qy = px(f1)
+    b.mouse('mouseMoved', qx, qy)
+    time.sleep(0.15)
+    peak = b.eval('Number(%s.readout.dataset.peakX)' % ref)
+    print('spectrum readout: ' + (b.eval('%s.readout.textContent' % ref) or ''))
+    check('spectrum readout peak: expected %.6f Hz (sweep.csv f1_hz) +- one bin %.4f Hz, got %.6f Hz' % (f1, df, peak),
+          abs(peak - f1) <= df)
+    best = b.eval('(function () { var p = %s, y = p.y[0], i, b = 3;'
+                  'for (i = 3; i < y.length; i++) if (y[i] > y[b]) b = i; return [b, p.x[b]]; })()' % ref)
+    check('largest bin above bin 2 (the mean leaks into bins 0-1): expected f1 %.6f Hz +- one bin, got %.6f Hz (bin %d)' % (
+        f1, best[1], best[0]), abs(best[1] - f1) <= df)
+    d0 = b.eval('%s.u.scales.y.distr' % ref)
+    b.eval('%s.logBox.click()' % ref)
+    time.sleep(0.15)
+    d1 = b.eval('%s.u.scales.y.distr' % ref)
+    check('spectrum log/linear toggle: y distribution expected 3 -> 1, got %s -> %s' % (d0, d1), d0 == 3 and d1 == 1)
+    g2 = geom()
+    qx, qy = px(0.5 * (g2['x'] + g2['X']))
+    b.mouse('mousePressed', qx, qy, clickCount=1)
+    b.mouse('mouseReleased', qx, qy, clickCount=1)
+    b.mouse('mousePressed', qx, qy, clickCount=2)
+    b.mouse('mouseReleased', qx, qy, clickCount=2)
+    time.sleep(0.2)
+    g3 = geom()
+    check('spectrum double-click resets: expected %.6g..%.6g Hz, got %.6g..%.6g Hz' % (g0['x'], g0['X'], g3['x'], g3['X']),
+          abs(g3['x'] - g0['x']) < 1e-6 * g0['X'] and abs(g3['X'] - g0['X']) < 1e-6 * g0['X'])
+    b.eval('spallPlots[%d].u.root.scrollIntoView({block: "center"})' % k)
+    time.sleep(0.1)
 
 
 if __name__ == '__main__':
