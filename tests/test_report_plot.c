@@ -210,6 +210,102 @@ int main(void)
     }
     free(js);
 
+    /* 3b. the same with each group's kept spectrum: within the page's budget every bin as
+     * given; a sweep beyond it (300 groups x 2048 bins > 2^19 values) gets min/max pairs of
+     * runs of w bins, w = ceil(2048 / (2^19 / 600)) = 3, whose largest value is still the
+     * group's peak */
+    {
+        size_t sn[3] = {4, 0, 3}, so[3] = {0, 4, 4};
+        double sdf[3] = {2.5, 0, 2.75}, sd[7] = {1e-6, 3e-6, 2e-6, 5e-7, 4e-6, 1e-6, 2e-7};
+        float sf[7];
+        for (int i = 0; i < 7; i++)
+            sf[i] = (float)sd[i];
+        b.spec_n = sn;
+        b.spec_df = sdf;
+        b.spec_off = so;
+        b.spec = sf;
+        b.spec_label = "amplitude of x (m)";
+        st = spall_report_plot_encode(&b, &js);
+        CHECK_INT("encode sweep points with spectra", SPALL_OK, st);
+        if (js) {
+            CHECK_TRUE("spectra: bins per group [4,0,3], spacing [2.5,0,2.75] Hz, w [1,1,1]",
+                       strstr(js, "\"spec_n\":[4,0,3]") && strstr(js, "\"spec_df\":[2.5,0,2.75]") &&
+                           strstr(js, "\"spec_w\":[1,1,1]"),
+                       NULL);
+            CHECK_INT("spectra: the 7 bins decode bit for bit", 7,
+                      (long)same_floats(js, "spec", 0, sd, 7));
+        }
+        free(js);
+        enum { G = 300, NB = 2048 };
+        size_t *gn = malloc(G * sizeof *gn), *go = malloc(G * sizeof *go);
+        double *gf = malloc(G * sizeof *gf);
+        size_t *g1 = malloc(G * sizeof *g1);
+        const char **gl = malloc(G * sizeof *gl);
+        float *big = malloc((size_t)G * NB * sizeof *big);
+        double px[G], py[G];
+        const double *pys[1] = {py};
+        for (size_t g = 0; g < G; g++) {
+            gn[g] = NB;
+            go[g] = g * NB;
+            gf[g] = 1.0;
+            g1[g] = g;
+            gl[g] = "p";
+            px[g] = (double)g;
+            py[g] = 0;
+            for (size_t k = 0; k < NB; k++)
+                big[g * NB + k] = (float)(1e-3 * (1 + (k % 7)) + (k == 1000 + g ? 1.0 : 0.0));
+        }
+        spall_report_plot sq;
+        memset(&sq, 0, sizeof sq);
+        sq.kind = SPALL_REPORT_POINTS;
+        sq.n = G;
+        sq.x = px;
+        sq.nseries = 1;
+        sq.y = pys;
+        sq.group = g1;
+        sq.ngroups = G;
+        sq.group_label = gl;
+        sq.spec_n = gn;
+        sq.spec_df = gf;
+        sq.spec_off = go;
+        sq.spec = big;
+        st = spall_report_plot_encode(&sq, &js);
+        CHECK_INT("encode 300 groups x 2048 bins", SPALL_OK, st);
+        if (js) {
+            const char *w = after(js, "spec_w"), *sp = after(js, "spec");
+            CHECK_TRUE("beyond the budget: every group in runs of w = 3 bins",
+                       w && strncmp(w, "[3,3,3,", 7) == 0, NULL);
+            size_t per = 2 * ((NB + 2) / 3), cap = (size_t)G * per + 8;
+            float *dec = malloc(cap * sizeof *dec);
+            size_t m = sp && dec ? b64_floats(sp + 1, dec, cap) : 0;
+            CHECK_INT("beyond the budget: 300 x 2 x ceil(2048 / 3) values (<= 2^19)",
+                      (long)(G * per), (long)m);
+            int peaks = 0;
+            for (size_t g = 0; dec && m == G * per && g < G; g++) {
+                float mx = 0;
+                size_t at = 0;
+                for (size_t k = 0; k < per; k++)
+                    if (dec[g * per + k] > mx) {
+                        mx = dec[g * per + k];
+                        at = k;
+                    }
+                /* pair c covers bins 3c .. 3c + 2: the peak at bin 1000 + g is in pair
+                 * (1000 + g) / 3 */
+                if (mx == big[g * NB + 1000 + g] && at / 2 == (1000 + g) / 3) peaks++;
+            }
+            CHECK_INT("beyond the budget: every group keeps its peak, in its run", G, peaks);
+            free(dec);
+        }
+        free(js);
+        free(gn);
+        free(go);
+        free(gf);
+        free(g1);
+        free(gl);
+        free(big);
+        b.spec_n = NULL;
+    }
+
     /* 4. kurtogram bands */
     double r0[1] = {4.75}, r1[3] = {0.31, 2.7, 1.2};
     const double *rows[2] = {r0, r1};

@@ -16,6 +16,7 @@
 #include "spall/setup.h"
 #include "spall/sim.h"
 #include "spall/sweep.h"
+#include "sweep/sweep_impl.h"
 
 #define RPM (2.0 * M_PI / 60.0)
 
@@ -144,6 +145,86 @@ static void test_axes(const spall_case *c)
 }
 
 /* One point against a direct simulation of the same case, and seed 000 physics. */
+/* The spectrum a point keeps (sweep.h, SPALL_SWEEP_SPECTRUM_*): for 50 kept periods of the
+ * section period T_vc, bins 0 .. 32 f_vc at df = f_vc / 50, i.e. 32 x 50 + 1 bins; its
+ * largest bin above bin 2 is the bin of the strongest line, with that line's amplitude;
+ * it survives the record (encode, read) bit for bit; a record in the older layout
+ * (SPALLSW1, no spectrum) still reads, with no spectrum. */
+static void test_kept_spectrum(const spall_sweep_point *p, double fvc)
+{
+    CHECK_INT("kept spectrum: 32 orders x 50 steady periods + 1 bins", 32 * 50 + 1,
+              (long)p->n_spec);
+    CHECK_CLOSE("kept spectrum: bin spacing f_vc / 50 (the kept record spans 50 T_vc)",
+                fvc / 50, p->spec_df, 1e-4);
+    if (!p->spec || p->n_spec < 4) return;
+    size_t best = 3;
+    for (size_t k = 3; k < p->n_spec; k++)
+        if (p->spec[k] > p->spec[best]) best = k;
+    CHECK_CLOSE_ABS("kept spectrum: largest bin above bin 2 within half a bin of the line f1",
+                    p->freq[0], (double)best * p->spec_df, 0.5 * p->spec_df);
+    CHECK_TRUE("kept spectrum: that bin holds the line's amplitude a1 (as float32)",
+               p->spec[best] == (float)p->amp[0], NULL);
+    unsigned char *buf = NULL;
+    size_t len = 0;
+    spall_status st = spall_sweep_record_encode(p, &buf, &len);
+    CHECK_INT("record with the spectrum encodes", SPALL_OK, st);
+    if (st) return;
+    char path[512];
+    tmp_dir(path, sizeof path, "record.bin");
+    FILE *f = fopen(path, "wb");
+    if (f) {
+        fwrite(buf, 1, len, f);
+        fclose(f);
+    }
+    spall_sweep_point q;
+    st = spall_sweep_record_read(path, p->index, &q);
+    CHECK_INT("record with the spectrum reads back", SPALL_OK, st);
+    if (!st) {
+        CHECK_TRUE("  ... with the same bins, bit for bit",
+                   q.n_spec == p->n_spec && q.spec_df == p->spec_df && q.spec &&
+                       memcmp(q.spec, p->spec, p->n_spec * sizeof *p->spec) == 0,
+                   NULL);
+        spall_sweep_point_free(&q);
+    }
+    /* the older layout: magic SPALLSW1 and no spectrum block (n, df, bins) before the
+     * final state and the checksum */
+    size_t blk = 16 + 4 * p->n_spec, tail = 8 * p->n_state;
+    unsigned char *v1 = malloc(len);
+    if (v1 && len > blk + tail + 8) {
+        size_t head = len - 8 - tail - blk;
+        memcpy(v1, buf, head);
+        memcpy(v1 + head, buf + head + blk, tail);
+        v1[7] = '1';
+        uint64_t h = spall_sweep_fnv(SPALL_FNV_INIT, v1, head + tail);
+        memcpy(v1 + head + tail, &h, 8);
+        f = fopen(path, "wb");
+        if (f) {
+            fwrite(v1, 1, head + tail + 8, f);
+            fclose(f);
+        }
+        st = spall_sweep_record_read(path, p->index, &q);
+        CHECK_INT("a SPALLSW1 record (no spectrum) still reads", SPALL_OK, st);
+        if (!st) {
+            CHECK_TRUE("  ... with no spectrum and the same lines and final state",
+                       q.n_spec == 0 && !q.spec && q.freq[0] == p->freq[0] &&
+                           q.y_final && q.y_final[0] == p->y_final[0],
+                       NULL);
+            spall_sweep_point_free(&q);
+        }
+        buf[len - 9] ^= 1; /* a damaged SPALLSW2 record fails its checksum */
+        f = fopen(path, "wb");
+        if (f) {
+            fwrite(buf, 1, len, f);
+            fclose(f);
+        }
+        CHECK_INT("a damaged record with a spectrum is refused", SPALL_EFORMAT,
+                  spall_sweep_record_read(path, p->index, &q));
+    }
+    free(v1);
+    free(buf);
+    remove(path);
+}
+
 static void test_point(const spall_case *c)
 {
     spall_sweep_axis ax;
@@ -201,6 +282,7 @@ static void test_point(const spall_case *c)
         CHECK_CLOSE("strongest line of x at f_vc = Z f_c (kinematics)", fvc, p.freq[0], 1e-3);
         CHECK_CLOSE("f_vc at 8000 rpm = 9 x 0.5 (1 - 4.7625/23.5) x 133.33 Hz",
                     9 * 0.5 * (1 - 4.7625 / 23.5) * 8000 / 60, fvc, 1e-12);
+        test_kept_spectrum(&p, fvc);
         spall_sim_result_free(&r);
     }
     spall_model_destroy(&m);
