@@ -59,7 +59,7 @@ typedef enum spall_band_mode {
 typedef struct spall_diag_options {
     double tol;           /* relative tolerance on fault frequencies      (0.02: covers slip)   */
     int nharm;            /* harmonics searched, 1..SPALL_DIAG_MAX_HARM   (4)                    */
-    int min_harmonics;    /* harmonics (incl. the fundamental) to pass    (2)                    */
+    int min_harmonics;    /* lines (the fundamental, harmonics, sidebands of found harmonics) to pass (2) */
     double pfa;           /* false-alarm probability of one line search   (0.01)                 */
     int prewhiten;        /* run the cepstral pre-whitening method (CPW), 0/1 (1)              */
     unsigned methods;     /* methods to run, bit m for spall_method_kind m; 0: all (0). Without
@@ -112,7 +112,7 @@ typedef struct spall_hypothesis {
     int harmonics_found; /* found harmonic lines (+ BSF for the element)                  */
     int sidebands_found; /* found sideband lines                                          */
     double score;        /* sum of (snr - thr) dB of found harmonics + 1/2 of sidebands    */
-    int passed;          /* fundamental found and harmonics_found >= min_harmonics        */
+    int passed;          /* fundamental found, harmonics + sidebands found >= min_harmonics */
     int confident;       /* clear in >= 2 methods, no rival clear (combined diagnosis only) */
     int nlines;          /* lines pooled into p_family                                     */
     double p_family;     /* Fisher's pooled p-value of the family (harmonics, sidebands, BSF) */

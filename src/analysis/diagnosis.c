@@ -319,7 +319,11 @@ static void grade(const diag_ctx *c, const spall_diag_options *o, const claims *
     h->nlines = np;
     h->p_family = fisher_pool(pl, np);
     h->depth = c->dc > 0.0 && fund ? a1 / c->dc : (c->dc > 0.0 ? 0.0 : NAN);
-    h->passed = fund && h->harmonics_found >= o->min_harmonics;
+    /* the line rule: the fundamental and at least min_harmonics lines of the family, a
+     * sideband of a found harmonic counting as one (an inner-race fault shows BPFI with
+     * shaft-rate sidebands before its higher harmonics, which speed fluctuation smears
+     * first: Randall & Antoni 2011 sec. 2.2) */
+    h->passed = fund && h->harmonics_found + h->sidebands_found >= o->min_harmonics;
     int deep = !(h->depth < o->depth_min); /* NaN (unknown depth) passes */
     if (h->passed && h->p_family < o->pfa_clear && deep) {
         h->level = SPALL_EVIDENCE_CLEAR;
@@ -614,6 +618,12 @@ static void combine(const spall_method_result *m, const spall_diag_options *opt,
              * family's spectrum, e.g. its combination lines) */
             if (!(out->hyp[k].depth < 0.25 * h->depth)) rival = 1;
         }
+        /* nor is a verdict confident when another family, weak or clear, is the more
+         * significant (smaller p_family): the evidence points two ways */
+        for (int k = 0; k < SPALL_FAULT_COUNT; k++)
+            if (k != out->fault && out->hyp[k].level != SPALL_EVIDENCE_ABSENT &&
+                !out->hyp[k].periodic && out->hyp[k].p_family < h->p_family)
+                rival = 1;
         h->confident = __builtin_popcount(h->methods_clear) >= 2 && !h->via_ftf && !rival;
         out->confident = h->confident;
     }
