@@ -230,6 +230,17 @@ if(SPALL_BUILD_TESTS)
     add_dependencies(${name} spall)
     add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     spall_test_properties(${name})
+    # a part that may be skipped as a whole (measured data, a browser) is its own ctest entry,
+    # so that the summary says "Skipped" for it and not "Passed" for the test that holds it:
+    # a line "/* ctest part: NAME */" in the source adds ${name}_NAME, run as "${name} --part
+    # NAME"; the plain run leaves such parts out (tests/check.h, check_part)
+    file(STRINGS ${src} parts REGEX "^/\\* ctest part: [a-z0-9_]+ \\*/$")
+    foreach(line ${parts})
+      string(REGEX REPLACE "^/\\* ctest part: ([a-z0-9_]+) \\*/$" "\\1" part "${line}")
+      add_test(NAME ${name}_${part} COMMAND ${name} --part ${part}
+               WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      spall_test_properties(${name}_${part})
+    endforeach()
   endforeach()
   # shell-level tests of the CLI: tests/cli/*.sh, run with the built spall on PATH
   file(GLOB SPALL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/*.sh)

@@ -85,6 +85,19 @@ static inline int check_str_contains_(const char *what, const char *haystack, co
         check_skipped_++;                                                                          \
     } while (0)
 
+/* Parts of a test that may be skipped as a whole are ctest entries of their own (a line
+ * "/\* ctest part: NAME *\/" in the source; CMakeLists.txt runs them as "test --part NAME").
+ * check_part(argc, argv, "NAME") says whether to run part NAME: with "--part NAME", only that
+ * part runs; without --part, every part but the named ones. NULL is the unnamed rest. */
+static inline int check_part(int argc, char **argv, const char *name)
+{
+    const char *want = NULL;
+    for (int i = 1; i + 1 < argc; i++)
+        if (strcmp(argv[i], "--part") == 0) want = argv[i + 1];
+    if (!want) return name == NULL;
+    return name && strcmp(want, name) == 0;
+}
+
 /* Exit status of a test whose every check was skipped (CMakeLists.txt gives it to ctest
  * as SKIP_RETURN_CODE, so that the summary says "Skipped", not "Passed"). */
 #define CHECK_SKIP_EXIT 77

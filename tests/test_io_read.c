@@ -442,14 +442,17 @@ static void test_mutations(void)
     CHECK_INT("mutated inputs: OK with a record, or an error with a message", 0, bad);
 }
 
-int main(void)
+/* ctest part: cwru */
+int main(int argc, char **argv)
 {
     io_scratch("read");
-    test_cwru();
-    test_mat_made();
-    test_wav();
-    test_csv();
-    test_mutations();
+    if (check_part(argc, argv, "cwru")) test_cwru();
+    if (check_part(argc, argv, NULL)) {
+        test_mat_made();
+        test_wav();
+        test_csv();
+        test_mutations();
+    }
     if (!getenv("SPALL_KEEP_SCRATCH")) io_rm_rf(io_scratch_);
     return check_summary();
 }
