@@ -51,6 +51,25 @@ def summary_row(path, source, truth, extra):
            "p_min": min(h["p_family"] for h in dg["ranked"]),
            "p_truth": ranked[truth]["p_family"] if truth in ranked else "",
            "level_truth": ranked[truth]["level"] if truth in ranked else ""}
+    # the decision's own statistic: in the benchmark method (whose level decides), a family
+    # is eligible when it passes the line rule, is deep enough and the residual stands over the
+    # floor; the verdict at a clear threshold t is the eligible family of smallest p below t
+    bm = [m for m in an.get("methods", []) if m["method"] == "benchmark"]
+    floor_ok = not (an.get("residual_over_floor_db") is not None and an["residual_over_floor_db"] < 20.0)
+    elig = {}
+    if bm and floor_ok:
+        for h in bm[0]["diagnosis"]["ranked"]:
+            if h["passed"] and not h.get("shallow", False) and h["modulation_depth"] >= 0.05:
+                elig[h["line"]] = h["p_family"]
+    if "bsf2" not in elig and bm and floor_ok:  # the element family carried by the FTF family
+        for h in bm[0]["diagnosis"]["ranked"]:
+            if h["line"] == "ftf" and h["passed"] and not h.get("shallow", False) and h["modulation_depth"] >= 0.05:
+                elig["bsf2"] = h["p_family"]
+    elig.pop("ftf", None)
+    row["s_any"] = min(elig.values()) if elig else 1.0
+    row["s_truth"] = elig.get(truth, 1.0) if truth != "none" else ""
+    others = [v for k, v in elig.items() if k != truth]
+    row["s_other"] = min(others) if others else 1.0
     row.update(extra)
     return row
 
@@ -174,7 +193,7 @@ def main():
         for r in csv.DictReader(open(os.path.join(HERE, "diagnosis_mc.csv"))):
             for k in ("clear", "confident", "weak"):
                 r[k] = int(r[k])
-            for k in ("p_min", "p_truth", "snr_db"):
+            for k in ("p_min", "p_truth", "snr_db", "s_any", "s_truth", "s_other"):
                 if r.get(k) not in (None, ""):
                     r[k] = float(r[k])
             rows.append(r)
@@ -269,33 +288,49 @@ def write_doc(rows, errors, quick):
         fa = [sum(1 for p in ph if p <= t) / max(1, len(ph)) for t in ts]
         dt = [sum(1 for p in pf if p <= t) / max(1, len(pf)) for t in ts]
         fig, ax = plt.subplots(figsize=(5.5, 4.5))
-        ax.plot(fa, dt, "-", color="C0", label="threshold on p_family")
-        for thr, mk, lab in ((1e-4, "o", "pfa_clear 1e-4"), (1e-2, "s", "pfa_weak 1e-2")):
+        ax.plot(fa, dt, "-", color="C0", label="p_family alone")
+        # the whole decision with its clear threshold t in place of pfa_clear: a healthy
+        # record alarms when an eligible family has p < t; a faulty one is found when its
+        # true family is eligible, has p < t and the smallest p of the eligible ones
+        sh = [r["s_any"] for r in healthy if r.get("s_any") not in (None, "")]
+        sf = [(r["s_truth"], r["s_other"]) for r in faulty if r.get("s_truth") not in (None, "")]
+        ts2 = sorted(set([1e-300, 1e-4, 1.0] + sh + [a for a, b in sf]))
+        fa2 = [sum(1 for p in sh if p < t) / max(1, len(sh)) for t in ts2]
+        dt2 = [sum(1 for a, b in sf if a < t and a <= b and a < 1.0) / max(1, len(sf)) for t in ts2]
+        ax.plot(fa2, dt2, "-", color="C2", label="the decision (line rule, depth, floor; threshold t)")
+        x = sum(1 for p in sh if p < 1e-4) / max(1, len(sh))
+        y = sum(1 for a, b in sf if a < 1e-4 and a <= b) / max(1, len(sf))
+        ax.plot([x], [y], "D", color="C2", label="decision at t = pfa_clear 1e-4: FA %.3f, det. %.2f" % (x, y))
+        for thr, mk, lab in ((1e-4, "o", "p alone at 1e-4"), (1e-2, "s", "p alone at 1e-2")):
             x = sum(1 for p in ph if p <= thr) / max(1, len(ph))
             y = sum(1 for p in pf if p <= thr) / max(1, len(pf))
             ax.plot([x], [y], mk, color="C3", label="%s: FA %.3f, detection %.2f" % (lab, x, y))
         ax.set_xscale("symlog", linthresh=1e-3)
         ax.set_xlim(0, 1)
         ax.set_ylim(0, 1.02)
-        ax.set_xlabel("false-alarm rate (healthy records, smallest family p)")
-        ax.set_ylabel("detection rate (faulty records, true family p)")
-        ax.set_title("spall diagnosis: ROC of the family p-value")
+        ax.set_xlabel("false-alarm rate (healthy records)")
+        ax.set_ylabel("detection rate (faulty housing records)")
+        ax.set_title("spall diagnosis: ROC")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8, loc="lower right")
         os.makedirs(os.path.join(ROOT, "docs", "figures"), exist_ok=True)
         fig.tight_layout()
         fig.savefig(os.path.join(ROOT, "docs", "figures", "diagnosis_roc.png"), dpi=110)
-        lines += ["", "![ROC of the family p-value](figures/diagnosis_roc.png)", "",
-                  "The ROC thresholds the benchmark method's family p-value alone (no line rule, no "
-                  "modulation depth): healthy records by their smallest p over the four families, "
-                  "faulty ones by the true family's p. It cannot reach a false-alarm rate below that "
-                  "of the noise-free healthy simulations (rotor2dof, crb, trb-vehicle): their families "
-                  "are significant at any p, since there is no noise to be confused with; what keeps "
-                  "most of them from a verdict is the line rule, the modulation depth and the removal "
-                  "of periodic components, so the verdict's rates are the tables' above. The false "
-                  "alarms left are healthy rotor2dof and crb runs whose contacts impact at the "
-                  "ball-pass rate (clearance rattle, roller entry): docs/models.md, \"What it cannot "
-                  "tell apart\"."]
+        lines += ["", "![ROC of the family p-value and of the decision](figures/diagnosis_roc.png)", "",
+                  "Two ROC curves. *p_family alone* thresholds the benchmark method's family p-value "
+                  "(healthy records by their smallest p over the four families, faulty ones by the "
+                  "true family's p): on noise-free healthy simulations (rotor2dof, crb, trb-vehicle) "
+                  "every family is significant at any p, since there is no noise to be confused with, "
+                  "so it cannot reach a low false-alarm rate. *The decision* applies the rest of the "
+                  "verdict's rules — in the benchmark method, whose level decides, a family counts when "
+                  "it meets the line rule and the modulation depth and the residual stands 20 dB over "
+                  "the instrument floor — and thresholds its p at t in place of pfa_clear; a faulty "
+                  "record counts when its true family is the one of smallest p (ranking by p alone: the "
+                  "verdict also ranks by the number of methods, so this is close to, not exactly, the "
+                  "tables). Its point at t = 1e-4 is the verdict's operating point. The false alarms "
+                  "left at any t are healthy rotor2dof and crb runs whose contacts impact at the "
+                  "ball-pass rate (chaotic clearance rattle, roller entry into the load zone): "
+                  "docs/models.md, \"What it cannot tell apart\"."]
     except ImportError:
         lines += ["", "(ROC figure not drawn: python3-matplotlib is not installed)"]
     lines += ["", "<!-- diagnosis-mc:end -->"]
