@@ -296,6 +296,22 @@ int main(void)
                    a->diag.hyp[SPALL_FAULT_OUTER].depth > 0.5, NULL);
     }
     spall_analysis_free(a);
+    {
+        /* the same record said to come from a chaotic simulated motion: the same verdict,
+         * never confident, and the words say why */
+        spall_diag_options o;
+        spall_diag_options_init(&o);
+        o.motion_chaotic = 1;
+        a = NULL;
+        CHECK_INT("chaotic motion: analysis runs", SPALL_OK, spall_analysis_run(x, n, fs, &f, &o, &a));
+        if (a) {
+            CHECK_INT("chaotic motion: still an outer race fault", SPALL_FAULT_OUTER, a->diag.fault);
+            CHECK_INT("chaotic motion: not confident", 0, a->diag.confident);
+            CHECK_CONTAINS("chaotic motion: the words say why", a->diag.evidence,
+                           "not confident: the simulated motion is chaotic");
+        }
+    }
+    spall_analysis_free(a);
 
     /* cage-rate family without element lines: random 3.7 kHz carrier modulated at FTF */
     {

@@ -79,6 +79,10 @@ typedef struct spall_diag_options {
     double discrete_db; /* discrete-component threshold over the local median, dB (10, chosen) */
     double floor_db;    /* instrument floor: white noise this far below the record's std, dB;
                            0: none                                      (70, chosen)           */
+    int motion_chaotic; /* the record is the output of a simulated motion that its own
+                           analysis found chaotic: a rotor rattling in its clearance impacts
+                           at the ball-pass rate without a defect, so no verdict is
+                           confident                                     (0)                    */
 } spall_diag_options;
 
 /* One searched spectral line. */

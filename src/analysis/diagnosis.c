@@ -624,10 +624,15 @@ static void combine(const spall_method_result *m, const spall_diag_options *opt,
             if (k != out->fault && out->hyp[k].level != SPALL_EVIDENCE_ABSENT &&
                 !out->hyp[k].periodic && out->hyp[k].p_family < h->p_family)
                 rival = 1;
-        h->confident = __builtin_popcount(h->methods_clear) >= 2 && !h->via_ftf && !rival;
+        h->confident = __builtin_popcount(h->methods_clear) >= 2 && !h->via_ftf && !rival &&
+                       !opt->motion_chaotic;
         out->confident = h->confident;
     }
     describe(out->evidence, sizeof out->evidence, out, 1, opt->depth_min);
+    if (out->fault >= 0 && opt->motion_chaotic)
+        cat(out->evidence, sizeof out->evidence,
+            "; not confident: the simulated motion is chaotic, and a rotor rattling in its "
+            "clearance impacts at the ball-pass rate without a defect");
 }
 
 void spall_analysis_free(spall_analysis *a)

@@ -477,8 +477,11 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
             }
         }
         cJSON *aj = NULL;
+        spall_diag_options dopt;
+        spall_diag_options_init(&dopt);
+        dopt.motion_chaotic = mi.type == SPALL_MOTION_CHAOTIC;
         spall_status ast = cli_analysis(xa, na, fs_a, m.outputs[ss.chan].name,
-                                        m.outputs[ss.chan].unit, &m.freqs, NULL, d,
+                                        m.outputs[ss.chan].unit, &m.freqs, &dopt, d,
                                         o->plots ? &F : NULL, &aj, NULL);
         free(xa);
         if (ast == SPALL_OK) {
