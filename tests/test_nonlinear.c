@@ -313,7 +313,15 @@ static void test_sections(void)
     spall_motion_info mi;
     spall_motion_classify(tr2, 200, 2, &mo, &mi);
     printf("converging period-2: %s: %s\n", spall_motion_str(mi.type), mi.reason);
-    CHECK_INT("slowly converging orbit is 'transient'", SPALL_MOTION_TRANSIENT, mi.type);
+    /* the period-2 mismatch shrinks as exp(-0.02 k): contraction toward a period-2 set
+     * within contract_tol decides periodic, whatever the Lyapunov estimate says */
+    CHECK_INT("slowly converging orbit is periodic", SPALL_MOTION_PERIODIC, mi.type);
+    CHECK_INT("slowly converging orbit: period 2", 2, (long)mi.period);
+    CHECK_TRUE("slowly converging orbit: decided by contraction", strcmp(mi.decided_by, "contraction") == 0,
+               mi.decided_by);
+    /* last/first quarter geometric-mean mismatch of exp(-0.02 k) over 198 differences:
+     * quarters of 49 (k = 0..48 and 149..197), centres 149 apart -> exp(-0.02 x 149) = 0.0508 */
+    CHECK_CLOSE("contraction ratio = exp(-0.02 x 149)", exp(-0.02 * 149.0), mi.mismatch_ratio, 0.05);
 
     /* errors */
     CHECK_INT("zero period rejected", SPALL_EINVAL,

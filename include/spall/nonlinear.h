@@ -60,6 +60,8 @@ typedef struct spall_lyapunov_opts {
     size_t n_renorm;          /* number of renormalisations                 default 1000  */
     double t_transient;       /* time integrated before measuring, s        default 0     */
     const double *scale;      /* per-component scale of the norm, or NULL (borrowed)      */
+    double *log_growth;       /* optional output, n_renorm entries: ln(d/d0) of each
+                                 renormalisation (their block means give the spread), or NULL */
 } spall_lyapunov_opts;
 
 SPALL_API spall_lyapunov_opts spall_lyapunov_opts_default(void);
@@ -123,8 +125,14 @@ typedef struct spall_motion_opts {
     double period_rtol;     /* period detection tolerance                  default 1e-4  */
     size_t max_period;      /* largest period-n looked for                 default 64    */
     double sample_period;   /* Poincare sampling period, s (for lambda T)  default 1     */
-    double lyapunov;        /* largest Lyapunov exponent, 1/s (NAN = estimate it from the
-                               points with Rosenstein)                     default NAN   */
+    double lyapunov;        /* largest Lyapunov exponent, 1/s, from the ODE (Benettin); NAN =
+                               decide on the Rosenstein estimate of the points  default NAN */
+    double lyapunov_lo, lyapunov_hi; /* spread of that estimate, 1/s (e.g. over blocks of
+                               renormalisations); NAN = none               default NAN   */
+    double contract_tol;    /* contraction: the last quarter's period-n mismatch, relative to
+                               each component's scale, is <= this      default 1e-2 (chosen) */
+    double contract_ratio;  /* ... and its geometric mean is <= this times the first
+                               quarter's                               default 0.8 (chosen)  */
     double chaos_threshold; /* chaotic when lambda * sample_period > this  default 0.05 (chosen) */
     double curve_threshold; /* closed curve when roughness < this          default 0.05 (chosen) */
     double align_threshold; /* points on curves when the median nearest-neighbour cosine
@@ -140,18 +148,31 @@ SPALL_API spall_motion_opts spall_motion_opts_default(void);
 typedef struct spall_motion_info {
     spall_motion type;
     size_t period;          /* n for period-n, else 0                                   */
-    double lyapunov;        /* exponent used, 1/s (NAN when none)                       */
+    double lyapunov;        /* exponent the chaos test used, 1/s (NAN when none)        */
+    double lyapunov_lo, lyapunov_hi; /* its spread, 1/s (NAN when none)                  */
+    double rosenstein;      /* Rosenstein on the points as a map, 1/s (NAN when it fails) */
+    double rosenstein_lo, rosenstein_hi; /* over the fit windows k = 0..2, 4, 6, 8        */
+    double benettin;        /* the given ODE exponent (opts.lyapunov), 1/s, or NAN       */
+    double benettin_lo, benettin_hi; /* its given spread, or NAN                          */
+    double mismatch_ratio;  /* contraction: last/first quarter mismatch (NAN when none)  */
+    char decided_by[32];    /* the test that decided: "repetition", "contraction", "two
+                               forcings", "Lyapunov (Benettin)", "Lyapunov (Rosenstein)",
+                               "closed curve", "curve alignment", "none"              */
     double roughness;       /* closed-curve roughness (NAN when not computed)           */
     double alignment;       /* median nearest-neighbour cosine (NAN when not computed)  */
     char reason[200];       /* one line: the evidence                                   */
 } spall_motion_info;
 
-/* Classify the motion from n Poincare points (dim components each): period-n (also
- * when only the second half has settled, else "transient" when the mismatch is still
- * shrinking), then two incommensurate forcings (reported as such), then chaotic
- * (lambda T > threshold) or quasi-periodic (lambda T <= threshold and a closed curve, or
- * points on curves by the nearest-neighbour test: a torus whose section is k loops),
- * else unresolved. */
+/* Classify the motion from n Poincare points (dim components each), the section
+ * first: periodic when the points repeat with some period n (all of them, or the second
+ * half) or contract toward a period-n set (the mismatch of the last quarter within
+ * contract_tol and shrinking), whatever a Lyapunov estimate says; then two
+ * incommensurate forcings (reported as such); chaotic only when the Lyapunov estimate
+ * (Benettin when given, else Rosenstein) is above the threshold over its whole spread and
+ * the section is no closed curve; quasi-periodic when lambda T <= threshold and the
+ * section is a closed curve or lies on curves (a torus whose section is k loops); else
+ * unresolved (also when the estimates straddle the threshold, or a positive exponent
+ * meets a closed-curve section). decided_by names the deciding test. */
 SPALL_API spall_status spall_motion_classify(const double *p, size_t n, size_t dim,
                                              const spall_motion_opts *o, spall_motion_info *out);
 

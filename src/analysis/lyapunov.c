@@ -66,7 +66,7 @@ static double pair_next(double t, void *ctx)
  * transient; perturb it by d0 along (1, ..., 1)/sqrt(n) in the scaled norm; repeat
  * n_renorm times: integrate the pair over t_renorm (one workspace of size 2n; it stops
  * on the system's time-scheduled discontinuities; state events are not used), add
- * ln(d/d0), pull the perturbed state back to distance d0 along the current separation;
+ * ln(d/d0) (also to log_growth[k] when given), pull the perturbed state back to distance d0 along the current separation;
  * lambda = sum / (n_renorm t_renorm). */
 spall_status spall_lyapunov_benettin(const spall_ode *sys, double t0, const double *y0,
                                      const spall_lyapunov_opts *opts, double *lambda)
@@ -124,6 +124,7 @@ spall_status spall_lyapunov_benettin(const spall_ode *sys, double t0, const doub
             goto out;
         }
         sum += log(d / o.d0);
+        if (o.log_growth) o.log_growth[k] = log(d / o.d0);
         for (size_t i = 0; i < n; i++) yp[i] = y[i] + (o.d0 / d) * (yp[i] - y[i]);
         t = t1;
     }

@@ -336,6 +336,10 @@ spall_motion_opts spall_motion_opts_default(void)
     o.max_period = 64;
     o.sample_period = 1.0;
     o.lyapunov = NAN;
+    o.lyapunov_lo = NAN;
+    o.lyapunov_hi = NAN;
+    o.contract_tol = 1e-2;
+    o.contract_ratio = 0.8;
     o.chaos_threshold = 0.05;
     o.curve_threshold = 0.05;
     o.align_threshold = -0.9;
@@ -360,10 +364,75 @@ static int commensurate(double f1, double f2, size_t qmax, size_t *p_out, size_t
     return 0;
 }
 
-/* Steps: period-n on all points; period-n on the second half (settled); a mismatch that
- * still shrinks (transient); two incommensurate forcings; lambda (given, or Rosenstein
- * on the points as a map); chaotic when lambda T > threshold; quasi-periodic when
- * lambda T <= threshold and the set is a closed curve (or 1-D points); else unresolved. */
+/* per component: max(|p|, spread) of that component (1 where the component is 0 throughout) */
+static void component_scales(const double *p, size_t n, size_t dim, double *sc)
+{
+    for (size_t j = 0; j < dim; j++) {
+        double lo = INFINITY, hi = -INFINITY, ma = 0.0;
+        for (size_t k = 0; k < n; k++) {
+            double v = p[k * dim + j];
+            lo = fmin(lo, v);
+            hi = fmax(hi, v);
+            ma = fmax(ma, fabs(v));
+        }
+        sc[j] = fmax(ma, hi - lo);
+        if (!(sc[j] > 0.0)) sc[j] = 1.0;
+    }
+}
+
+/* Contraction toward a period-np set: d_k = max_j |p_kj - p_(k+np)j| / sc_j for
+ * k = 0..n-np-1; the last quarter's maximum <= tol and the geometric mean of the last
+ * quarter <= ratio_max times the first quarter's. The first such np (smallest). */
+static int contraction(const double *p, size_t n, size_t dim, const double *sc, size_t max_period, double tol,
+                       double ratio_max, size_t *np_out, double *ratio_out, double *last_out)
+{
+    for (size_t np = 1; np <= max_period && n >= np + 8; np++) {
+        size_t nd = n - np, q = nd / 4;
+        double l1 = 0.0, l4 = 0.0, m4 = 0.0;
+        for (size_t k = 0; k < nd; k++) {
+            double d = 0.0;
+            for (size_t j = 0; j < dim; j++) d = fmax(d, fabs(p[k * dim + j] - p[(k + np) * dim + j]) / sc[j]);
+            if (k < q) l1 += log(d > 0.0 ? d : DBL_MIN);
+            if (k >= nd - q) {
+                l4 += log(d > 0.0 ? d : DBL_MIN);
+                m4 = fmax(m4, d);
+            }
+        }
+        double ratio = exp((l4 - l1) / (double)q);
+        if (m4 <= tol && ratio <= ratio_max) {
+            *np_out = np;
+            *ratio_out = ratio;
+            *last_out = m4;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* least-squares slope of curve[0..w] against k */
+static double window_slope(const double *curve, size_t w)
+{
+    double sk = 0, sy = 0, skk = 0, sky = 0, m = 0;
+    for (size_t k = 0; k <= w; k++) {
+        if (!isfinite(curve[k])) continue;
+        sk += (double)k;
+        sy += curve[k];
+        skk += (double)k * (double)k;
+        sky += (double)k * curve[k];
+        m += 1.0;
+    }
+    double den = m * skk - sk * sk;
+    return m >= 2 && den > 0.0 ? (m * sky - sk * sy) / den : NAN;
+}
+
+/* Steps: Rosenstein on the points as a map (one <ln d(k)> curve to k = 8; slopes over
+ * the windows k = 0..2, 4, 6, 8 give the spread; the central estimate is the window
+ * 0..clamp(n/20, 2, 8)); period-n on all points, then on the second half (repetition);
+ * contraction toward a period-n set; two incommensurate forcings; the closed-curve and
+ * curve-alignment measures; chaotic when lambda T exceeds the threshold over the whole
+ * spread of the deciding estimate (Benettin when given, else Rosenstein) and the section
+ * is no closed curve; quasi-periodic when lambda T <= threshold and the section is a
+ * closed curve or lies on curves (or the points are 1-D); else unresolved. */
 spall_status spall_motion_classify(const double *p, size_t n, size_t dim, const spall_motion_opts *opts,
                                    spall_motion_info *out)
 {
@@ -376,9 +445,37 @@ spall_status spall_motion_classify(const double *p, size_t n, size_t dim, const 
     if (n < 16)
         return SPALL_ERROR(SPALL_EINVAL, "motion classification: %zu Poincare points: need at least 16", n);
     memset(out, 0, sizeof *out);
-    out->lyapunov = NAN;
+    out->lyapunov = out->lyapunov_lo = out->lyapunov_hi = NAN;
+    out->rosenstein = out->rosenstein_lo = out->rosenstein_hi = NAN;
+    out->benettin = o.lyapunov;
+    out->benettin_lo = isnan(o.lyapunov) ? NAN : o.lyapunov_lo;
+    out->benettin_hi = isnan(o.lyapunov) ? NAN : o.lyapunov_hi;
+    out->mismatch_ratio = NAN;
     out->roughness = NAN;
     out->alignment = NAN;
+    snprintf(out->decided_by, sizeof out->decided_by, "none");
+    const double T = o.sample_period;
+
+    /* Rosenstein estimates (reported whatever decides) */
+    {
+        double curve[9], lam_all = NAN;
+        if (spall_lyapunov_rosenstein(p, n, dim, 1, 1, T, 1, 0, 8, &lam_all, curve) == SPALL_OK) {
+            size_t wc = n / 20;
+            if (wc < 2) wc = 2;
+            if (wc > 8) wc = 8;
+            out->rosenstein = window_slope(curve, wc) / T;
+            out->rosenstein_lo = INFINITY;
+            out->rosenstein_hi = -INFINITY;
+            for (size_t w = 2; w <= 8; w += 2) {
+                double v = window_slope(curve, w) / T;
+                if (!isfinite(v)) continue;
+                out->rosenstein_lo = fmin(out->rosenstein_lo, v);
+                out->rosenstein_hi = fmax(out->rosenstein_hi, v);
+            }
+            if (!isfinite(out->rosenstein) || !isfinite(out->rosenstein_lo))
+                out->rosenstein = out->rosenstein_lo = out->rosenstein_hi = NAN;
+        }
+    }
 
     size_t np = 0;
     s = spall_period_detect(p, n, dim, o.max_period, o.period_rtol, &np);
@@ -386,6 +483,7 @@ spall_status spall_motion_classify(const double *p, size_t n, size_t dim, const 
     if (np) {
         out->type = SPALL_MOTION_PERIODIC;
         out->period = np;
+        snprintf(out->decided_by, sizeof out->decided_by, "repetition");
         snprintf(out->reason, sizeof out->reason, "period-%zu: %zu points repeat every %zu to rtol %g", np, n, np,
                  o.period_rtol);
         return SPALL_OK;
@@ -396,56 +494,94 @@ spall_status spall_motion_classify(const double *p, size_t n, size_t dim, const 
     if (np) {
         out->type = SPALL_MOTION_PERIODIC;
         out->period = np;
+        snprintf(out->decided_by, sizeof out->decided_by, "repetition");
         snprintf(out->reason, sizeof out->reason, "period-%zu in the last %zu of %zu points (settled)", np, n - h, n);
         return SPALL_OK;
     }
-    /* transient: for some n_p the mismatch of the last quarter is 10x below the first
-     * quarter's and within 100x the tolerance: still converging to a period-n_p orbit */
-    double scale = point_scale(p, n, dim);
-    size_t q = n / 4;
-    for (size_t k = 1; k <= o.max_period && q > k; k++) {
-        double m1 = mismatch(p, dim, k, 0, q - k), m4 = mismatch(p, dim, k, n - q, n - k);
-        if (m4 < 100.0 * o.period_rtol * scale && m4 < 0.1 * m1) {
-            out->type = SPALL_MOTION_TRANSIENT;
-            out->period = k;
-            snprintf(out->reason, sizeof out->reason,
-                     "still converging to period-%zu: mismatch %.3g in the first quarter, %.3g in the last "
-                     "(tolerance %.3g): integrate longer", k, m1, m4, o.period_rtol * scale);
-            return SPALL_OK;
-        }
+    double *sc = malloc(dim * sizeof *sc);
+    if (!sc) return SPALL_ERROR(SPALL_ENOMEM, "motion classification: %zu components", dim);
+    component_scales(p, n, dim, sc);
+    double ratio = NAN, last = NAN;
+    int con = contraction(p, n, dim, sc, o.max_period, o.contract_tol, o.contract_ratio, &np, &ratio, &last);
+    free(sc);
+    if (con) {
+        out->type = SPALL_MOTION_PERIODIC;
+        out->period = np;
+        out->mismatch_ratio = ratio;
+        snprintf(out->decided_by, sizeof out->decided_by, "contraction");
+        snprintf(out->reason, sizeof out->reason,
+                 "converging to period-%zu: mismatch %.2g of the scale in the last quarter (<= %g), %.2g x the "
+                 "first quarter's", np, last, o.contract_tol, ratio);
+        return SPALL_OK;
     }
     if (o.f_forcing1 > 0.0 && o.f_forcing2 > 0.0) {
         size_t pp, qq;
         if (!commensurate(o.f_forcing1, o.f_forcing2, o.max_ratio_q, &pp, &qq)) {
             out->type = SPALL_MOTION_TWO_FORCINGS;
+            snprintf(out->decided_by, sizeof out->decided_by, "two forcings");
             snprintf(out->reason, sizeof out->reason,
                      "two forcings %.9g Hz and %.9g Hz are incommensurate (no p/q with q <= %zu): a "
                      "stroboscopic section at one of them cannot close", o.f_forcing1, o.f_forcing2, o.max_ratio_q);
             return SPALL_OK;
         }
     }
-    double lam = o.lyapunov;
-    const char *lsrc = "given";
-    if (isnan(lam)) {
-        size_t khi = n / 20 < 8 ? n / 20 : 8;
-        if (khi < 2) khi = 2;
-        s = spall_lyapunov_rosenstein(p, n, dim, 1, 1, o.sample_period, 1, 0, khi, &lam, NULL);
-        if (s) return s;
-        lsrc = "Rosenstein on the section";
+    /* the deciding exponent and its spread */
+    const char *lsrc;
+    double lam, lo, hi;
+    if (!isnan(o.lyapunov)) {
+        lsrc = "Benettin";
+        lam = o.lyapunov;
+        lo = isnan(o.lyapunov_lo) ? lam : fmin(lam, o.lyapunov_lo);
+        hi = isnan(o.lyapunov_hi) ? lam : fmax(lam, o.lyapunov_hi);
+    } else {
+        lsrc = "Rosenstein";
+        lam = out->rosenstein;
+        lo = out->rosenstein_lo;
+        hi = out->rosenstein_hi;
     }
     out->lyapunov = lam;
-    double lt = lam * o.sample_period;
-    if (lt > o.chaos_threshold) {
-        out->type = SPALL_MOTION_CHAOTIC;
-        snprintf(out->reason, sizeof out->reason, "largest Lyapunov exponent %.4g 1/s (%s): %.3g per period > %g", lam,
-                 lsrc, lt, o.chaos_threshold);
-        return SPALL_OK;
-    }
+    out->lyapunov_lo = lo;
+    out->lyapunov_hi = hi;
     if (dim >= 2) {
         s = spall_poincare_closed_curve(p, n, dim, &out->roughness);
         if (s) return s;
-        if (out->roughness < o.curve_threshold) {
+        s = spall_poincare_curve_alignment(p, n, dim, &out->alignment);
+        if (s) return s;
+    }
+    const int closed = dim >= 2 && out->roughness < o.curve_threshold;
+    const int aligned = dim >= 2 && out->alignment < o.align_threshold;
+    if (isnan(lam)) {
+        out->type = SPALL_MOTION_UNRESOLVED;
+        snprintf(out->reason, sizeof out->reason, "not periodic and no Lyapunov estimate (Rosenstein failed)");
+        return SPALL_OK;
+    }
+    if (lam * T > o.chaos_threshold) {
+        if (!(lo * T > o.chaos_threshold)) {
+            out->type = SPALL_MOTION_UNRESOLVED;
+            snprintf(out->reason, sizeof out->reason,
+                     "not periodic; Lyapunov (%s) %.4g 1/s but its spread %.3g..%.3g 1/s straddles the "
+                     "threshold %g per period: integrate longer", lsrc, lam, lo, hi, o.chaos_threshold);
+            return SPALL_OK;
+        }
+        if (closed) {
+            out->type = SPALL_MOTION_UNRESOLVED;
+            snprintf(out->reason, sizeof out->reason,
+                     "Lyapunov (%s) %.4g 1/s > 0 but the section closes as a curve (roughness %.3g)", lsrc, lam,
+                     out->roughness);
+            return SPALL_OK;
+        }
+        out->type = SPALL_MOTION_CHAOTIC;
+        snprintf(out->decided_by, sizeof out->decided_by, "Lyapunov (%s)", lsrc);
+        snprintf(out->reason, sizeof out->reason,
+                 "largest Lyapunov exponent %.4g 1/s (%s, spread %.3g..%.3g): %.3g per period > %g; the section "
+                 "neither repeats nor closes", lam, lsrc, lo, hi, lam * T, o.chaos_threshold);
+        return SPALL_OK;
+    }
+    const double lt = lam * T;
+    if (dim >= 2) {
+        if (closed) {
             out->type = SPALL_MOTION_QUASIPERIODIC;
+            snprintf(out->decided_by, sizeof out->decided_by, "closed curve");
             snprintf(out->reason, sizeof out->reason,
                      "Lyapunov %.3g per period (%s) <= %g and the section is a closed curve (roughness %.3g)", lt, lsrc,
                      o.chaos_threshold, out->roughness);
@@ -453,10 +589,9 @@ spall_status spall_motion_classify(const double *p, size_t n, size_t dim, const 
         }
         /* a torus whose section is k loops visited in turn is no single closed curve
          * about the centroid, but its points still lie on curves */
-        s = spall_poincare_curve_alignment(p, n, dim, &out->alignment);
-        if (s) return s;
-        if (out->alignment < o.align_threshold) {
+        if (aligned) {
             out->type = SPALL_MOTION_QUASIPERIODIC;
+            snprintf(out->decided_by, sizeof out->decided_by, "curve alignment");
             snprintf(out->reason, sizeof out->reason,
                      "Lyapunov %.3g per period (%s) <= %g and the section lies on curves (nearest neighbours "
                      "opposite: median cos %.3f)", lt, lsrc, o.chaos_threshold, out->alignment);
@@ -470,6 +605,7 @@ spall_status spall_motion_classify(const double *p, size_t n, size_t dim, const 
         return SPALL_OK;
     }
     out->type = SPALL_MOTION_QUASIPERIODIC;
+    snprintf(out->decided_by, sizeof out->decided_by, "Lyapunov (%s)", lsrc);
     snprintf(out->reason, sizeof out->reason, "not periodic and Lyapunov %.3g per period (%s) <= %g", lt, lsrc,
              o.chaos_threshold);
     return SPALL_OK;

@@ -107,9 +107,13 @@ static cJSON *motion_json(const spall_model *m, const spall_sim_result *r, spall
     cJSON *o = cJSON_CreateObject();
     memset(mi, 0, sizeof *mi);
     mi->type = SPALL_MOTION_UNRESOLVED;
+    mi->rosenstein = NAN;
+    snprintf(mi->decided_by, sizeof mi->decided_by, "none");
     if (r->n_sections == 0 || r->n_points[0] < 4) {
+        snprintf(mi->reason, sizeof mi->reason, "fewer than 4 steady-state Poincare points");
         cJSON_AddStringToObject(o, "type", "unresolved");
-        cJSON_AddStringToObject(o, "reason", "fewer than 4 steady-state Poincare points");
+        cJSON_AddStringToObject(o, "decided_by", "none");
+        cJSON_AddStringToObject(o, "reason", mi->reason);
         return o;
     }
     spall_motion_opts mo = spall_motion_opts_default();
@@ -120,15 +124,26 @@ static cJSON *motion_json(const spall_model *m, const spall_sim_result *r, spall
     }
     spall_status st = spall_motion_classify(r->points[0], r->n_points[0], r->n_state, &mo, mi);
     if (st) {
+        mi->rosenstein = NAN;
+        snprintf(mi->decided_by, sizeof mi->decided_by, "none");
+        snprintf(mi->reason, sizeof mi->reason, "%s", spall_last_error());
         cJSON_AddStringToObject(o, "type", "unresolved");
+        cJSON_AddStringToObject(o, "decided_by", "none");
         cJSON_AddStringToObject(o, "reason", spall_last_error());
         return o;
     }
     cJSON_AddStringToObject(o, "type", spall_motion_str(mi->type));
     cJSON_AddNumberToObject(o, "period", (double)mi->period);
     cJSON_AddStringToObject(o, "section", r->section_name[0]);
+    cJSON_AddStringToObject(o, "decided_by", mi->decided_by);
     cli_json_num(o, "lyapunov_per_s", mi->lyapunov);
+    /* Rosenstein on the section: central estimate and its spread over the fit windows */
+    cJSON *ro = cJSON_AddObjectToObject(o, "rosenstein");
+    cli_json_num(ro, "lyapunov_per_s", mi->rosenstein);
+    cli_json_num(ro, "min_per_s", mi->rosenstein_lo);
+    cli_json_num(ro, "max_per_s", mi->rosenstein_hi);
     cli_json_num(o, "closed_curve_roughness", mi->roughness);
+    cli_json_num(o, "mismatch_ratio", mi->mismatch_ratio);
     cJSON_AddStringToObject(o, "reason", mi->reason);
     return o;
 }
@@ -525,9 +540,13 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
                m.type->name, b.name, so.integrator, r.counters.steps, r.counters.rhs_calls,
                r.counters.wall_s);
         if (mi.type == SPALL_MOTION_PERIODIC)
-            printf("  motion: period-%zu (%s section) — %s\n", mi.period, r.section_name[0], mi.reason);
+            printf("  motion: period-%zu (%s section), decided by %s — %s\n", mi.period, r.section_name[0],
+                   mi.decided_by, mi.reason);
         else
-            printf("  motion: %s — %s\n", spall_motion_str(mi.type), mi.reason);
+            printf("  motion: %s, decided by %s — %s\n", spall_motion_str(mi.type), mi.decided_by, mi.reason);
+        if (isfinite(mi.rosenstein))
+            printf("  Lyapunov (Rosenstein on the section): %.4g 1/s, %.4g..%.4g over the fit windows\n",
+                   mi.rosenstein, mi.rosenstein_lo, mi.rosenstein_hi);
         const cJSON *an = cJSON_GetObjectItemCaseSensitive(root, "analysis");
         const cJSON *dg = an ? cJSON_GetObjectItemCaseSensitive(an, "diagnosis") : NULL;
         const cJSON *vd = dg ? cJSON_GetObjectItemCaseSensitive(dg, "evidence") : NULL;

@@ -278,7 +278,8 @@ spall_status spall_sweep_point_run(const spall_case *base, const spall_sweep_opt
     keep_sink ks = {s.chan, NULL, 0, 0, 0};
     spall_sim_sink sink = {keep_sample, &ks, NULL};
     spall_sim_result r;
-    double *yp = NULL, *outbuf = NULL, *amp = NULL, *scale = NULL;
+    double *yp = NULL, *outbuf = NULL, *amp = NULL, *scale = NULL, *growth = NULL;
+    double ben_lo = NAN, ben_hi = NAN;
     spall_spectrum *sp = NULL;
     spall_clear_error();
     spall_status sst = spall_sim_run(m, &s.so, &sink, &r);
@@ -369,13 +370,33 @@ spall_status spall_sweep_point_run(const spall_case *base, const spall_sweep_opt
                     scale[j] = r.stats[i].rms;
         }
         lo.scale = scale;
+        growth = malloc(lo.n_renorm * sizeof *growth);
+        if (!growth) {
+            st = SPALL_ERROR(SPALL_ENOMEM, "sweep: out of memory");
+            goto done;
+        }
+        lo.log_growth = growth;
         double lam = NAN;
         spall_status lst = spall_lyapunov_benettin(&m->ode, r.t_final, r.y_final, &lo, &lam);
         if (lst == SPALL_ENOMEM) {
             st = lst;
             goto done;
         }
-        if (!lst) p->lyapunov = lam;
+        if (!lst) {
+            p->lyapunov = lam;
+            /* spread: the exponent of each quarter of the renormalisations (chosen: 4 blocks) */
+            size_t nb = lo.n_renorm / 4;
+            ben_lo = INFINITY;
+            ben_hi = -INFINITY;
+            for (size_t b = 0; b < 4 && nb > 0; b++) {
+                double acc = 0.0;
+                for (size_t k = b * nb; k < (b + 1) * nb; k++) acc += growth[k];
+                double v = acc / ((double)nb * lo.t_renorm);
+                ben_lo = fmin(ben_lo, v);
+                ben_hi = fmax(ben_hi, v);
+            }
+            if (!isfinite(ben_lo)) ben_lo = ben_hi = NAN;
+        }
     }
     /* motion type from the Poincare points of the section */
     spall_motion_info mi;
@@ -385,6 +406,8 @@ spall_status spall_sweep_point_run(const spall_case *base, const spall_sweep_opt
         spall_motion_opts mo = spall_motion_opts_default();
         mo.sample_period = T;
         mo.lyapunov = p->lyapunov;
+        mo.lyapunov_lo = ben_lo;
+        mo.lyapunov_hi = ben_hi;
         if (m->n_forcings >= 2) {
             mo.f_forcing1 = 1.0 / m->forcing_periods[0];
             mo.f_forcing2 = 1.0 / m->forcing_periods[1];
@@ -398,11 +421,19 @@ spall_status spall_sweep_point_run(const spall_case *base, const spall_sweep_opt
     p->period = mi.period;
     if (!o->lyapunov) p->lyapunov = mi.lyapunov;
     p->roughness = mi.roughness;
-    snprintf(p->reason, sizeof p->reason, "%s", mi.reason);
+    /* the record's reason names the deciding test (the record keeps no separate field) */
+    size_t k = 0;
+    if (mi.decided_by[0] && strcmp(mi.decided_by, "none") != 0) {
+        int w = snprintf(p->reason, sizeof p->reason, "decided by %s: ", mi.decided_by);
+        k = w > 0 && (size_t)w < sizeof p->reason ? (size_t)w : 0;
+    }
+    memcpy(p->reason + k, mi.reason, sizeof p->reason - k - 1);
+    p->reason[sizeof p->reason - 1] = '\0';
 done:
     spall_spectrum_free(sp);
     free(amp);
     free(scale);
+    free(growth);
     free(yp);
     free(outbuf);
     free(ks.x);
