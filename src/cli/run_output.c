@@ -110,7 +110,11 @@ static cJSON *motion_json(const spall_model *m, const spall_sim_result *r, spall
     mi->rosenstein = NAN;
     snprintf(mi->decided_by, sizeof mi->decided_by, "none");
     if (r->n_sections == 0 || r->n_points[0] < 4) {
-        snprintf(mi->reason, sizeof mi->reason, "fewer than 4 steady-state Poincare points");
+        if (r->n_sections == 0)
+            snprintf(mi->reason, sizeof mi->reason,
+                     "no Poincare section: every section period is infinite (operating.speed 0?)");
+        else
+            snprintf(mi->reason, sizeof mi->reason, "fewer than 4 steady-state Poincare points");
         cJSON_AddStringToObject(o, "type", "unresolved");
         cJSON_AddStringToObject(o, "decided_by", "none");
         cJSON_AddStringToObject(o, "reason", mi->reason);

@@ -144,8 +144,10 @@ static spall_status setup_sim(const spall_case *c, const spall_model *m, spall_s
                            "solver.period = %s: that period is infinite at this operating point "
                            "(is operating.speed 0?); choose another period, or give the run "
                            "length and the step in seconds: solver.duration, solver.transient "
-                           "and solver.step in place of solver.periods, "
-                           "solver.transient_periods and solver.steps_per_period",
+                           "and solver.step, with solver.periods, solver.transient_periods and "
+                           "solver.steps_per_period removed from the case file (a case gives "
+                           "one kind or the other; --set cannot remove a key). A standing shaft "
+                           "then runs with no Poincare section and no period-based outputs",
                            pname[s->period < 3 && s->period >= 0 ? s->period : 0]);
     o->integrator = it->name;
     double h = s->step > 0 ? s->step : T / s->steps_per_period;
