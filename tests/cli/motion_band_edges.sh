@@ -44,6 +44,11 @@ check "8300 rpm: the whole Rosenstein spread is positive" True \
   "$(field "$tmp/long_8300/summary.json" "d['motion']['rosenstein']['min_per_s'] > 0")"
 # 11450 rpm (the case of the issue): periodic by contraction, whatever Rosenstein says
 check "11450 rpm, 500 periods: decided by" contraction "$(field "$tmp/short_11450/summary.json" "d['motion']['decided_by']")"
+s="$tmp/short_11450/summary.json"
+check "11450 rpm, 500 periods: the section points lie within 1 nm in x and y" True \
+  "$(field "$s" "max(max(p[i] for p in d['poincare']['ballpass']['points']) - min(p[i] for p in d['poincare']['ballpass']['points']) for i in (0, 1)) < 1e-9")"
+check "11450 rpm, 500 periods: Rosenstein's central lambda T > 0.05 (alone it would say chaotic)" True \
+  "$(field "$s" "d['motion']['rosenstein']['lyapunov_per_s'] * d['poincare']['ballpass']['period_s'] > 0.05")"
 # sweep path: same labels
 "$SPALL" sweep "$CASE" --param operating.speed=8300,10650,11450rpm --out "$tmp/sw" --no-plots --quiet --threads 1 >/dev/null
 check "sweep exit code" 0 $?
