@@ -102,7 +102,8 @@ SPALL_API spall_status spall_poincare_closed_curve(const double *p, size_t n, si
 SPALL_API spall_status spall_poincare_curve_alignment(const double *p, size_t n, size_t dim,
                                                       double *median_cos);
 
-/* X(name, text) */
+/* X(name, text). Codes are stored in sweep records: SPALL_MOTION_TRANSIENT keeps its code
+ * 4, but spall_motion_classify labels a converging section periodic (decided by contraction). */
 #define SPALL_MOTION_LIST(X)                                                                       \
     X(SPALL_MOTION_UNRESOLVED, "unresolved")                                                       \
     X(SPALL_MOTION_PERIODIC, "periodic")                                                           \

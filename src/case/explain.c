@@ -211,7 +211,11 @@ spall_status spall_case_markdown(FILE *f)
           "fixed-step integrator or `steps_per_period` with an adaptive one; `angles` whose number differs\n"
           "from `count` (spacing = explicit), `angles` or `seed` where the spacing does not use them; a\n"
           "profile other than rectangular without `drop = finite-size`. The run length is given either as\n"
-          "`periods`/`transient_periods` or as `duration`/`transient`, never mixed. Upper range limits that\n"
+          "`periods`/`transient_periods` or as `duration`/`transient`, never mixed; `--set` cannot remove a\n"
+          "key, so a case file that counts in periods keeps doing so. A standing shaft (`operating.speed =\n"
+          "0`) has infinite section periods: it runs only from a case that gives `duration`, `transient` and\n"
+          "(fixed-step integrators) `step` in seconds, and then has no Poincaré section, no period-based\n"
+          "outputs and motion \"unresolved\". Upper range limits that\n"
           "no source gives are sanity bounds (chosen) that catch unit slips: a bare `pitch_diameter = 23.5`\n"
           "is 23.5 m and is rejected by the 20 m bound.\n",
           f);

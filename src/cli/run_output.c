@@ -549,8 +549,9 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
         else
             printf("  motion: %s, decided by %s — %s\n", spall_motion_str(mi.type), mi.decided_by, mi.reason);
         if (isfinite(mi.rosenstein))
-            printf("  Lyapunov (Rosenstein on the section): %.4g 1/s, %.4g..%.4g over the fit windows\n",
-                   mi.rosenstein, mi.rosenstein_lo, mi.rosenstein_hi);
+            printf("  Lyapunov (Rosenstein on the section): %.4g 1/s, %.4g..%.4g over the fit windows%s\n",
+                   mi.rosenstein, mi.rosenstein_lo, mi.rosenstein_hi,
+                   mi.type == SPALL_MOTION_PERIODIC ? " (not used: the section decided)" : "");
         const cJSON *an = cJSON_GetObjectItemCaseSensitive(root, "analysis");
         const cJSON *dg = an ? cJSON_GetObjectItemCaseSensitive(an, "diagnosis") : NULL;
         const cJSON *vd = dg ? cJSON_GetObjectItemCaseSensitive(dg, "evidence") : NULL;
