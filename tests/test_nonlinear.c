@@ -128,6 +128,16 @@ static void test_duffing(void)
     spall_motion_classify(pts, np, 2, &mo, &mi);
     printf("Ueda: %s: %s\n", spall_motion_str(mi.type), mi.reason);
     CHECK_INT("Ueda is chaotic", SPALL_MOTION_CHAOTIC, mi.type);
+    CHECK_TRUE("Ueda: decided by the Benettin exponent", strcmp(mi.decided_by, "Lyapunov (Benettin)") == 0,
+               mi.decided_by);
+    /* the same exponent with a spread that reaches below the threshold (0.05 per period):
+     * no chaotic label, unresolved */
+    mo.lyapunov_lo = 0.01 / T;
+    mo.lyapunov_hi = lam2;
+    spall_motion_classify(pts, np, 2, &mo, &mi);
+    printf("Ueda, spread down to 0.01 per period: %s: %s\n", spall_motion_str(mi.type), mi.reason);
+    CHECK_INT("a Benettin spread straddling the threshold gives unresolved", SPALL_MOTION_UNRESOLVED, mi.type);
+    mo.lyapunov_lo = mo.lyapunov_hi = NAN;
     /* the section of a strange attractor is no closed curve */
     double rough = 0.0;
     spall_poincare_closed_curve(pts, np, 2, &rough);
@@ -214,6 +224,13 @@ static void test_two_tone(void)
     spall_motion_classify(pts, np, 2, &mo, &mi);
     printf("two-tone: %s: %s\n", spall_motion_str(mi.type), mi.reason);
     CHECK_INT("two-tone signal is quasi-periodic", SPALL_MOTION_QUASIPERIODIC, mi.type);
+    /* a positive exponent given for a section that closes as a curve: no chaotic label */
+    mo.lyapunov = 1.0 / T;
+    spall_motion_classify(pts, np, 2, &mo, &mi);
+    printf("two-tone with lambda T = 1 given: %s: %s\n", spall_motion_str(mi.type), mi.reason);
+    CHECK_INT("a closed-curve section with a positive exponent is unresolved, not chaotic", SPALL_MOTION_UNRESOLVED,
+              mi.type);
+    mo.lyapunov = NAN;
     mo.f_forcing1 = 1.0 / T;
     mo.f_forcing2 = r2 / T;
     spall_motion_classify(pts, np, 2, &mo, &mi);
