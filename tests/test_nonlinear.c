@@ -198,6 +198,17 @@ static void test_logistic(void)
     printf("logistic r = 4: %s: %s\n", spall_motion_str(mi.type), mi.reason);
     CHECK_INT("logistic r = 4 is chaotic", SPALL_MOTION_CHAOTIC, mi.type);
     CHECK_CLOSE("classify's Rosenstein exponent = ln 2", log(2.0), mi.lyapunov, 0.1);
+    /* the same section from a randomly forced model: irregular, not chaotic; a periodic
+     * section stays periodic */
+    mo.random_forcing = 1;
+    spall_motion_classify(x, 400, 1, &mo, &mi);
+    printf("logistic r = 4, random forcing: %s: %s\n", spall_motion_str(mi.type), mi.reason);
+    CHECK_INT("random forcing: a non-repeating section is irregular (random forcing)",
+              SPALL_MOTION_RANDOM, mi.type);
+    logistic(3.2, 0.2385, 2000, 200, x);
+    spall_motion_classify(x, 200, 1, &mo, &mi);
+    CHECK_INT("random forcing: a repeating section is still periodic", SPALL_MOTION_PERIODIC, mi.type);
+    mo.random_forcing = 0;
 }
 
 /* ---- two-tone quasi-periodic signal */

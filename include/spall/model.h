@@ -66,6 +66,8 @@ struct spall_model {
     double period_cage;            /* s, 1/FTF                                        */
     double forcing_periods[4];     /* periods of the external forcings acting (s)     */
     size_t n_forcings;             /* how many of forcing_periods are used            */
+    int random_forcing;            /* 1 when a random forcing acts (housing: random slip):
+                                      no deterministic motion type applies            */
     size_t analysis_output;        /* output analysed by default (spectra, diagnosis):
                                       e.g. displacement x for rotor2dof, the sensor
                                       acceleration for housing models              (0) */

@@ -110,7 +110,11 @@ SPALL_API spall_status spall_poincare_curve_alignment(const double *p, size_t n,
     X(SPALL_MOTION_QUASIPERIODIC, "quasi-periodic")                                                \
     X(SPALL_MOTION_CHAOTIC, "chaotic")                                                             \
     X(SPALL_MOTION_TRANSIENT, "transient")                                                         \
-    X(SPALL_MOTION_TWO_FORCINGS, "two incommensurate forcings")
+    X(SPALL_MOTION_TWO_FORCINGS, "two incommensurate forcings")                                    \
+    X(SPALL_MOTION_RANDOM, "irregular (random forcing)")
+
+/* The last motion code (sweep records store the codes). */
+#define SPALL_MOTION_LAST SPALL_MOTION_RANDOM
 
 typedef enum spall_motion {
 #define SPALL_X_MOTION(name, text) name,
@@ -141,6 +145,10 @@ typedef struct spall_motion_opts {
     double f_forcing1, f_forcing2; /* forcing frequencies, Hz; both > 0 = two forcings
                                that are tested for commensurability        default 0, 0  */
     size_t max_ratio_q;     /* p/q with q <= this counts as commensurate  default 64    */
+    int random_forcing;     /* a random forcing acts (the model's random_forcing): a section
+                               that is not periodic is irregular by construction, and is
+                               labelled SPALL_MOTION_RANDOM, not chaotic, quasi-periodic or
+                               unresolved                               default 0     */
 } spall_motion_opts;
 
 SPALL_API spall_motion_opts spall_motion_opts_default(void);

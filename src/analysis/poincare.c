@@ -433,7 +433,7 @@ static double window_slope(const double *curve, size_t w)
  * spread of the deciding estimate (Benettin when given, else Rosenstein) and the section
  * is no closed curve; quasi-periodic when lambda T <= threshold and the section is a
  * closed curve or lies on curves (or the points are 1-D); else unresolved. */
-spall_status spall_motion_classify(const double *p, size_t n, size_t dim, const spall_motion_opts *opts,
+static spall_status motion_classify(const double *p, size_t n, size_t dim, const spall_motion_opts *opts,
                                    spall_motion_info *out)
 {
     spall_status s = check_points(p, n, dim, "motion classification");
@@ -608,5 +608,25 @@ spall_status spall_motion_classify(const double *p, size_t n, size_t dim, const 
     snprintf(out->decided_by, sizeof out->decided_by, "Lyapunov (%s)", lsrc);
     snprintf(out->reason, sizeof out->reason, "not periodic and Lyapunov %.3g per period (%s) <= %g", lt, lsrc,
              o.chaos_threshold);
+    return SPALL_OK;
+}
+
+spall_status spall_motion_classify(const double *p, size_t n, size_t dim, const spall_motion_opts *opts,
+                                   spall_motion_info *out)
+{
+    spall_status s = motion_classify(p, n, dim, opts, out);
+    if (s || !opts || !opts->random_forcing) return s;
+    /* a randomly forced system has no deterministic motion type: a section that does not
+     * repeat is irregular by construction (its Lyapunov estimate measures the forcing) */
+    if (out->type == SPALL_MOTION_CHAOTIC || out->type == SPALL_MOTION_QUASIPERIODIC ||
+        out->type == SPALL_MOTION_UNRESOLVED) {
+        const char *what = spall_motion_str(out->type);
+        out->type = SPALL_MOTION_RANDOM;
+        out->period = 0;
+        snprintf(out->decided_by, sizeof out->decided_by, "random forcing");
+        snprintf(out->reason, sizeof out->reason,
+                 "the model's forcing is random: a section that does not repeat is irregular by "
+                 "construction, no deterministic type applies (section tests alone: %s)", what);
+    }
     return SPALL_OK;
 }

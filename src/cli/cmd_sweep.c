@@ -86,6 +86,7 @@ static void print_regimes(const spall_sweep_summary *s)
                      : s->motion[r0] == 3 ? "chaotic"
                      : s->motion[r0] == 4 ? "transient"
                      : s->motion[r0] == 5 ? "two forcings"
+                     : s->motion[r0] == 6 ? "irregular (random forcing)"
                                           : "unresolved");
         printf("    %10.6g .. %-10.6g %s  %s%s\n", s->param0[r0], s->param0[r - 1], s->axis_unit[0],
                m, s->direction[r0] ? "  (down)" : "");

@@ -122,6 +122,7 @@ static cJSON *motion_json(const spall_model *m, const spall_sim_result *r, spall
     }
     spall_motion_opts mo = spall_motion_opts_default();
     mo.sample_period = r->section_period[0];
+    mo.random_forcing = m->random_forcing;
     if (m->n_forcings >= 2) {
         mo.f_forcing1 = 1.0 / m->forcing_periods[0];
         mo.f_forcing2 = 1.0 / m->forcing_periods[1];

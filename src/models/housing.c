@@ -667,6 +667,7 @@ spall_status spall_housing_create(const spall_housing_params *p, const spall_bea
     mm->period_shaft = fi != 0 ? 1.0 / fabs(fi) : INFINITY;
     mm->period_ballpass = mm->freqs.bpfo > 0 ? 1.0 / mm->freqs.bpfo : INFINITY;
     mm->period_cage = fc != 0 ? 1.0 / fabs(fc) : INFINITY;
+    mm->random_forcing = m->slip_on;
     mm->n_forcings = 0;
     if (isfinite(mm->period_ballpass)) mm->forcing_periods[mm->n_forcings++] = mm->period_ballpass;
     int shaft_forced = p->ecc != 0.0, cage_forced = 0;

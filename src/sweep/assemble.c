@@ -298,7 +298,7 @@ spall_status spall_sweep_assemble(const char *dir, const char *extra_json, spall
         cJSON_AddItemToArray(jaxes, e);
     }
     cJSON *jcodes = cJSON_AddObjectToObject(root, "motion_codes");
-    for (int c = 0; c <= SPALL_MOTION_TWO_FORCINGS; c++) {
+    for (int c = 0; c <= SPALL_MOTION_LAST; c++) {
         snprintf(lbl, sizeof lbl, "%d", c);
         cJSON_AddStringToObject(jcodes, lbl, spall_motion_str((spall_motion)c));
     }

@@ -408,6 +408,7 @@ spall_status spall_sweep_point_run(const spall_case *base, const spall_sweep_opt
         mo.lyapunov = p->lyapunov;
         mo.lyapunov_lo = ben_lo;
         mo.lyapunov_hi = ben_hi;
+        mo.random_forcing = m->random_forcing;
         if (m->n_forcings >= 2) {
             mo.f_forcing1 = 1.0 / m->forcing_periods[0];
             mo.f_forcing2 = 1.0 / m->forcing_periods[1];
