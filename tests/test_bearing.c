@@ -18,7 +18,8 @@ static spall_bearing get(const char *name)
 
 static void test_catalogue(void)
 {
-    CHECK_INT("six catalogue entries", 6, (long)spall_catalogue_count());
+    CHECK_INT("fourteen catalogue entries (six with sources, eight ISO-series inferred)", 14,
+              (long)spall_catalogue_count());
     for (size_t i = 0; i < spall_catalogue_count(); i++) {
         const spall_bearing *b = spall_catalogue_get(i);
         CHECK_INT(b->name, SPALL_OK, spall_bearing_validate(b));

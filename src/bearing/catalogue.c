@@ -1,8 +1,10 @@
 /* spall: the built-in bearing catalogue: one const entry per bearing, each with the source
  * of its internal geometry. Fields not taken from a published table are flagged in
  * `inferred` and explained in `notes` ("chosen" = our choice, no source).
- * No other sizes are listed: a catalogue entry needs a published internal geometry
- * (element count, diameter, pitch diameter), which maker catalogues do not print. */
+ * Maker catalogues print the boundary dimensions but not the internal geometry (element
+ * count, diameter, pitch diameter): the ISO-series entries (6206 ... NU208) infer it by
+ * stated rules and are flagged SPALL_INFERRED_GEOMETRY; a user catalogue file
+ * (spall_catalogue_file_find) holds a plant's own bearings. */
 #include "spall/bearing.h"
 
 #include <ctype.h>
@@ -18,6 +20,68 @@
     {                                                                                              \
         208e9, 0.3, 7850.0                                                                         \
     }
+
+/* Entries of the common ISO series (62, 63, 72 B, NU 2): the boundary dimensions bore d_b,
+ * outside diameter D_o and width B are ISO 15 dimension-plan values; the internal geometry
+ * is not printed in maker catalogues and is inferred by the rules in SERIES_RULES (chosen). */
+#define SERIES_ISO "ISO 15:2017 Rolling bearings, radial bearings, boundary dimensions (dimension series "
+#define SERIES_DM                                                                                  \
+    "d_m = (d_b + D_o)/2, the bearing mean diameter of the SKF catalogue 'Rolling bearings' "     \
+    "(2018, friction model) and Harris & Kotzalas (2006) ch. 1"
+#define SERIES_BALL                                                                                \
+    "INFERRED (chosen rules, no published source): " SERIES_DM "; ball diameter D = 0.3 (D_o - "   \
+    "d_b) rounded to the nearest 1/32 in; "
+#define SERIES_END " f_i = f_o = 0.52 chosen; clearance 0 chosen; steel chosen."
+#define SERIES(NAME, DESC, SRC, NOTES, KIND, Z, DW, DM, ALPHA_DEG, LEN, INF, ALIASES)              \
+    {{.name = NAME,                                                                                \
+      .description = DESC,                                                                         \
+      .source = SRC,                                                                               \
+      .notes = NOTES,                                                                              \
+      .kind = KIND,                                                                                \
+      .rows = 1,                                                                                   \
+      .z = Z,                                                                                      \
+      .d = DW,                                                                                     \
+      .dm = DM,                                                                                    \
+      .alpha = DEGR(ALPHA_DEG),                                                                    \
+      .alpha_i = DEGR(ALPHA_DEG),                                                                  \
+      .alpha_f = 0.0,                                                                              \
+      .fi = (KIND) == SPALL_BEARING_CYLINDRICAL_ROLLER ? 0.0 : 0.52,                               \
+      .fo = (KIND) == SPALL_BEARING_CYLINDRICAL_ROLLER ? 0.0 : 0.52,                               \
+      .length = LEN,                                                                               \
+      .clearance = 0.0,                                                                            \
+      .preload = 0.0,                                                                              \
+      .element = STEEL,                                                                            \
+      .ring = STEEL,                                                                               \
+      .element_mass = 0.0,                                                                         \
+      .inferred = SPALL_INFERRED_GEOMETRY | SPALL_INFERRED_CLEARANCE | SPALL_INFERRED_MATERIAL |   \
+                  (INF)},                                                                          \
+     ALIASES}
+#define DG(NAME, DS, DB, DO, W, Z, DW)                                                             \
+    SERIES(NAME, "deep-groove ball bearing " NAME ", " #DB " x " #DO " x " #W " mm (ISO series)",  \
+           SERIES_ISO DS "): d_b = " #DB " mm, D_o = " #DO " mm, B = " #W " mm; Z, D and d_m "    \
+           "inferred (notes)",                                                                     \
+           SERIES_BALL "Z = 1 + floor(phi / (2 asin(D/d_m))), the Conrad filling count with a "   \
+           "filling angle phi = 192 deg (chosen)." SERIES_END,                                     \
+           SPALL_BEARING_DEEP_GROOVE_BALL, Z, DW, ((DB) + (DO)) * 0.5e-3, 0.0, 0.0,               \
+           SPALL_INFERRED_CONFORMITY, "skf" NAME)
+#define AC(NAME, DB, DO, W, Z, DW)                                                                 \
+    SERIES(NAME, "angular-contact ball bearing " NAME ", 40 deg, " #DB " x " #DO " x " #W " mm",   \
+           SERIES_ISO "02): d_b = " #DB " mm, D_o = " #DO " mm, B = " #W " mm; contact angle 40 "  \
+           "deg = the B suffix (SKF catalogue); Z, D and d_m inferred (notes)",                   \
+           SERIES_BALL "Z = floor(360 deg / (1.2 x 2 asin(D/d_m))), the pitch circle filled with "\
+           "a cage web of 0.2 D between balls (chosen)." SERIES_END,                               \
+           SPALL_BEARING_ANGULAR_CONTACT_BALL, Z, DW, ((DB) + (DO)) * 0.5e-3, 40.0, 0.0,          \
+           SPALL_INFERRED_CONFORMITY, "skf" NAME)
+#define NU(NAME, DB, DO, W, Z, DW)                                                                 \
+    SERIES(NAME, "cylindrical roller bearing " NAME ", " #DB " x " #DO " x " #W " mm (ISO series)",\
+           SERIES_ISO "02): d_b = " #DB " mm, D_o = " #DO " mm, B = " #W " mm; Z, D, l and d_m "  \
+           "inferred (notes)",                                                                     \
+           "INFERRED (chosen rules, no published source): " SERIES_DM "; roller diameter D = "    \
+           "0.25 (D_o - d_b) rounded to the nearest 0.5 mm; Z = floor(360 deg / (1.15 x 2 "        \
+           "asin(D/d_m))) (cage web 0.15 D); roller length l = D. Clearance 0 chosen; steel "     \
+           "chosen.",                                                                              \
+           SPALL_BEARING_CYLINDRICAL_ROLLER, Z, DW, ((DB) + (DO)) * 0.5e-3, 0.0, DW,              \
+           SPALL_INFERRED_LENGTH, "skf" NAME)
 
 typedef struct entry {
     spall_bearing b;
@@ -180,6 +244,14 @@ static const entry catalogue[] = {
       .element_mass = 0.0,
       .inferred = SPALL_INFERRED_CLEARANCE},
      "209,harris209,h209"},
+    DG("6206", "02", 30, 62, 16, 9, 12 * INCH / 32),
+    DG("6208", "02", 40, 80, 18, 9, 15 * INCH / 32),
+    DG("6305", "03", 25, 62, 17, 7, 14 * INCH / 32),
+    DG("6308", "03", 40, 90, 23, 8, 19 * INCH / 32),
+    AC("7205B", 25, 52, 15, 12, 10 * INCH / 32),
+    AC("7208B", 40, 80, 18, 13, 15 * INCH / 32),
+    NU("NU205", 25, 52, 15, 14, 7.0e-3),
+    NU("NU208", 40, 80, 18, 16, 10.0e-3),
 };
 #define NCAT (sizeof catalogue / sizeof catalogue[0])
 

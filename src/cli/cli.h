@@ -8,6 +8,7 @@
 #include <cJSON.h>
 
 #include "spall/bearing.h"
+#include "spall/setup.h"
 #include "spall/status.h"
 
 /* A subcommand: name, one-line summary, usage text, entry point. */
@@ -48,6 +49,15 @@ int cli_print_json(cJSON *root);
 
 /* Resolve --bearing NAME (catalogue) into b. */
 spall_status cli_bearing(const char *name, spall_bearing *b);
+
+/* The bearing of --bearing NAME, --geometry SPEC, --orders SPEC and --catalogue FILE (any
+ * may be NULL; default_name when none of the first three is given): --geometry, --orders
+ * and --bearing exclude each other (usage error); --bearing looks in FILE first, then in
+ * the built-in catalogue. With --orders, *use_orders = 1 and *ord holds them (b is then a
+ * stand-in named "orders" with no geometry). Returns 0, or the exit code after reporting. */
+int cli_bearing_choice(const char *cmd, const char *name, const char *geometry, const char *orders,
+                       const char *catalogue, const char *default_name, spall_bearing *b,
+                       spall_orders *ord, int *use_orders);
 
 /* Add a number to a JSON object, rejecting non-finite values (JSON has no NaN). */
 void cli_json_num(cJSON *obj, const char *key, double v);

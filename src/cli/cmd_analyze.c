@@ -61,6 +61,7 @@ static void result_folder_defaults(const char *dir, char *bearing, size_t n, dou
 int cmd_analyze(int argc, char **argv)
 {
     const char *input = NULL, *channel = NULL, *out = "spall-analysis", *bearing_name = NULL;
+    const char *geometry = NULL, *orders = NULL, *catalogue = NULL;
     double fs = NAN, rpm = NAN, tol_pct = NAN, band_lo = NAN, band_hi = NAN, floor_db = NAN;
     int force = 0, no_plots = 0, no_js = 0, json = 0, quiet = 0, no_prewhiten = 0;
     unsigned methods = 0;
@@ -116,6 +117,12 @@ int cmd_analyze(int argc, char **argv)
             if (band_hi <= band_lo) return cli_usage_error("analyze", "--band %s: the high edge must exceed the low edge", v);
         } else if (cli_is(a, "--bearing"))
             bearing_name = v;
+        else if (cli_is(a, "--geometry"))
+            geometry = v;
+        else if (cli_is(a, "--orders"))
+            orders = v;
+        else if (cli_is(a, "--catalogue"))
+            catalogue = v;
         else if (cli_is(a, "--channel"))
             channel = v;
         else if (cli_is(a, "--out") || cli_is(a, "-o"))
@@ -130,11 +137,15 @@ int cmd_analyze(int argc, char **argv)
     struct stat sb;
     int is_dir = stat(input, &sb) == 0 && S_ISDIR(sb.st_mode);
     if (is_dir) result_folder_defaults(input, fold_bearing, sizeof fold_bearing, &fold_shaft);
-    if (!bearing_name && fold_bearing[0]) bearing_name = fold_bearing;
-    if (!bearing_name)
-        return cli_usage_error("analyze", "--bearing NAME is required (see 'spall bearings')");
     spall_bearing b;
-    if ((st = cli_bearing(bearing_name, &b))) return cli_fail("analyze", st);
+    spall_orders ord;
+    int use_orders = 0;
+    {
+        int rc0 = cli_bearing_choice("analyze", bearing_name, geometry, orders, catalogue,
+                                     (!geometry && !orders && fold_bearing[0]) ? fold_bearing : NULL, &b, &ord,
+                                     &use_orders);
+        if (rc0) return rc0;
+    }
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
@@ -173,7 +184,9 @@ int cmd_analyze(int argc, char **argv)
         }
     }
     spall_freqs fq;
-    if ((st = spall_kinematics(&b, rpm / 60.0, 0.0, b.alpha, &fq))) {
+    if (use_orders)
+        spall_orders_freqs(&ord, rpm / 60.0, &fq);
+    else if ((st = spall_kinematics(&b, rpm / 60.0, 0.0, b.alpha, &fq))) {
         rc = cli_fail("analyze", st);
         goto done;
     }
@@ -292,6 +305,7 @@ int cmd_analyze(int argc, char **argv)
     cli_json_num(in, "sample_rate_hz", fs);
     cli_json_num(in, "rpm", rpm);
     cJSON_AddStringToObject(root, "bearing", b.name);
+    if (geometry || orders || catalogue) cJSON_AddStringToObject(root, "bearing_source", b.source);
     cJSON *fj = cJSON_AddObjectToObject(root, "frequencies");
     cli_json_num(fj, "shaft_hz", fq.shaft);
     cli_json_num(fj, "ftf_hz", fq.ftf);

@@ -8,7 +8,7 @@
 
 int cmd_freq(int argc, char **argv)
 {
-    const char *name = "6002";
+    const char *name = NULL, *geometry = NULL, *orders = NULL, *catalogue = NULL;
     double rpm = NAN, outer_rpm = 0.0, alpha_deg = NAN, v_kmh = NAN, radius = NAN;
     double z = NAN, d_mm = NAN, dm_mm = NAN; /* a user's own geometry */
     int json = 0;
@@ -23,6 +23,12 @@ int cmd_freq(int argc, char **argv)
         if (!v) return cli_usage_error("freq", "option '%s' needs a value", a);
         if (cli_is(a, "--bearing"))
             name = v;
+        else if (cli_is(a, "--geometry"))
+            geometry = v;
+        else if (cli_is(a, "--orders"))
+            orders = v;
+        else if (cli_is(a, "--catalogue"))
+            catalogue = v;
         else if (cli_is(a, "--rpm")) {
             if ((st = cli_parse_double("--rpm", v, 0.0, 1e6, "rpm", &rpm))) return cli_fail("freq", st);
         } else if (cli_is(a, "--outer-rpm")) {
@@ -45,8 +51,18 @@ int cmd_freq(int argc, char **argv)
         i++;
     }
     spall_bearing b;
-    if ((st = cli_bearing(name, &b))) return cli_fail("freq", st);
-    if (!isnan(z) || !isnan(d_mm) || !isnan(dm_mm)) {
+    spall_orders ord;
+    int use_orders = 0;
+    int own = !isnan(z) || !isnan(d_mm) || !isnan(dm_mm);
+    if (own && (geometry || orders))
+        return cli_usage_error("freq", "--elements/--element-diameter/--pitch-diameter and %s both give the "
+                                       "geometry: give one", geometry ? "--geometry" : "--orders");
+    if (orders && (!isnan(alpha_deg) || outer_rpm != 0.0))
+        return cli_usage_error("freq", "--orders are multiples of the shaft speed with the outer ring fixed: "
+                                       "%s does not apply", !isnan(alpha_deg) ? "--contact-angle" : "--outer-rpm");
+    int rc0 = cli_bearing_choice("freq", name, geometry, orders, catalogue, "6002", &b, &ord, &use_orders);
+    if (rc0) return rc0;
+    if (own) {
         if (isnan(z) || isnan(d_mm) || isnan(dm_mm))
             return cli_usage_error("freq", "your own geometry needs all of --elements, --element-diameter and "
                                            "--pitch-diameter (and --contact-angle when it is not 0)");
@@ -67,15 +83,24 @@ int cmd_freq(int argc, char **argv)
             return cli_usage_error("freq", "the railway form needs both --train-speed (km/h) and --wheel-radius (m)");
         if (!isnan(rpm)) return cli_usage_error("freq", "give either --rpm or --train-speed/--wheel-radius, not both");
         b.alpha = alpha;
-        st = spall_kinematics_railway(&b, v_kmh / 3.6, radius, &f);
+        if (use_orders) {
+            spall_orders_freqs(&ord, v_kmh / 3.6 / (2.0 * M_PI * radius), &f);
+            st = SPALL_OK;
+        } else
+            st = spall_kinematics_railway(&b, v_kmh / 3.6, radius, &f);
     } else {
         if (isnan(rpm)) return cli_usage_error("freq", "--rpm is required (or --train-speed with --wheel-radius)");
-        st = spall_kinematics(&b, rpm / 60.0, outer_rpm / 60.0, alpha, &f);
+        if (use_orders) {
+            spall_orders_freqs(&ord, rpm / 60.0, &f);
+            st = SPALL_OK;
+        } else
+            st = spall_kinematics(&b, rpm / 60.0, outer_rpm / 60.0, alpha, &f);
     }
     if (st) return cli_fail("freq", st);
     if (json) {
         cJSON *o = cJSON_CreateObject();
         cJSON_AddStringToObject(o, "bearing", b.name);
+        if (geometry || orders) cJSON_AddStringToObject(o, "bearing_source", b.source);
         cli_json_num(o, "contact_angle_deg", alpha * 180.0 / M_PI);
         cli_json_num(o, "shaft_hz", f.shaft);
         cli_json_num(o, "outer_hz", f.outer);
@@ -90,12 +115,12 @@ int cmd_freq(int argc, char **argv)
         }
         double fs = fabs(f.shaft - f.outer);
         if (fs > 0) {
-            cJSON *ord = cJSON_AddObjectToObject(o, "orders");
-            cli_json_num(ord, "ftf", f.ftf / fs);
-            cli_json_num(ord, "bpfo", f.bpfo / fs);
-            cli_json_num(ord, "bpfi", f.bpfi / fs);
-            cli_json_num(ord, "bsf", f.bsf / fs);
-            cli_json_num(ord, "bsf2", f.bsf2 / fs);
+            cJSON *ordj = cJSON_AddObjectToObject(o, "orders");
+            cli_json_num(ordj, "ftf", f.ftf / fs);
+            cli_json_num(ordj, "bpfo", f.bpfo / fs);
+            cli_json_num(ordj, "bpfi", f.bpfi / fs);
+            cli_json_num(ordj, "bsf", f.bsf / fs);
+            cli_json_num(ordj, "bsf2", f.bsf2 / fs);
         }
         return cli_print_json(o);
     }

@@ -12,7 +12,10 @@ const cli_command cli_commands[] = {
      "--json",
      cmd_bearings},
     {"freq", "characteristic frequencies (FTF, BPFO, BPFI, BSF, 2xBSF)",
-     "usage: spall freq [--bearing NAME] --rpm N [--outer-rpm N] [--contact-angle DEG] [--json]\n"
+     "usage: spall freq [--bearing NAME [--catalogue FILE]] --rpm N [--outer-rpm N] [--contact-angle DEG]\n"
+     "                  [--json]\n"
+     "       spall freq --geometry z=Z,d=LEN,D=LEN[,angle=ANG] --rpm N [--outer-rpm N] [--json]\n"
+     "       spall freq --orders bpfo=X,bpfi=X,bsf=X,ftf=X --rpm N [--json]\n"
      "       spall freq --elements Z --element-diameter MM --pitch-diameter MM [--contact-angle DEG]\n"
      "                  --rpm N [--outer-rpm N] [--json]\n"
      "       spall freq [--bearing NAME] --train-speed KMH --wheel-radius M [--json]\n\n"
@@ -20,10 +23,16 @@ const cli_command cli_commands[] = {
      "inner ring at --rpm and an outer\n"
      "ring at --outer-rpm (default 0), or the railway form with the axle frequency\n"
      "v / (2 pi R). --bearing defaults to 6002; --elements, --element-diameter and --pitch-diameter\n"
-     "give your own geometry instead (contact angle 0 unless --contact-angle).\n\n"
-     "JSON keys: bearing, contact_angle_deg, shaft_hz, outer_hz, ftf_hz, bpfo_hz, bpfi_hz,\n"
+     "give your own geometry instead (contact angle 0 unless --contact-angle).\n"
+     "--geometry gives it in one list: z elements, element diameter d, pitch diameter D and\n"
+     "contact angle (default 0), with units as in case files (z=9,d=7.94mm,D=39.04mm,angle=0deg).\n"
+     "--orders gives the fault frequencies as multiples of the shaft speed, as bearing makers\n"
+     "publish them (2xBSF = 2 bsf). --catalogue FILE is a user catalogue ([NAME] sections with\n"
+     "the case-file [bearing] keys and a source; docs/case-format.md); --bearing looks there\n"
+     "first. --geometry, --orders and --bearing exclude each other.\n\n"
+     "JSON keys: bearing, bearing_source (--geometry, --orders), contact_angle_deg, shaft_hz, outer_hz, ftf_hz, bpfo_hz, bpfi_hz,\n"
      "bsf_hz, bsf2_hz, orders{ftf,bpfo,bpfi,bsf,bsf2} (multiples of the relative shaft rate).\n",
-     "--bearing= --rpm= --outer-rpm= --contact-angle= --elements= --element-diameter= --pitch-diameter= --train-speed= --wheel-radius= --json",
+     "--bearing= --geometry= --orders= --catalogue= --rpm= --outer-rpm= --contact-angle= --elements= --element-diameter= --pitch-diameter= --train-speed= --wheel-radius= --json",
      cmd_freq},
     {"stiffness", "Hertz / line-contact stiffness, contact size and pressure",
      "usage: spall stiffness [--bearing NAME] [--law NAME] [--contact-angle DEG] [--load N] [--json]\n\n"
@@ -89,11 +98,17 @@ const cli_command cli_commands[] = {
      "--set=* --out|-o= --force --no-plots --no-js --json --quiet|-q",
      cmd_simulate},
     {"analyze", "envelope analysis and fault diagnosis of a record",
-     "usage: spall analyze INPUT --bearing NAME [--rpm N] [--fs HZ] [--channel VAR] [--out DIR]\n"
-     "                     [--band LO:HI] [--tolerance PCT] [--no-prewhiten] [--force]\n"
+     "usage: spall analyze INPUT --bearing NAME [--catalogue FILE] [--rpm N] [--fs HZ] [--channel VAR]\n"
+     "                     [--out DIR] [--band LO:HI] [--tolerance PCT] [--no-prewhiten] [--force]\n"
      "                     [--method kurtogram,cpw,benchmark|all] [--floor DB]\n"
-     "                     [--no-plots] [--no-js] [--json] [--quiet]\n\n"
-     "INPUT is CSV (column by name or number; a t/time column gives fs), WAV or any libsndfile\n"
+     "                     [--no-plots] [--no-js] [--json] [--quiet]\n"
+     "       spall analyze INPUT --geometry z=Z,d=LEN,D=LEN[,angle=ANG] | --orders bpfo=X,bpfi=X,bsf=X,ftf=X\n"
+     "                     [the options above]\n\n"
+     "The bearing: --bearing NAME (the built-in catalogue, `spall bearings`, or first the user\n"
+     "catalogue --catalogue FILE), --geometry (elements z, element diameter d, pitch diameter D,\n"
+     "contact angle, units as in case files) or --orders (fault frequencies as multiples of the\n"
+     "shaft speed, as makers publish them; 2xBSF = 2 bsf); one of the three.\n"
+     "\nINPUT is CSV (column by name or number; a t/time column gives fs), WAV or any libsndfile\n"
      "format (channel number), a MATLAB .mat (variable such as X105_DE_time, or a struct field\n"
      "bearing.gs with the rate in bearing.sr), or a spall result folder (timeseries.csv; the\n"
      "bearing and speed are taken from its summary.json). --rpm defaults to the file's own\n"
@@ -115,12 +130,12 @@ const cli_command cli_commands[] = {
      "a noise-free simulation's round-off is never taken for a line. A cage-rate (FTF) family\n"
      "points to a rolling element unless an FTF line stands in the raw spectrum.\n"
      "Writes spectrum.csv, envelope_spectrum.csv, kurtogram.csv, figures, report.html and\n"
-     "summary.json (keys: input, bearing, frequencies, analysis{statistics, demodulation_band,\n"
+     "summary.json (keys: input, bearing, bearing_source, frequencies, analysis{statistics, demodulation_band,\n"
      "methods[...], diagnosis{verdict, fault, confident, evidence, ranked[{level, p_family,\n"
      "modulation_depth, clear_in, weak_in, periodic, ...}]}}) into DIR (default spall-analysis).\n"
      "report.html's spectra and kurtogram are interactive; --no-js writes it with the static\n"
      "figures only (no script).\n",
-     "--bearing= --rpm= --fs= --channel= --out|-o= --band= --tolerance= --method= --floor= --no-prewhiten --force --no-plots --no-js --json --quiet|-q",
+     "--bearing= --geometry= --orders= --catalogue= --rpm= --fs= --channel= --out|-o= --band= --tolerance= --method= --floor= --no-prewhiten --force --no-plots --no-js --json --quiet|-q",
      cmd_analyze},
     {"plot", "re-render the figures and report.html of a result folder",
      "usage: spall plot DIR [--formats png,svg,pdf|all] [--no-js]\n\n"

@@ -114,6 +114,51 @@ spall_status cli_bearing(const char *name, spall_bearing *b)
     return spall_catalogue_find(name, b);
 }
 
+int cli_bearing_choice(const char *cmd, const char *name, const char *geometry, const char *orders,
+                       const char *catalogue, const char *default_name, spall_bearing *b,
+                       spall_orders *ord, int *use_orders)
+{
+    spall_status st;
+    *use_orders = 0;
+    if ((geometry != NULL) + (orders != NULL) + (name != NULL) > 1)
+        return cli_usage_error(cmd, "give one of --bearing NAME, --geometry z=..,d=..,D=..,angle=.. and "
+                                    "--orders bpfo=..,bpfi=..,bsf=..,ftf=.. (got %s%s%s)",
+                               name ? "--bearing " : "", geometry ? "--geometry " : "", orders ? "--orders" : "");
+    if (catalogue && (geometry || orders))
+        return cli_usage_error(cmd, "--catalogue names bearings for --bearing; it does not go with %s",
+                               geometry ? "--geometry" : "--orders");
+    if (geometry) {
+        if ((st = spall_bearing_from_geometry(geometry, b))) return cli_fail(cmd, st);
+        return 0;
+    }
+    if (orders) {
+        if ((st = spall_orders_parse(orders, ord))) return cli_fail(cmd, st);
+        memset(b, 0, sizeof *b);
+        snprintf(b->name, sizeof b->name, "orders");
+        snprintf(b->description, sizeof b->description, "fault orders bpfo %g, bpfi %g, bsf %g, ftf %g",
+                 ord->bpfo, ord->bpfi, ord->bsf, ord->ftf);
+        snprintf(b->source, sizeof b->source, "--orders %.200s", orders);
+        *use_orders = 1;
+        return 0;
+    }
+    if (!name) name = default_name;
+    if (!name) return cli_usage_error(cmd, "--bearing NAME is required, or --geometry or --orders (see 'spall bearings')");
+    if (catalogue) {
+        int found = 0;
+        if ((st = spall_catalogue_file_find(catalogue, name, b, &found))) return cli_fail(cmd, st);
+        if (found) return 0;
+    }
+    if ((st = spall_catalogue_find(name, b))) {
+        if (catalogue) {
+            char msg[1024];
+            snprintf(msg, sizeof msg, "%s", spall_last_error());
+            st = SPALL_ERROR(st, "%s (nor in --catalogue %s)", msg, catalogue);
+        }
+        return cli_fail(cmd, st);
+    }
+    return 0;
+}
+
 static void usage(FILE *f)
 {
     fprintf(f, "spall %s — rolling-element bearing dynamics and vibration analysis\n\n"
