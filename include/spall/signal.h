@@ -272,6 +272,28 @@ typedef struct spall_stats {
 /* Statistics of x[0..n-1], n >= 1. */
 SPALL_API spall_status spall_stats_compute(const double *x, size_t n, spall_stats *out);
 
+/* ---------------------------------------------------------------- shaft speed */
+
+/* The shaft speed estimated from a record's spectrum near a nominal speed. */
+typedef struct spall_speed_estimate {
+    double f_hz;   /* estimated shaft rate, Hz                                  */
+    double rpm;    /* the same, rev/min                                         */
+    double score;  /* harmonic sum at the estimate / harmonics, in (0, 1]       */
+    int harmonics; /* harmonics summed (the shaft line and its first harmonics) */
+    double search; /* the relative half-width searched, e.g. 0.03               */
+    int at_edge;   /* 1 when the estimate sits at the edge of the search        */
+    int lines;     /* harmonics 20 dB above their window's median at the estimate
+                      (fewer than 2: no shaft line stands out; ignore the estimate) */
+} spall_speed_estimate;
+
+/* Harmonic-sum estimate of the shaft rate within f0 (1 -+ search) from x[0..n-1] at fs:
+ * a Hann-windowed, 4x zero-padded amplitude spectrum, each harmonic k = 1..harmonics
+ * normalised to its largest value within k f0 (1 -+ search), the sum maximised over the
+ * candidates and refined by a parabola (src/signal/speed.c). */
+SPALL_API spall_status spall_shaft_speed_estimate(const double *x, size_t n, double fs, double f0,
+                                                  double search, int harmonics,
+                                                  spall_speed_estimate *out);
+
 /* ---------------------------------------------------------------- helpers */
 
 /* Largest n' <= n whose prime factors are all <= 7 (fast FFT length); 0 for n = 0. */

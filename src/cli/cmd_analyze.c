@@ -58,12 +58,23 @@ static void result_folder_defaults(const char *dir, char *bearing, size_t n, dou
     cJSON_Delete(root);
 }
 
+/* Agreement of --fs and --rpm with the file's own values (chosen): a rate read from a WAV
+ * header or derived from a time column is exact to round-off, a stored speed is a
+ * nameplate or tachometer reading. */
+#define FS_AGREE 1e-3
+#define RPM_AGREE 0.01
+/* The shaft speed search (chosen): +-3 % around the nominal speed (test rigs run 1-2 % off),
+ * the shaft line and its first 4 harmonics; a note when the estimate is > 0.5 % off. */
+#define SPEED_SEARCH 0.03
+#define SPEED_HARMONICS 5
+#define SPEED_NOTE 0.005
+
 int cmd_analyze(int argc, char **argv)
 {
     const char *input = NULL, *channel = NULL, *out = "spall-analysis", *bearing_name = NULL;
     const char *geometry = NULL, *orders = NULL, *catalogue = NULL;
     double fs = NAN, rpm = NAN, tol_pct = NAN, band_lo = NAN, band_hi = NAN, floor_db = NAN;
-    int force = 0, no_plots = 0, no_js = 0, json = 0, quiet = 0, no_prewhiten = 0;
+    int force = 0, no_plots = 0, no_js = 0, json = 0, quiet = 0, no_prewhiten = 0, rpm_estimate = 0;
     unsigned methods = 0;
     spall_status st;
     for (int i = 1; i < argc; i++) {
@@ -83,7 +94,10 @@ int cmd_analyze(int argc, char **argv)
         if (cli_is(a, "--fs")) {
             if ((st = cli_parse_double("--fs", v, 1.0, 1e9, "Hz", &fs))) return cli_fail("analyze", st);
         } else if (cli_is(a, "--rpm")) {
-            if ((st = cli_parse_double("--rpm", v, 1e-3, 1e6, "rpm", &rpm))) return cli_fail("analyze", st);
+            if (strcmp(v, "estimate") == 0)
+                rpm_estimate = 1;
+            else if ((st = cli_parse_double("--rpm", v, 1e-3, 1e6, "rpm", &rpm)))
+                return cli_fail("analyze", st);
         } else if (cli_is(a, "--floor")) {
             if ((st = cli_parse_double("--floor", v, 0.0, 300.0, "dB", &floor_db))) return cli_fail("analyze", st);
         } else if (cli_is(a, "--method")) {
@@ -156,16 +170,74 @@ int cmd_analyze(int argc, char **argv)
     int rc = 0;
     spall_outdir *d = NULL;
     cJSON *root = NULL;
+    if (!isnan(fs) && rec->fs > 0 && fabs(fs - rec->fs) > FS_AGREE * rec->fs) {
+        /* an explicit option overrides the file, but never silently */
+        const char *from = strcmp(rec->kind, "wav") == 0   ? "the audio file's header"
+                           : strcmp(rec->kind, "csv") == 0 ? "the CSV time column"
+                           : strcmp(rec->kind, "mat") == 0 ? "the .mat rate field"
+                                                           : "the result folder's time column";
+        fprintf(stderr,
+                "spall analyze: warning: --fs %g Hz contradicts %s (%g Hz, %+.2f %%); using --fs as given "
+                "(an explicit option overrides the file)\n",
+                fs, from, rec->fs, 100.0 * (fs - rec->fs) / rec->fs);
+    }
     if (isnan(fs)) fs = rec->fs;
     if (!(fs > 0)) {
         rc = cli_usage_error("analyze", "%s does not give its sample rate: add --fs HZ", input);
         goto done;
     }
-    if (isnan(rpm) && rec->rpm > 0) rpm = rec->rpm;
-    if (isnan(rpm) && fold_shaft > 0) rpm = fold_shaft * 60.0;
+    double file_rpm = rec->rpm > 0 ? rec->rpm : (fold_shaft > 0 ? fold_shaft * 60.0 : NAN);
+    const char *rpm_source = "--rpm";
+    if (!isnan(rpm) && !isnan(file_rpm) && fabs(rpm - file_rpm) > RPM_AGREE * file_rpm)
+        fprintf(stderr,
+                "spall analyze: warning: --rpm %g differs from the speed stored in %s (%g rpm) by %+.2f %%; "
+                "using --rpm as given\n",
+                rpm, input, file_rpm, 100.0 * (rpm - file_rpm) / file_rpm);
+    if (isnan(rpm) && !isnan(file_rpm)) {
+        rpm = file_rpm;
+        rpm_source = rec->rpm > 0 ? "file" : "result folder";
+    }
     if (isnan(rpm)) {
-        rc = cli_usage_error("analyze", "the shaft speed is not in %s: add --rpm N", input);
+        rc = cli_usage_error("analyze", rpm_estimate ? "--rpm estimate searches near the speed stored in the file, "
+                                                       "and %s has none: give --rpm N (the nominal speed)"
+                                                     : "the shaft speed is not in %s: add --rpm N",
+                             input);
         goto done;
+    }
+    /* the actual shaft speed from the spectrum near the nominal one */
+    spall_speed_estimate se;
+    memset(&se, 0, sizeof se);
+    int have_se = 0;
+    {
+        double f0 = rpm / 60.0;
+        int K = SPEED_HARMONICS;
+        while (K > 1 && K * f0 * (1 + SPEED_SEARCH) >= 0.45 * fs) K--;
+        spall_status sst = spall_shaft_speed_estimate(rec->x, rec->n, fs, f0, SPEED_SEARCH, K, &se);
+        if (sst == SPALL_OK && se.lines < 2) {
+            sst = SPALL_ERROR(SPALL_EINVAL, "%s, channel %s: no shaft-rate line stands out within +-%g %% of %g "
+                              "rpm (%d of %d harmonics 20 dB above their surroundings; 2 needed)",
+                              input, rec->channel, 100 * SPEED_SEARCH, rpm, se.lines, se.harmonics);
+            have_se = -1; /* reported in summary.json, not used */
+        }
+        if (sst == SPALL_OK)
+            have_se = 1;
+        else if (rpm_estimate) {
+            rc = cli_fail("analyze", sst);
+            goto done;
+        } else if (!quiet && !is_dir) /* a simulation's speed is exact: no note */
+            fprintf(stderr, "spall analyze: note: no shaft speed estimate: %s\n", spall_last_error());
+    }
+    double rpm_given = rpm;
+    if (have_se > 0 && !quiet && fabs(se.rpm - rpm) > SPEED_NOTE * rpm)
+        fprintf(stderr,
+                "spall analyze: note: the spectrum puts the shaft at %.1f rpm (harmonic sum of %d shaft "
+                "harmonics within +-%g %%), %+.2f %% from the %s %g rpm; the fault frequencies use %s\n",
+                se.rpm, se.harmonics, 100 * SPEED_SEARCH, 100.0 * (se.rpm - rpm) / rpm,
+                strcmp(rpm_source, "--rpm") == 0 ? "given" : "file's", rpm,
+                rpm_estimate ? "the estimate (--rpm estimate)" : "the given speed (--rpm estimate uses the estimate)");
+    if (rpm_estimate) {
+        rpm = se.rpm;
+        rpm_source = "estimate";
     }
     if (rec->n < 4096) {
         rc = cli_fail("analyze", SPALL_ERROR(SPALL_EINVAL, "%s, channel %s: %zu samples; the analysis needs at least 4096",
@@ -304,6 +376,7 @@ int cmd_analyze(int argc, char **argv)
     cJSON_AddNumberToObject(in, "samples", (double)rec->n);
     cli_json_num(in, "sample_rate_hz", fs);
     cli_json_num(in, "rpm", rpm);
+    cJSON_AddStringToObject(in, "rpm_source", rpm_source);
     cJSON_AddStringToObject(root, "bearing", b.name);
     if (geometry || orders || catalogue) cJSON_AddStringToObject(root, "bearing_source", b.source);
     cJSON *fj = cJSON_AddObjectToObject(root, "frequencies");
@@ -313,6 +386,24 @@ int cmd_analyze(int argc, char **argv)
     cli_json_num(fj, "bpfi_hz", fq.bpfi);
     cli_json_num(fj, "bsf_hz", fq.bsf);
     cli_json_num(fj, "bsf2_hz", fq.bsf2);
+    if (have_se) {
+        if (have_se > 0)
+            cli_json_num(aj, "shaft_speed_estimate_rpm", se.rpm);
+        else
+            cJSON_AddNullToObject(aj, "shaft_speed_estimate_rpm");
+        cJSON *sj = cJSON_AddObjectToObject(aj, "shaft_speed_estimate");
+        cJSON_AddStringToObject(sj, "method", "harmonic sum of the shaft-rate line and its first harmonics, "
+                                              "Hann-windowed amplitude spectrum zero-padded 4x, each harmonic "
+                                              "normalised in its window, parabolic peak refinement");
+        cli_json_num(sj, "rpm", se.rpm);
+        cli_json_num(sj, "nominal_rpm", rpm_given);
+        cli_json_num(sj, "search_pct", 100 * se.search);
+        cJSON_AddNumberToObject(sj, "harmonics", se.harmonics);
+        cJSON_AddNumberToObject(sj, "lines_found", se.lines);
+        cli_json_num(sj, "score", se.score);
+        cJSON_AddBoolToObject(sj, "at_search_edge", se.at_edge);
+        cJSON_AddBoolToObject(sj, "used_for_fault_frequencies", rpm_estimate);
+    }
     cJSON_AddItemToObject(root, "analysis", aj);
     if (!no_plots && (st = cli_report_from_summary(out, root, &F))) goto fail;
     if ((st = check_stop())) goto fail;

@@ -98,8 +98,9 @@ const cli_command cli_commands[] = {
      "--set=* --out|-o= --force --no-plots --no-js --json --quiet|-q",
      cmd_simulate},
     {"analyze", "envelope analysis and fault diagnosis of a record",
-     "usage: spall analyze INPUT --bearing NAME [--catalogue FILE] [--rpm N] [--fs HZ] [--channel VAR]\n"
-     "                     [--out DIR] [--band LO:HI] [--tolerance PCT] [--no-prewhiten] [--force]\n"
+     "usage: spall analyze INPUT --bearing NAME [--catalogue FILE] [--rpm N|estimate] [--fs HZ]\n"
+     "                     [--channel VAR] [--out DIR] [--band LO:HI] [--tolerance PCT]\n"
+     "                     [--no-prewhiten] [--force]\n"
      "                     [--method kurtogram,cpw,benchmark|all] [--floor DB]\n"
      "                     [--no-plots] [--no-js] [--json] [--quiet]\n"
      "       spall analyze INPUT --geometry z=Z,d=LEN,D=LEN[,angle=ANG] | --orders bpfo=X,bpfi=X,bsf=X,ftf=X\n"
@@ -112,7 +113,14 @@ const cli_command cli_commands[] = {
      "format (channel number), a MATLAB .mat (variable such as X105_DE_time, or a struct field\n"
      "bearing.gs with the rate in bearing.sr), or a spall result folder (timeseries.csv; the\n"
      "bearing and speed are taken from its summary.json). --rpm defaults to the file's own\n"
-     "speed (CWRU X<nnn>RPM) when it has one; --fs to the file's rate.\n\n"
+     "speed (CWRU X<nnn>RPM) when it has one; --fs to the file's rate. A --rpm more than 1 %\n"
+     "off the file's speed, or a --fs that contradicts a WAV header, a CSV time column or a\n"
+     ".mat rate field, is used as given with a warning on stderr naming both values.\n"
+     "The actual shaft speed is estimated from the spectrum within +-3 % of the given one (a\n"
+     "harmonic sum of the shaft line and its first 4 harmonics, Hann window); summary.json\n"
+     "has it as analysis.shaft_speed_estimate_rpm (null when no shaft line stands out), a\n"
+     "note says when it is more than 0.5 % off, and --rpm estimate uses it (searching near\n"
+     "the file's speed) for the fault frequencies instead of the given speed.\n\n"
      "Procedure: the three methods of Smith & Randall's CWRU benchmark (MSSP 64-65, 2015),\n"
      "each a squared-envelope spectrum above a high-pass at 5 x the largest fault frequency:\n"
      "'kurtogram' (band of Antoni's fast kurtogram, or --band), 'cpw' (cepstral pre-whitening,\n"
