@@ -72,13 +72,21 @@ static void result_folder_defaults(const char *dir, char *bearing, size_t n, dou
 int cmd_analyze(int argc, char **argv)
 {
     const char *input = NULL, *channel = NULL, *out = "spall-analysis", *bearing_name = NULL;
-    const char *geometry = NULL, *orders = NULL, *catalogue = NULL;
+    const char *geometry = NULL, *orders = NULL, *catalogue = NULL, *batch = NULL;
+    char *pass[128]; /* the options a batch passes on to every record */
+    int npass = 0;
     double fs = NAN, rpm = NAN, tol_pct = NAN, band_lo = NAN, band_hi = NAN, floor_db = NAN;
     int force = 0, no_plots = 0, no_js = 0, json = 0, quiet = 0, no_prewhiten = 0, rpm_estimate = 0;
     unsigned methods = 0;
     spall_status st;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (a[0] == '-' && !cli_is(a, "--batch") && !cli_is(a, "--out") && !cli_is(a, "-o") && !cli_is(a, "--force") &&
+            !cli_is(a, "--json") && !cli_is(a, "--quiet") && !cli_is(a, "-q") && npass + 2 <= 128) {
+            pass[npass++] = argv[i];
+            if (v && !cli_is(a, "--no-plots") && !cli_is(a, "--no-js") && !cli_is(a, "--no-prewhiten"))
+                pass[npass++] = argv[i + 1];
+        }
         if (cli_is(a, "--force")) { force = 1; continue; }
         if (cli_is(a, "--no-plots")) { no_plots = 1; continue; }
         if (cli_is(a, "--no-js")) { no_js = 1; continue; }
@@ -137,6 +145,8 @@ int cmd_analyze(int argc, char **argv)
             orders = v;
         else if (cli_is(a, "--catalogue"))
             catalogue = v;
+        else if (cli_is(a, "--batch"))
+            batch = v;
         else if (cli_is(a, "--channel"))
             channel = v;
         else if (cli_is(a, "--out") || cli_is(a, "-o"))
@@ -144,6 +154,13 @@ int cmd_analyze(int argc, char **argv)
         else
             return cli_usage_error("analyze", "unknown option '%s'", a);
         i++;
+    }
+    if (batch) {
+        int brc = input ? cli_usage_error("analyze", "--batch MANIFEST takes the records from the manifest: give no "
+                                                     "INPUT ('%s')", input)
+                        : json ? cli_usage_error("analyze", "--batch writes batch.json into --out; --json is for one record")
+                               : cli_analyze_batch(batch, out, force, quiet, pass, npass);
+        return brc;
     }
     if (!input) return cli_usage_error("analyze", "give the INPUT file (CSV, WAV, .mat) or a spall result folder");
     char fold_bearing[64] = "";
