@@ -235,7 +235,7 @@ void cli_write_bash_completion(FILE *f)
           "    case \"$prev\" in\n"
           "        --bearing) COMPREPLY=( $(compgen -W \"$(spall bearings --json 2>/dev/null | "
           "sed -n 's/^[[:space:]]*\\\"name\\\":[[:space:]]*\\\"\\([^\\\"]*\\)\\\".*/\\1/p')\" -- \"$cur\") ); return 0 ;;\n"
-          "        --out|-o|--check|--echo) COMPREPLY=( $(compgen -f -- \"$cur\") ); return 0 ;;\n",
+          "        --out|-o|--check|--echo|--catalogue|--batch) COMPREPLY=( $(compgen -f -- \"$cur\") ); return 0 ;;\n",
           f);
     /* the other options with values: no word list */
     fputs("    esac\n    case \"$cmd\" in\n", f);
