@@ -2,7 +2,10 @@
  *
  * Test rigs run 1-2 % off their nameplate speed (an induction motor's slip), which moves
  * every fault line by as much. Steps:
- *  1. Hann window over m = spall_fft_good_size(n) samples, zero-padded to 4 m (chosen: a
+ *  0. the band below (K + 1) f0 (1 + s) only: the FFT of the m = spall_fft_good_size(n)
+ *     samples zeroed above it and transformed back at about 2.5 times that rate (exact
+ *     band limit: the bins keep their frequencies k fs/m);
+ *  1. Hann window over those samples, zero-padded 4 times (chosen: a
  *     quarter-bin grid, so that linear interpolation of the amplitude is close to the
  *     continuous spectrum), single-sided amplitude A(f);
  *  2. for each candidate f in [f0 (1 - s), f0 (1 + s)] on a grid of a twentieth of the
@@ -26,8 +29,9 @@
 #define SPEED_PAD 4   /* zero padding factor (chosen) */
 #define SPEED_GRID 20 /* candidates per padded bin per harmonic (chosen) */
 
-#define SPEED_LINE_RATIO 10.0 /* a harmonic "stands out" 20 dB above its window's median (chosen)  \
-                               */
+#define SPEED_LINE_RATIO                                                                           \
+    10.0 /* a harmonic "stands out" 20 dB above its window's median (chosen)                       \
+          */
 
 static int cmp_double(const void *a, const void *b)
 {
@@ -63,14 +67,59 @@ spall_status spall_shaft_speed_estimate(const double *x, size_t n, double fs, do
     size_t m = spall_fft_good_size(n);
     if (m < 16)
         return SPALL_ERROR(SPALL_EINVAL, "shaft speed estimate: %zu samples; need at least 16", n);
-    size_t N = SPEED_PAD * m, nb = N / 2 + 1;
-    double df = fs / (double)N;
+    size_t N, nb;
+    double df;
     /* the record must resolve the shaft line from its neighbours at +-search */
     if (fs / (double)m > search * f0)
         return SPALL_ERROR(SPALL_ERANGE,
                            "shaft speed estimate: %zu samples at %g Hz resolve %g Hz, "
                            "wider than the +-%g %% search around %g Hz: the record is too short",
                            m, fs, fs / (double)m, 100 * search, f0);
+    /* step 0: the band below (K + 1) f0 (1 + s) only, resampled to about 2.5 times that
+     * rate by zeroing the FFT above it (an exact band limit, no aliasing) */
+    double *xb = NULL;
+    {
+        double fmax = (harmonics + 1) * f0 * (1 + search);
+        size_t D = (size_t)floor(fs / (2.5 * fmax));
+        size_t m2 = D >= 2 ? spall_fft_good_size(m / D) : m;
+        xb = fftw_malloc(m * sizeof *xb);
+        fftw_complex *Xf = fftw_malloc((m / 2 + 1) * sizeof *Xf);
+        fftw_plan p1 = NULL, p2 = NULL;
+        if (xb && Xf) p1 = spall_plan_make_locked(SPALL_PLAN_R2C, m, xb, Xf);
+        if (p1 && m2 != m) p2 = spall_plan_make_locked(SPALL_PLAN_C2R, m2, Xf, xb);
+        if (!xb || !Xf || !p1 || (m2 != m && !p2)) {
+            if (p1) spall_plan_destroy_locked(p1);
+            if (p2) spall_plan_destroy_locked(p2);
+            fftw_free(Xf);
+            fftw_free(xb);
+            return SPALL_ERROR(SPALL_ENOMEM, "shaft speed estimate: transforms of %zu points", m);
+        }
+        double mean = 0.0;
+        for (size_t i = 0; i < m; i++)
+            mean += x[i];
+        mean /= (double)m;
+        for (size_t i = 0; i < m; i++)
+            xb[i] = x[i] - mean;
+        if (m2 != m) {
+            fftw_execute(p1);
+            size_t B = (size_t)floor(fmax * (double)m / fs);
+            for (size_t k = 0; k <= m2 / 2; k++) {
+                double g = (k > 0 && k <= B) ? 1.0 / (double)m : 0.0;
+                Xf[k][0] *= g;
+                Xf[k][1] *= g;
+            }
+            fftw_execute(p2); /* xb[0..m2-1]: the same signal at fs m2/m */
+            fs = fs * (double)m2 / (double)m;
+            m = m2;
+        }
+        spall_plan_destroy_locked(p1);
+        if (p2) spall_plan_destroy_locked(p2);
+        fftw_free(Xf);
+    }
+    x = xb;
+    N = SPEED_PAD * m;
+    nb = N / 2 + 1;
+    df = fs / (double)N;
     double *w = malloc(m * sizeof *w), *a = malloc(nb * sizeof *a);
     double *in = fftw_malloc(N * sizeof *in);
     fftw_complex *X = fftw_malloc(nb * sizeof *X);
@@ -87,13 +136,9 @@ spall_status spall_shaft_speed_estimate(const double *x, size_t n, double fs, do
         st = SPALL_ERROR(SPALL_EINTERNAL, "FFTW could not plan an r2c transform of n = %zu", N);
         goto done;
     }
-    /* the plan may have written into in: fill after planning; remove the mean first */
-    double mean = 0.0;
-    for (size_t i = 0; i < m; i++)
-        mean += x[i];
-    mean /= (double)m;
+    /* the plan may have written into in: fill after planning (x is mean-free) */
     for (size_t i = 0; i < N; i++)
-        in[i] = i < m ? (x[i] - mean) * w[i] : 0.0;
+        in[i] = i < m ? x[i] * w[i] : 0.0;
     fftw_execute(plan);
     for (size_t k = 0; k < nb; k++)
         a[k] = hypot(X[k][0], X[k][1]);
@@ -159,5 +204,6 @@ done:
     free(a);
     fftw_free(in);
     fftw_free(X);
+    fftw_free(xb);
     return st;
 }
