@@ -148,6 +148,11 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/spall.1 ${CMAKE_CURRENT_BI
   COMMAND sh -c "\"$1\" --man > spall.1 && \"$1\" --bash-completion > spall.bash-completion" sh $<TARGET_FILE:spall>
   DEPENDS spall WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} VERBATIM)
 add_custom_target(spall_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/spall.1 ${CMAKE_CURRENT_BINARY_DIR}/spall.bash-completion)
+# every reproduced result of validation/claims.toml, the slow set included (not in ctest;
+# run before a release): `cmake --build build --target validate`
+add_custom_target(validate
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/validate.sh --all --spall $<TARGET_FILE:spall>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} DEPENDS spall USES_TERMINAL)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/spall.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/spall.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
   RENAME spall)
@@ -199,7 +204,7 @@ if(SPALL_BUILD_TESTS)
   # 10x slower) and the sanitizer build (SPALL_SANITIZE, x4).
   set(SPALL_TEST_TIMEOUT 120)
   set(SPALL_TEST_TIMEOUT_SLOW 360)
-  set(SPALL_SLOW_TESTS test_diagnosis_evidence cli_healthy_examples cli_report_browser test_crb_envelope test_crb test_railway_sim test_railway_flat test_housing_impulses
+  set(SPALL_SLOW_TESTS test_diagnosis_evidence cli_validate_fast cli_healthy_examples cli_report_browser test_crb_envelope test_crb test_railway_sim test_railway_flat test_housing_impulses
       test_housing_diagnosis test_ballbearing test_ballbearing_defect test_diagnosis_cwru test_report_chromium
       cli_bad_inputs cli_plot_report cli_signals cli_examples cli_guard cli_analyze_cwru cli_housing_simulate
       cli_sweep_mpi cli_sweep_resume_kill cli_install_consumer cli_analysis_chain)

@@ -430,6 +430,6 @@ const char spall_case_default_text_[] =
     "integrator = rk4                  ; seed 000: classic fourth-order Runge-Kutta\n"
     "steps_per_period = 1000           ; h = T_vc/1000\n"
     "periods = 500                     ; N_t\n"
-    "transient_periods = 100           ; keep periods 100-499: seed 000 keeps 450-499 (N_q) for its\n"
-    "                                  ; plots; 400 periods give the envelope spectrum a 1.8 Hz\n"
-    "                                  ; resolution for the diagnosis (chosen)\n";
+    "transient_periods = 100           ; keep periods 100-499 (chosen): seed 000 keeps 450-499 (N_q)\n"
+    "                                  ; for its plots; the diagnosis analyses the last 2^17 samples\n"
+    "                                  ; (0.183 s): a 5.47 Hz envelope-spectrum bin\n";

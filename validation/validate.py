@@ -1,0 +1,358 @@
+#!/usr/bin/env python3
+"""Reproduced results of docs/validation.md, run from their answer file and compared.
+
+validation/claims.toml lists
+  * [[run]]: one spall command (`args`, relative paths from the repository root, `--set`
+    overrides in `set`), `slow = true` for runs kept out of the fast set;
+  * [[claim]]: one reproduced number or label of a run: `run` (the run's id) and `quantity`
+    (a path into the run's summary.json, e.g. statistics.x.std or
+    analysis.diagnosis.ranked[line=bsf2].harmonics[0].peak_hz; `[k]` indexes a list,
+    `[key=value]` picks the list entry whose key has that value) with `scale` (multiplies
+    it, e.g. 1e6 for um), or `expr` (a Python expression of the values of other claims,
+    `v["id"]`, and of the numpy-free helpers below), or `sweep` (a function of the run's
+    sweep.csv, one of SWEEP_QUANTITIES); `unit`; `paper` (the paper's value, as text) and
+    `source` (figure/table/section of the seed); `pinned` (spall's value: a number, or the
+    exact text of a label); `tol` (absolute) or `rtol` (relative) for numbers; `reason`
+    where spall's value differs from the paper's.
+
+    /usr/bin/python3 validation/validate.py [--spall build/spall] [--all] [--write-doc]
+                                             [--only ID,...] [--keep DIR]
+
+Without --all only the runs not marked slow are run (the fast set, the ctest entry
+`cli_validate_fast` via tests/cli/validate_fast.sh). Every claim of a run that was run is
+compared with its pinned value; a claim beyond its tolerance is named on stderr and the
+exit status is 1 (2 when a run fails). --write-doc stores the values got in
+validation/results.json (keeping those of claims not run now, e.g. the slow set after a
+fast run) and rewrites the section between '<!-- claims:begin' and '<!-- claims:end -->'
+of docs/validation.md from it, so no number in that section is typed by hand. --update prints the claims.toml lines that would
+pin the values got (a moved value is then re-pinned by hand, with its reason).
+
+Hand-written text quotes a pinned value as '[ID = VALUE UNIT]' (README.md, docs/parts/*.md,
+examples/*.ini); every run also checks each quote against claims.toml (to the digits
+quoted), so a re-pinned value whose quotes were not updated fails too.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+try:
+    import tomllib
+except ImportError:  # Python < 3.11
+    tomllib = None
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+DOC = os.path.join(ROOT, "docs", "validation.md")
+RESULTS = os.path.join(HERE, "results.json")  # the values got by the last --write-doc run
+BEGIN = "<!-- claims:begin (written by validation/validate.py from validation/claims.toml; do not edit) -->"
+END = "<!-- claims:end -->"
+
+
+def load_claims(path):
+    with open(path, "rb") as f:
+        data = tomllib.load(f)
+    runs = {r["id"]: r for r in data.get("run", [])}
+    claims = data.get("claim", [])
+    ids = set()
+    for c in claims:
+        where = "%s: claim %s" % (path, c.get("id", "?"))
+        for k in ("id", "what", "paper", "source", "pinned"):
+            if k not in c:
+                sys.exit("%s: missing key '%s'" % (where, k))
+        if c["id"] in ids:
+            sys.exit("%s: duplicate id" % where)
+        ids.add(c["id"])
+        kinds = [k for k in ("quantity", "expr", "sweep") if k in c]
+        if len(kinds) != 1:
+            sys.exit("%s: give exactly one of quantity, expr, sweep" % where)
+        if "expr" not in c and c.get("run") not in runs:
+            sys.exit("%s: run '%s' is not a [[run]] id" % (where, c.get("run")))
+        if isinstance(c["pinned"], (int, float)) and "tol" not in c and "rtol" not in c:
+            sys.exit("%s: a numeric claim needs tol or rtol" % where)
+        if "sweep" in c and c["sweep"] not in SWEEP_QUANTITIES:
+            sys.exit("%s: sweep quantity '%s' unknown (known: %s)"
+                     % (where, c["sweep"], ", ".join(sorted(SWEEP_QUANTITIES))))
+    return runs, claims
+
+
+def walk(d, path):
+    """summary.json path: a.b[2].c[line=bsf2].d"""
+    for part in re.findall(r"[^.\[\]]+|\[[^\]]*\]", path):
+        if part.startswith("["):
+            sel = part[1:-1]
+            if "=" in sel:
+                k, v = sel.split("=", 1)
+                hit = [e for e in d if isinstance(e, dict) and str(e.get(k)) == v]
+                if not hit:
+                    raise KeyError("no entry with %s=%s" % (k, v))
+                d = hit[0]
+            else:
+                d = d[int(sel)]
+        else:
+            d = d[part]
+    return d
+
+
+def sweep_rows(out):
+    with open(os.path.join(out, "sweep.csv"), newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def _col(rows, *names):
+    for n in names:
+        if rows and n in rows[0]:
+            return n
+    raise KeyError("sweep.csv has none of the columns %s (has %s)"
+                   % (", ".join(names), ", ".join(rows[0].keys()) if rows else "none"))
+
+
+def hysteresis(out, lo, hi):
+    """(speed in rpm, RMS of x up, RMS of x down) at the speed in [lo, hi] rpm where the up
+    (direction 0) and down (direction 1) branches of a continuation sweep differ most in the
+    RMS of x."""
+    rows = sweep_rows(out)
+    sp = _col(rows, "operating_speed [rad/s]")
+    up, down = {}, {}
+    for r in rows:
+        rpm = round(float(r[sp]) * 60 / (2 * math.pi))
+        (up if r[_col(rows, "direction")] == "0" else down)[rpm] = float(r[_col(rows, "rms_x [m]")])
+    both = [s for s in sorted(set(up) & set(down)) if lo <= s <= hi]
+    if not both:
+        raise KeyError("no speed in %g-%g rpm on both branches" % (lo, hi))
+    s = max(both, key=lambda s: abs(up[s] - down[s]))
+    return s, up[s], down[s]
+
+
+SWEEP_QUANTITIES = {
+    "hysteresis_speed_3000_6000rpm": lambda out: hysteresis(out, 3000, 6000)[0],
+    "hysteresis_rms_up_3000_6000rpm_um": lambda out: hysteresis(out, 3000, 6000)[1] * 1e6,
+    "hysteresis_rms_down_3000_6000rpm_um": lambda out: hysteresis(out, 3000, 6000)[2] * 1e6,
+}
+
+
+def run_one(spall, run, tmp):
+    out = os.path.join(tmp, run["id"])
+    args = list(run["args"])
+    cmd = [spall, args[0]]
+    for a in args[1:]:
+        cmd.append(os.path.join(ROOT, a) if a.startswith(("examples/", "validation/")) else a)
+    for s in run.get("set", []):
+        cmd += ["--set", s]
+    cmd += ["--out", out, "--force", "--no-plots", "--quiet"]
+    if args[0] == "simulate":
+        cmd += ["--set", "output.timeseries=false"]
+    t0 = time.time()
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    dt = time.time() - t0
+    if p.returncode != 0:
+        return None, dt, "exit %d: %s" % (p.returncode, p.stderr.strip()[-400:])
+    return out, dt, None
+
+
+def fmt(x):
+    if isinstance(x, str):
+        return x
+    if x == 0:
+        return "0"
+    a = abs(x)
+    if a >= 1e5 or a < 1e-3:
+        return "%.4g" % x
+    return "%.5g" % x if a < 1000 else "%.1f" % x
+
+
+def compare(c, got):
+    p = c["pinned"]
+    if isinstance(p, str):
+        return got == p, "exact"
+    tol = c["tol"] if "tol" in c else c["rtol"] * abs(p)
+    ok = isinstance(got, (int, float)) and math.isfinite(got) and abs(got - p) <= tol
+    return ok, ("±%s" % fmt(c["tol"]) if "tol" in c else "±%g %%" % (100 * c["rtol"]))
+
+
+def tol_text(c):
+    if isinstance(c["pinned"], str):
+        return "exact"
+    return "±%s" % fmt(c["tol"]) if "tol" in c else "±%g %%" % (100 * c["rtol"])
+
+
+QUOTE = re.compile(r"\[([a-z][a-z0-9.]*-[a-z0-9.-]*[a-z0-9]) = (-?\d+(?:\.\d+)?(?:e-?\d+)?)")
+
+
+def check_quotes(claims):
+    """Hand-written text quotes a claim as '[ID = VALUE ...]' (docs/parts/*.md, examples/*.ini,
+    README.md): each quote must name a claim and agree with its pinned value to the digits
+    quoted (half a unit of the last digit, or the claim's tolerance if larger). Returns the
+    list of disagreements."""
+    byid = {c["id"]: c for c in claims}
+    files = [os.path.join(ROOT, "README.md")]
+    for d, ext in (("docs/parts", ".md"), ("examples", ".ini")):
+        files += sorted(os.path.join(ROOT, d, n) for n in os.listdir(os.path.join(ROOT, d))
+                        if n.endswith(ext))
+    bad, n = [], 0
+    for f in files:
+        for ln, line in enumerate(open(f, encoding="utf-8"), 1):
+            for m in QUOTE.finditer(line):
+                cid, txt = m.group(1), m.group(2)
+                where = "%s:%d" % (os.path.relpath(f, ROOT), ln)
+                n += 1
+                if cid not in byid:
+                    bad.append("%s: quotes '%s', which is not a claim of claims.toml" % (where, cid))
+                    continue
+                c = byid[cid]
+                p = c["pinned"]
+                if isinstance(p, str):
+                    continue
+                mant = txt.split("e")[0]
+                dec = len(mant.split(".")[1]) if "." in mant else 0
+                exp = int(txt.split("e")[1]) if "e" in txt else 0
+                half = 0.5 * 10.0 ** (exp - dec)
+                tol = c["tol"] if "tol" in c else c["rtol"] * abs(p)
+                if abs(float(txt) - p) > max(half, tol):
+                    bad.append("%s: quotes %s = %s, the pinned value is %s" % (where, cid, txt, fmt(p)))
+    return n, bad
+
+
+def write_doc(claims, got, status):
+    lines = [BEGIN, "",
+             "Each row: `scripts/validate.sh --all` ran the case of validation/claims.toml and "
+             "read the quantity; *pinned* is the value the file expects, *tolerance* how far "
+             "it may move before the check fails. The fast set (rows not marked slow) runs in "
+             "ctest as `cli_validate_fast`. Reasons for differences from the paper are in "
+             "the file and below the table.", "",
+             "| claim | paper (source) | spall | pinned | tolerance | status |",
+             "|---|---|---|---|---|---|"]
+    notes = []
+    for c in claims:
+        u = (" " + c["unit"]) if c.get("unit") else ""
+        g = got.get(c["id"])
+        gtxt = (fmt(g) + u) if g is not None else "—"
+        lines.append("| `%s`: %s | %s (%s) | %s | %s | %s | %s |" % (
+            c["id"], c["what"], c["paper"], c["source"], gtxt, fmt(c["pinned"]) + u,
+            tol_text(c), status.get(c["id"], "not run")))
+        if c.get("reason"):
+            notes.append("- `%s`: %s" % (c["id"], c["reason"]))
+    if notes:
+        lines += ["", "Where spall and the paper differ:", ""] + notes
+    lines += ["", END]
+    text = open(DOC, encoding="utf-8").read()
+    block = "\n".join(lines)
+    if BEGIN in text:
+        pre, rest = text.split(BEGIN, 1)
+        post = rest.split(END, 1)[1]
+        text = pre + block + post
+    else:
+        text = text.rstrip("\n") + "\n\n## Reproduced results (generated)\n\n" + block + "\n"
+    with open(DOC, "w", encoding="utf-8") as f:
+        f.write(text)
+    print("wrote", DOC)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--spall", default=os.path.join(ROOT, "build", "spall"))
+    ap.add_argument("--claims", default=os.path.join(HERE, "claims.toml"))
+    ap.add_argument("--all", action="store_true", help="also the slow runs")
+    ap.add_argument("--only", help="comma-separated run ids")
+    ap.add_argument("--write-doc", action="store_true")
+    ap.add_argument("--update", action="store_true", help="print pinned = lines for the values got")
+    ap.add_argument("--keep", help="keep the run folders in this directory")
+    a = ap.parse_args()
+    if tomllib is None:
+        print("validate.py: needs Python >= 3.11 (tomllib)", file=sys.stderr)
+        return 77
+    if not os.access(a.spall, os.X_OK):
+        print("validate.py: %s is not an executable (--spall)" % a.spall, file=sys.stderr)
+        return 2
+    runs, claims = load_claims(a.claims)
+    only = set(a.only.split(",")) if a.only else None
+    todo = [r for r in runs.values()
+            if (a.all or not r.get("slow", False)) and (only is None or r["id"] in only)]
+    tmp = a.keep or tempfile.mkdtemp(prefix="spall-validate-")
+    os.makedirs(tmp, exist_ok=True)
+    outs, failed = {}, []
+    for r in todo:
+        out, dt, err = run_one(a.spall, r, tmp)
+        print("run %-28s %6.1f s%s" % (r["id"], dt, "" if err is None else "  FAILED " + err))
+        if err:
+            failed.append(r["id"])
+        else:
+            outs[r["id"]] = out
+    got, status, moved = {}, {}, []
+    summaries = {}
+    for c in claims:
+        try:
+            if "expr" in c:
+                deps = re.findall(r'v\["([^"]+)"\]', c["expr"])
+                if not all(d in got for d in deps):
+                    continue
+                val = eval(c["expr"], {"__builtins__": {}, "abs": abs, "max": max, "min": min},
+                           {"v": got})
+            else:
+                if c["run"] not in outs:
+                    continue
+                out = outs[c["run"]]
+                if "sweep" in c:
+                    val = SWEEP_QUANTITIES[c["sweep"]](out)
+                else:
+                    if out not in summaries:
+                        summaries[out] = json.load(open(os.path.join(out, "summary.json")))
+                    val = walk(summaries[out], c["quantity"])
+                    if not isinstance(val, str):
+                        val = float(val) * c.get("scale", 1.0)
+        except (KeyError, IndexError, ValueError, TypeError, ZeroDivisionError) as e:
+            moved.append("%s: quantity not found (%s: %s)" % (c["id"], type(e).__name__, e))
+            status[c["id"]] = "**error**"
+            continue
+        got[c["id"]] = val
+        ok, tol = compare(c, val)
+        status[c["id"]] = "pass" if ok else "**moved**"
+        print("%s %s: expected %s (%s), got %s" % ("PASS" if ok else "FAIL", c["id"],
+                                                fmt(c["pinned"]), tol, fmt(val)))
+        if a.update:
+            print('%s: pinned = %s' % (c["id"], json.dumps(val if isinstance(val, str) else float("%.6g" % val))))
+        if not ok:
+            moved.append("%s (%s): got %s, pinned %s, tolerance %s" % (
+                c["id"], c["what"], fmt(val), fmt(c["pinned"]), tol))
+    checked = sum(1 for s in status.values() if s == "pass")
+    print("%d claims checked, %d pass, %d moved or missing, %d runs failed"
+          % (len(status), checked, len(moved), len(failed)))
+    for m in moved:
+        print("validate: claim moved beyond its tolerance: " + m, file=sys.stderr)
+    for f in failed:
+        print("validate: run %s failed" % f, file=sys.stderr)
+    nq, badq = check_quotes(claims)
+    print("%d quotes of claims in README.md, docs/parts/*.md, examples/*.ini; %d disagree"
+          % (nq, len(badq)))
+    for b in badq:
+        print("validate: " + b, file=sys.stderr)
+    if a.write_doc:
+        # results of earlier runs (e.g. the slow set) are kept for the claims not run now
+        res = {}
+        if os.path.exists(RESULTS):
+            res = json.load(open(RESULTS))
+        for cid in status:
+            res[cid] = {"got": got.get(cid), "status": status[cid]}
+        known = {c["id"] for c in claims}
+        res = {k: v for k, v in sorted(res.items()) if k in known}
+        with open(RESULTS, "w") as f:
+            json.dump(res, f, indent=1, sort_keys=True)
+            f.write("\n")
+        write_doc(claims, {k: v["got"] for k, v in res.items() if v["got"] is not None},
+                  {k: v["status"] for k, v in res.items()})
+    if not a.keep:
+        shutil.rmtree(tmp, ignore_errors=True)
+    if failed:
+        return 2
+    return 1 if moved or badq else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
