@@ -9,8 +9,8 @@ validation/claims.toml lists
     analysis.diagnosis.ranked[line=bsf2].harmonics[0].peak_hz; `[k]` indexes a list,
     `[key=value]` picks the list entry whose key has that value) with `scale` (multiplies
     it, e.g. 1e6 for um), or `expr` (a Python expression of the values of other claims,
-    `v["id"]`, and of the numpy-free helpers below), or `sweep` (a function of the run's
-    sweep.csv, one of SWEEP_QUANTITIES); `unit`; `paper` (the paper's value, as text) and
+    `v["id"]`), or `sweep` (a function of the run's sweep.csv, one of SWEEP_QUANTITIES), or
+    `sweep_col` and `point` (a column of the run's sweep.csv at a point index); `unit`; `paper` (the paper's value, as text) and
     `source` (figure/table/section of the seed); `pinned` (spall's value: a number, or the
     exact text of a label); `tol` (absolute) or `rtol` (relative) for numbers; `reason`
     where spall's value differs from the paper's.
@@ -51,6 +51,7 @@ except ImportError:  # Python < 3.11
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 DOC = os.path.join(ROOT, "docs", "validation.md")
+TABLES = []
 RESULTS = os.path.join(HERE, "results.json")  # the values got by the last --write-doc run
 BEGIN = "<!-- claims:begin (written by validation/validate.py from validation/claims.toml; do not edit) -->"
 END = "<!-- claims:end -->"
@@ -61,6 +62,8 @@ def load_claims(path):
         data = tomllib.load(f)
     runs = {r["id"]: r for r in data.get("run", [])}
     claims = data.get("claim", [])
+    global TABLES
+    TABLES = data.get("table", [])
     ids = set()
     for c in claims:
         where = "%s: claim %s" % (path, c.get("id", "?"))
@@ -70,9 +73,9 @@ def load_claims(path):
         if c["id"] in ids:
             sys.exit("%s: duplicate id" % where)
         ids.add(c["id"])
-        kinds = [k for k in ("quantity", "expr", "sweep") if k in c]
+        kinds = [k for k in ("quantity", "expr", "sweep", "sweep_col") if k in c]
         if len(kinds) != 1:
-            sys.exit("%s: give exactly one of quantity, expr, sweep" % where)
+            sys.exit("%s: give exactly one of quantity, expr, sweep, sweep_col" % where)
         if "expr" not in c and c.get("run") not in runs:
             sys.exit("%s: run '%s' is not a [[run]] id" % (where, c.get("run")))
         if isinstance(c["pinned"], (int, float)) and "tol" not in c and "rtol" not in c:
@@ -163,7 +166,9 @@ def fmt(x):
     if x == 0:
         return "0"
     a = abs(x)
-    if a >= 1e5 or a < 1e-3:
+    if float(x).is_integer() and a < 1e9:
+        return "%d" % x
+    if a >= 1e7 or a < 1e-3:
         return "%.4g" % x
     return "%.5g" % x if a < 1000 else "%.1f" % x
 
@@ -220,23 +225,57 @@ def check_quotes(claims):
     return n, bad
 
 
-def write_doc(claims, got, status):
+def write_tables(tables, claims, got):
+    """[[table]] of claims.toml: a table in a hand-written file (docs/parts/*.md), between
+    '<!-- claims-table ID begin ... -->' and '<!-- claims-table ID end -->'; a cell that
+    is a claim id becomes the claim's value (3 significant digits), other cells are kept."""
+    byid = {c["id"]: c for c in claims}
+    for t in tables:
+        path = os.path.join(ROOT, t["file"])
+        text = open(path, encoding="utf-8").read()
+        b = "<!-- claims-table %s begin (written by validation/validate.py; do not edit) -->" % t["id"]
+        e = "<!-- claims-table %s end -->" % t["id"]
+        if b not in text or e not in text:
+            sys.exit("%s: no markers for table %s (%s ... %s)" % (t["file"], t["id"], b, e))
+        cell = lambda x: (("%.3g" % got[x]) if x in got else byid[x]["pinned"] if not isinstance(
+            byid[x]["pinned"], float) else "%.3g" % byid[x]["pinned"]) if x in byid else x
+        lines = [b, "| " + " | ".join(t["header"]) + " |", "|" + "---|" * len(t["header"])]
+        for r in t["rows"]:
+            lines.append("| " + " | ".join(str(cell(x)) for x in r) + " |")
+        lines.append(e)
+        pre, rest = text.split(b, 1)
+        text = pre + "\n".join(lines) + rest.split(e, 1)[1]
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
+        print("wrote table %s in %s" % (t["id"], t["file"]))
+
+
+def claim_set(c, runs, byid):
+    """'slow' when the claim's run (or a run behind its expression) is slow, else 'fast'."""
+    if "expr" in c:
+        deps = re.findall(r'v\["([^"]+)"\]', c["expr"])
+        return "slow" if any(claim_set(byid[d], runs, byid) == "slow" for d in deps) else "fast"
+    return "slow" if runs[c["run"]].get("slow", False) else "fast"
+
+
+def write_doc(claims, runs, got, status):
     lines = [BEGIN, "",
              "Each row: `scripts/validate.sh --all` ran the case of validation/claims.toml and "
              "read the quantity; *pinned* is the value the file expects, *tolerance* how far "
-             "it may move before the check fails. The fast set (rows not marked slow) runs in "
-             "ctest as `cli_validate_fast`. Reasons for differences from the paper are in "
+             "it may move before the check fails; *set* fast: also run by ctest "
+             "(`cli_validate_fast`), slow: by `scripts/validate.sh --all` only. Reasons for differences from the paper are in "
              "the file and below the table.", "",
-             "| claim | paper (source) | spall | pinned | tolerance | status |",
-             "|---|---|---|---|---|---|"]
+             "| claim | paper (source) | spall | pinned | tolerance | set | status |",
+             "|---|---|---|---|---|---|---|"]
+    byid = {c["id"]: c for c in claims}
     notes = []
     for c in claims:
         u = (" " + c["unit"]) if c.get("unit") else ""
         g = got.get(c["id"])
         gtxt = (fmt(g) + u) if g is not None else "—"
-        lines.append("| `%s`: %s | %s (%s) | %s | %s | %s | %s |" % (
+        lines.append("| `%s`: %s | %s (%s) | %s | %s | %s | %s | %s |" % (
             c["id"], c["what"], c["paper"], c["source"], gtxt, fmt(c["pinned"]) + u,
-            tol_text(c), status.get(c["id"], "not run")))
+            tol_text(c), claim_set(c, runs, byid), status.get(c["id"], "not run")))
         if c.get("reason"):
             notes.append("- `%s`: %s" % (c["id"], c["reason"]))
     if notes:
@@ -301,6 +340,9 @@ def main():
                 out = outs[c["run"]]
                 if "sweep" in c:
                     val = SWEEP_QUANTITIES[c["sweep"]](out)
+                elif "sweep_col" in c:
+                    rows = sweep_rows(out)
+                    val = float(rows[c["point"]][_col(rows, c["sweep_col"])]) * c.get("scale", 1.0)
                 else:
                     if out not in summaries:
                         summaries[out] = json.load(open(os.path.join(out, "summary.json")))
@@ -345,8 +387,11 @@ def main():
         with open(RESULTS, "w") as f:
             json.dump(res, f, indent=1, sort_keys=True)
             f.write("\n")
-        write_doc(claims, {k: v["got"] for k, v in res.items() if v["got"] is not None},
-                  {k: v["status"] for k, v in res.items()})
+        allgot = {k: v["got"] for k, v in res.items() if v["got"] is not None}
+        write_tables(TABLES, claims, allgot)
+        subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "merge-doc-parts.py")],
+                       cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+        write_doc(claims, runs, allgot, {k: v["status"] for k, v in res.items()})
     if not a.keep:
         shutil.rmtree(tmp, ignore_errors=True)
     if failed:
