@@ -2,15 +2,19 @@
 """Reproduced results of docs/validation.md, run from their answer file and compared.
 
 validation/claims.toml lists
-  * [[run]]: one spall command (`args`, relative paths from the repository root, `--set`
-    overrides in `set`), `slow = true` for runs kept out of the fast set;
+  * [[run]]: one spall command (`args`, relative paths from the repository root, '@PATH'
+    a path under $SPALL_SHARED_DIR, default ../shared; `--set` overrides in `set`),
+    `slow = true` for runs kept out of the fast set, `requires` a path under the shared
+    folder without which the run is skipped (measured data);
   * [[claim]]: one reproduced number or label of a run: `run` (the run's id) and `quantity`
     (a path into the run's summary.json, e.g. statistics.x.std or
     analysis.diagnosis.ranked[line=bsf2].harmonics[0].peak_hz; `[k]` indexes a list,
     `[key=value]` picks the list entry whose key has that value) with `scale` (multiplies
     it, e.g. 1e6 for um), or `expr` (a Python expression of the values of other claims,
     `v["id"]`), or `sweep` (a function of the run's sweep.csv, one of SWEEP_QUANTITIES), or
-    `sweep_col` and `point` (a column of the run's sweep.csv at a point index); `unit`; `paper` (the paper's value, as text) and
+    `sweep_col` and `point` (a column of the run's sweep.csv at a point index) or `sweep_at`
+    ('rpm=7900,direction=0': the row with these values; sweep_col = "motion" gives the
+    label, period-N for a periodic point); `unit`; `paper` (the paper's value, as text) and
     `source` (figure/table/section of the seed); `pinned` (spall's value: a number, or the
     exact text of a label); `tol` (absolute) or `rtol` (relative) for numbers; `reason`
     where spall's value differs from the paper's.
@@ -117,6 +121,32 @@ def _col(rows, *names):
                    % (", ".join(names), ", ".join(rows[0].keys()) if rows else "none"))
 
 
+def sweep_select(rows, at):
+    """The sweep.csv row matching 'key=value,...'; the key rpm matches the speed column
+    (rad/s) rounded to the rpm."""
+    want = dict(kv.split("=", 1) for kv in at.split(","))
+    hit = []
+    for r in rows:
+        ok = True
+        for k, v in want.items():
+            if k == "rpm":
+                ok &= round(float(r[_col(rows, "operating_speed [rad/s]")]) * 60 / (2 * math.pi)) == int(v)
+            else:
+                ok &= r[_col(rows, k)] == v
+        if ok:
+            hit.append(r)
+    if len(hit) != 1:
+        raise KeyError("%d rows of sweep.csv match %s" % (len(hit), at))
+    return hit[0]
+
+
+def motion_label(out, row):
+    """'period-N' for a periodic point, else the motion's name (summary.json motion_codes)."""
+    codes = json.load(open(os.path.join(out, "summary.json")))["motion_codes"]
+    name = codes[row["motion"]]
+    return "period-%s" % row["period"] if name == "periodic" else name
+
+
 def hysteresis(out, lo, hi):
     """(speed in rpm, RMS of x up, RMS of x down) at the speed in [lo, hi] rpm where the up
     (direction 0) and down (direction 1) branches of a continuation sweep differ most in the
@@ -141,11 +171,16 @@ SWEEP_QUANTITIES = {
 }
 
 
+SHARED = os.environ.get("SPALL_SHARED_DIR", os.path.join(ROOT, "..", "shared"))
+
+
 def run_one(spall, run, tmp):
     out = os.path.join(tmp, run["id"])
     args = list(run["args"])
     cmd = [spall, args[0]]
     for a in args[1:]:
+        if a.startswith("@"):  # measured data: $SPALL_SHARED_DIR (default ../shared)/...
+            a = os.path.join(SHARED, a[1:])
         cmd.append(os.path.join(ROOT, a) if a.startswith(("examples/", "validation/")) else a)
     for s in run.get("set", []):
         cmd += ["--set", s]
@@ -318,6 +353,9 @@ def main():
     os.makedirs(tmp, exist_ok=True)
     outs, failed = {}, []
     for r in todo:
+        if "requires" in r and not os.path.exists(os.path.join(SHARED, r["requires"])):
+            print("run %-28s skipped: no %s" % (r["id"], os.path.join(SHARED, r["requires"])))
+            continue
         out, dt, err = run_one(a.spall, r, tmp)
         print("run %-28s %6.1f s%s" % (r["id"], dt, "" if err is None else "  FAILED " + err))
         if err:
@@ -342,7 +380,11 @@ def main():
                     val = SWEEP_QUANTITIES[c["sweep"]](out)
                 elif "sweep_col" in c:
                     rows = sweep_rows(out)
-                    val = float(rows[c["point"]][_col(rows, c["sweep_col"])]) * c.get("scale", 1.0)
+                    row = sweep_select(rows, c["sweep_at"]) if "sweep_at" in c else rows[c["point"]]
+                    if c["sweep_col"] == "motion":
+                        val = motion_label(out, row)
+                    else:
+                        val = float(row[_col(rows, c["sweep_col"])]) * c.get("scale", 1.0)
                 else:
                     if out not in summaries:
                         summaries[out] = json.load(open(os.path.join(out, "summary.json")))
