@@ -11,7 +11,7 @@ validation/claims.toml lists
     analysis.diagnosis.ranked[line=bsf2].harmonics[0].peak_hz; `[k]` indexes a list,
     `[key=value]` picks the list entry whose key has that value) with `scale` (multiplies
     it, e.g. 1e6 for um), or `expr` (a Python expression of the values of other claims,
-    `v["id"]`), or `sweep` (a function of the run's sweep.csv, one of SWEEP_QUANTITIES), or
+    `v["id"]`), or `sweep` (a function of the run's sweep.csv, see sweep_spec), or
     `sweep_col` and `point` (a column of the run's sweep.csv at a point index) or `sweep_at`
     ('rpm=7900,direction=0': the row with these values; sweep_col = "motion" gives the
     label, period-N for a periodic point); `unit`; `paper` (the paper's value, as text) and
@@ -84,8 +84,9 @@ def load_claims(path):
             sys.exit("%s: run '%s' is not a [[run]] id" % (where, c.get("run")))
         if isinstance(c["pinned"], (int, float)) and "tol" not in c and "rtol" not in c:
             sys.exit("%s: a numeric claim needs tol or rtol" % where)
-        if "sweep" in c and c["sweep"] not in SWEEP_QUANTITIES:
-            sys.exit("%s: sweep quantity '%s' unknown (known: %s)"
+        if "sweep" in c and sweep_spec(c["sweep"]) is None:
+            sys.exit("%s: sweep quantity '%s' unknown (known: %s, count:LABEL[:LO:HI], "
+                     "first:LABEL[:LO:HI], last:LABEL[:LO:HI])"
                      % (where, c["sweep"], ", ".join(sorted(SWEEP_QUANTITIES))))
     return runs, claims
 
@@ -172,6 +173,38 @@ SWEEP_QUANTITIES = {
 
 
 SHARED = os.environ.get("SPALL_SHARED_DIR", os.path.join(ROOT, "..", "shared"))
+
+
+def sweep_spec(spec):
+    """The function of sweep.csv a `sweep` string names: one of SWEEP_QUANTITIES, or
+    count:LABEL[:LO:HI] (points with that motion label, speeds LO-HI rpm), first:LABEL[:LO:HI]
+    / last:LABEL[:LO:HI] (the lowest / highest such speed, rpm); LABEL is a motion name
+    (chaotic, quasi-periodic, ...), periodic (any period) or period-N; direction 0 only
+    (the up sweep of a continuation)."""
+    if spec in SWEEP_QUANTITIES:
+        return SWEEP_QUANTITIES[spec]
+    part = spec.split(":")
+    if part[0] not in ("count", "first", "last") or len(part) not in (2, 4):
+        return None
+    lo, hi = (float(part[2]), float(part[3])) if len(part) == 4 else (-1e300, 1e300)
+
+    def f(out):
+        rows = sweep_rows(out)
+        sp = _col(rows, "operating_speed [rad/s]")
+        hit = []
+        for r in rows:
+            if r.get("direction", "0") != "0":
+                continue
+            rpm = round(float(r[sp]) * 60 / (2 * math.pi))
+            lab = motion_label(out, r)
+            if lo <= rpm <= hi and (lab == part[1] or (part[1] == "periodic" and lab.startswith("period-"))):
+                hit.append(rpm)
+        if part[0] == "count":
+            return float(len(hit))
+        if not hit:
+            raise KeyError("no point labelled %s" % part[1])
+        return float(min(hit) if part[0] == "first" else max(hit))
+    return f
 
 
 def run_one(spall, run, tmp):
@@ -377,7 +410,7 @@ def main():
                     continue
                 out = outs[c["run"]]
                 if "sweep" in c:
-                    val = SWEEP_QUANTITIES[c["sweep"]](out)
+                    val = sweep_spec(c["sweep"])(out)
                 elif "sweep_col" in c:
                     rows = sweep_rows(out)
                     row = sweep_select(rows, c["sweep_at"]) if "sweep_at" in c else rows[c["point"]]
