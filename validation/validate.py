@@ -14,7 +14,10 @@ validation/claims.toml lists
     `v["id"]`), or `sweep` (a function of the run's sweep.csv, see sweep_spec), or
     `sweep_col` and `point` (a column of the run's sweep.csv at a point index) or `sweep_at`
     ('rpm=7900,direction=0': the row with these values; sweep_col = "motion" gives the
-    label, period-N for a periodic point); `unit`; `paper` (the paper's value, as text) and
+    label, period-N for a periodic point), or `script` and `key` (the entry `key` of
+    validation/SCRIPT.py's quantities(out, ref) for the run's folder; `ref`: a run whose
+    folder is passed as ref; the run needs `timeseries = true` when the script reads
+    timeseries.csv); `unit`; `paper` (the paper's value, as text) and
     `source` (figure/table/section of the seed); `pinned` (spall's value: a number, or the
     exact text of a label); `tol` (absolute) or `rtol` (relative) for numbers; `reason`
     where spall's value differs from the paper's.
@@ -77,9 +80,11 @@ def load_claims(path):
         if c["id"] in ids:
             sys.exit("%s: duplicate id" % where)
         ids.add(c["id"])
-        kinds = [k for k in ("quantity", "expr", "sweep", "sweep_col") if k in c]
+        kinds = [k for k in ("quantity", "expr", "sweep", "sweep_col", "script") if k in c]
         if len(kinds) != 1:
-            sys.exit("%s: give exactly one of quantity, expr, sweep, sweep_col" % where)
+            sys.exit("%s: give exactly one of quantity, expr, sweep, sweep_col, script" % where)
+        if "script" in c and not os.path.exists(os.path.join(HERE, c["script"] + ".py")):
+            sys.exit("%s: no script validation/%s.py" % (where, c["script"]))
         if "expr" not in c and c.get("run") not in runs:
             sys.exit("%s: run '%s' is not a [[run]] id" % (where, c.get("run")))
         if isinstance(c["pinned"], (int, float)) and "tol" not in c and "rtol" not in c:
@@ -218,7 +223,7 @@ def run_one(spall, run, tmp):
     for s in run.get("set", []):
         cmd += ["--set", s]
     cmd += ["--out", out, "--force", "--no-plots", "--quiet"]
-    if args[0] == "simulate":
+    if args[0] == "simulate" and not run.get("timeseries", False):
         cmd += ["--set", "output.timeseries=false"]
     t0 = time.time()
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -296,7 +301,8 @@ def check_quotes(claims):
 def write_tables(tables, claims, got):
     """[[table]] of claims.toml: a table in a hand-written file (docs/parts/*.md), between
     '<!-- claims-table ID begin ... -->' and '<!-- claims-table ID end -->'; a cell that
-    is a claim id becomes the claim's value (3 significant digits), other cells are kept."""
+    is a claim id becomes the claim's value (t["digits"] significant digits, default 3),
+    other cells are kept."""
     byid = {c["id"]: c for c in claims}
     for t in tables:
         path = os.path.join(ROOT, t["file"])
@@ -305,8 +311,9 @@ def write_tables(tables, claims, got):
         e = "<!-- claims-table %s end -->" % t["id"]
         if b not in text or e not in text:
             sys.exit("%s: no markers for table %s (%s ... %s)" % (t["file"], t["id"], b, e))
-        cell = lambda x: (("%.3g" % got[x]) if x in got else byid[x]["pinned"] if not isinstance(
-            byid[x]["pinned"], float) else "%.3g" % byid[x]["pinned"]) if x in byid else x
+        g = "%%.%dg" % t.get("digits", 3)
+        cell = lambda x: ((g % got[x]) if x in got else byid[x]["pinned"] if not isinstance(
+            byid[x]["pinned"], float) else g % byid[x]["pinned"]) if x in byid else x
         lines = [b, "| " + " | ".join(t["header"]) + " |", "|" + "---|" * len(t["header"])]
         for r in t["rows"]:
             lines.append("| " + " | ".join(str(cell(x)) for x in r) + " |")
@@ -396,7 +403,7 @@ def main():
         else:
             outs[r["id"]] = out
     got, status, moved = {}, {}, []
-    summaries = {}
+    summaries, scripted = {}, {}
     for c in claims:
         try:
             if "expr" in c:
@@ -409,7 +416,14 @@ def main():
                 if c["run"] not in outs:
                     continue
                 out = outs[c["run"]]
-                if "sweep" in c:
+                if "script" in c:
+                    key = (c["run"], c["script"], c.get("ref"))
+                    if key not in scripted:
+                        sys.path.insert(0, HERE)
+                        mod = __import__(c["script"])
+                        scripted[key] = mod.quantities(out, outs[c["ref"]] if "ref" in c else None)
+                    val = float(scripted[key][c["key"]]) * c.get("scale", 1.0)
+                elif "sweep" in c:
                     val = sweep_spec(c["sweep"])(out)
                 elif "sweep_col" in c:
                     rows = sweep_rows(out)
