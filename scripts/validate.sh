@@ -9,7 +9,8 @@
 #                 validation/results.json and the generated section of docs/validation.md
 #                 ('claims:begin/end') is rewritten from them
 # Exit status: 0 every claim within its tolerance, 1 a claim moved (named on stderr),
-# 2 a run failed, 77 python3 lacks tomllib (Python < 3.11).
+# 2 a run failed or the answer file is bad (named with its claim), 77 python3 lacks tomllib
+# (Python < 3.11).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 args=()

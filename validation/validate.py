@@ -23,15 +23,18 @@ validation/claims.toml lists
     where spall's value differs from the paper's.
 
     /usr/bin/python3 validation/validate.py [--spall build/spall] [--all] [--write-doc]
-                                             [--only ID,...] [--keep DIR]
+                                             [--only ID,...] [--keep DIR] [--update]
+                                             [--claims FILE]
 
 Without --all only the runs not marked slow are run (the fast set, the ctest entry
 `cli_validate_fast` via tests/cli/validate_fast.sh). Every claim of a run that was run is
 compared with its pinned value; a claim beyond its tolerance is named on stderr and the
-exit status is 1 (2 when a run fails). --write-doc stores the values got in
-validation/results.json (keeping those of claims not run now, e.g. the slow set after a
-fast run) and rewrites the section between '<!-- claims:begin' and '<!-- claims:end -->'
-of docs/validation.md from it, so no number in that section is typed by hand. --update prints the claims.toml lines that would
+exit status is 1 (2 when a run fails or the answer file is bad, 77 without tomllib).
+--write-doc stores the values got in validation/results.json (keeping
+those of claims not run now, e.g. the slow set after a fast run), writes the [[table]]
+entries and rewrites the section between '<!-- claims:begin' and '<!-- claims:end -->' of
+docs/validation.md from it, so no number in that section is typed by hand. --update prints
+the claims.toml lines that would
 pin the values got (a moved value is then re-pinned by hand, with its reason).
 
 Hand-written text quotes a pinned value as '[ID = VALUE UNIT]' (README.md, docs/parts/*.md,
@@ -64,9 +67,18 @@ BEGIN = "<!-- claims:begin (written by validation/validate.py from validation/cl
 END = "<!-- claims:end -->"
 
 
+def die(msg):
+    """A bad answer file or table marker: the message on stderr, exit status 2."""
+    print("validate.py: " + msg, file=sys.stderr)
+    sys.exit(2)
+
+
 def load_claims(path):
-    with open(path, "rb") as f:
-        data = tomllib.load(f)
+    try:
+        with open(path, "rb") as f:
+            data = tomllib.load(f)
+    except (OSError, tomllib.TOMLDecodeError) as e:
+        die("%s: %s" % (path, e))
     runs = {r["id"]: r for r in data.get("run", [])}
     claims = data.get("claim", [])
     global TABLES
@@ -76,21 +88,21 @@ def load_claims(path):
         where = "%s: claim %s" % (path, c.get("id", "?"))
         for k in ("id", "what", "paper", "source", "pinned"):
             if k not in c:
-                sys.exit("%s: missing key '%s'" % (where, k))
+                die("%s: missing key '%s'" % (where, k))
         if c["id"] in ids:
-            sys.exit("%s: duplicate id" % where)
+            die("%s: duplicate id" % where)
         ids.add(c["id"])
         kinds = [k for k in ("quantity", "expr", "sweep", "sweep_col", "script") if k in c]
         if len(kinds) != 1:
-            sys.exit("%s: give exactly one of quantity, expr, sweep, sweep_col, script" % where)
+            die("%s: give exactly one of quantity, expr, sweep, sweep_col, script" % where)
         if "script" in c and not os.path.exists(os.path.join(HERE, c["script"] + ".py")):
-            sys.exit("%s: no script validation/%s.py" % (where, c["script"]))
+            die("%s: no script validation/%s.py" % (where, c["script"]))
         if "expr" not in c and c.get("run") not in runs:
-            sys.exit("%s: run '%s' is not a [[run]] id" % (where, c.get("run")))
+            die("%s: run '%s' is not a [[run]] id" % (where, c.get("run")))
         if isinstance(c["pinned"], (int, float)) and "tol" not in c and "rtol" not in c:
-            sys.exit("%s: a numeric claim needs tol or rtol" % where)
+            die("%s: a numeric claim needs tol or rtol" % where)
         if "sweep" in c and sweep_spec(c["sweep"]) is None:
-            sys.exit("%s: sweep quantity '%s' unknown (known: %s, count:LABEL[:LO:HI], "
+            die("%s: sweep quantity '%s' unknown (known: %s, count:LABEL[:LO:HI], "
                      "first:LABEL[:LO:HI], last:LABEL[:LO:HI])"
                      % (where, c["sweep"], ", ".join(sorted(SWEEP_QUANTITIES))))
     return runs, claims
@@ -310,7 +322,7 @@ def write_tables(tables, claims, got):
         b = "<!-- claims-table %s begin (written by validation/validate.py; do not edit) -->" % t["id"]
         e = "<!-- claims-table %s end -->" % t["id"]
         if b not in text or e not in text:
-            sys.exit("%s: no markers for table %s (%s ... %s)" % (t["file"], t["id"], b, e))
+            die("%s: no markers for table %s (%s ... %s)" % (t["file"], t["id"], b, e))
         g = "%%.%dg" % t.get("digits", 3)
         cell = lambda x: ((g % got[x]) if x in got else byid[x]["pinned"] if not isinstance(
             byid[x]["pinned"], float) else g % byid[x]["pinned"]) if x in byid else x
