@@ -6,11 +6,7 @@
 set -u
 SPALL=$1
 SRC=$2
-pass=0; fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-ok() { echo "PASS $1"; pass=$((pass+1)); }
-bad() { echo "FAIL $1"; fail=$((fail+1)); }
+. "$SRC/tests/cli/common.bash"
 ORD=bpfo=3.5848,bpfi=5.4152,bsf=2.357,ftf=0.3983
 # two synthetic records: shaft harmonics in noise, one with 3.5848-order impacts (an outer race)
 python3 - "$tmp" <<'PY'

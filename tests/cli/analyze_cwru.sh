@@ -12,13 +12,7 @@ if [ ! -d "$DATA" ]; then
   echo "0 passed, 0 failed, 1 skipped"
   exit 77
 fi
-pass=0; fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-check() { # what expected got
-  if [ "$2" = "$3" ]; then echo "PASS $1: expected $2, got $3"; pass=$((pass+1));
-  else echo "FAIL $1: expected $2, got $3"; fail=$((fail+1)); fi
-}
+. "$SRC/tests/cli/common.bash"
 field() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$1" "$2"; }
 run() { # file fs
   "$SPALL" analyze "$DATA/$1" --bearing 6205-2rs-jem --fs "$2" --out "$tmp/$1" --quiet --no-plots

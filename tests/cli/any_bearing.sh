@@ -5,11 +5,8 @@
 # with file:line; --geometry with --bearing or --orders is a usage error (exit 2).
 set -u
 SPALL=$1
-pass=0; fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-ok() { echo "PASS $1"; pass=$((pass+1)); }
-bad() { echo "FAIL $1"; fail=$((fail+1)); }
+SRC=$2
+. "$SRC/tests/cli/common.bash"
 num() { sed -n "s/^[[:space:]]*\"$1\":[[:space:]]*\([-0-9.eE+]*\).*/\1/p" "$2" | head -1; }
 
 "$SPALL" freq --bearing 6205 --rpm 1797 --json > "$tmp/cat.json" || bad "freq --bearing 6205"

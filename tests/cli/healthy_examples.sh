@@ -8,14 +8,7 @@
 set -u
 SPALL=$1
 SRC=$2
-pass=0; fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-check() { # what expected got
-  if [ "$2" = "$3" ]; then echo "PASS $1: expected $2, got $3"; pass=$((pass+1));
-  else echo "FAIL $1: expected $2, got $3"; fail=$((fail+1)); fi
-}
-field() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$1" "$2" 2>/dev/null; }
+. "$SRC/tests/cli/common.bash"
 for ex in housing_healthy seed000_healthy seed001_healthy seed002_normal_200kmh \
           seed002_normal_300kmh_none seed002_normal_300kmh_german-high; do
   "$SPALL" simulate "$SRC/examples/$ex.ini" --no-plots --quiet --set output.timeseries=false --out "$tmp/$ex"

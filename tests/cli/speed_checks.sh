@@ -8,11 +8,7 @@
 set -u
 SPALL=$1
 SRC=$2
-pass=0; fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-ok() { echo "PASS $1"; pass=$((pass+1)); }
-bad() { echo "FAIL $1"; fail=$((fail+1)); }
+. "$SRC/tests/cli/common.bash"
 num() { sed -n "s/^[[:space:]]*\"$1\":[[:space:]]*\([-0-9.eE+]*\).*/\1/p" "$2" | head -1; }
 ORD=bpfo=3.5848,bpfi=5.4152,bsf=2.357,ftf=0.3983
 # a record with shaft harmonics at 1 % above 1500 rpm (25.25 Hz), 8 s at 10 kHz, in noise

@@ -7,14 +7,7 @@
 set -u
 SPALL=$1
 SRC=$2
-pass=0; fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-check() { # what expected got
-  if [ "$2" = "$3" ]; then echo "PASS $1: expected $2, got $3"; pass=$((pass+1));
-  else echo "FAIL $1: expected $2, got $3"; fail=$((fail+1)); fi
-}
-field() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$1" "$2" 2>/dev/null; }
+. "$SRC/tests/cli/common.bash"
 grep -v '^steps_per_period\|^periods\|^transient_periods' "$SRC/examples/seed000_healthy.ini" > "$tmp/standing.ini"
 "$SPALL" simulate "$tmp/standing.ini" --no-plots --quiet --set operating.speed=0 --set solver.duration=0.1s \
   --set solver.step=1e-5s --out "$tmp/z" >/dev/null
