@@ -81,6 +81,10 @@ SPALL_API spall_status spall_catalogue_find(const char *name, spall_bearing *out
  * ("" when none, NULL when i is out of range). */
 SPALL_API const char *spall_catalogue_aliases(size_t i);
 
+/* The key bearing names are compared by (the built-in and user catalogues, --bearing): the
+ * name in lower case without the separators '-', '_' and ' ', truncated to n - 1 bytes. */
+SPALL_API void spall_bearing_name_key(const char *name, char *out, size_t n);
+
 /* One listing line for `spall bearings`: name, kind, rows, Z, D (mm), d_m (mm), alpha (deg)
  * and source, e.g. "6002  deep-groove ball  1x9  D 4.7625 mm  d_m 23.5 mm  alpha 0 deg  ...".
  * Writes at most len bytes (always NUL-terminated); returns the length snprintf would write. */

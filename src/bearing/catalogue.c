@@ -270,9 +270,10 @@ const char *spall_catalogue_aliases(size_t i)
     return i < NCAT ? catalogue[i].aliases : NULL;
 }
 
-/* Name comparison ignores case and the separators '-', '_', ' '. */
-static void normalise(const char *s, char *out, size_t n)
+void spall_bearing_name_key(const char *s, char *out, size_t n)
 {
+    if (!out || n == 0) return;
+    if (!s) s = "";
     size_t k = 0;
     for (; *s && k + 1 < n; s++) {
         if (*s == '-' || *s == '_' || *s == ' ') continue;
@@ -308,7 +309,7 @@ static int edit_distance(const char *a, const char *b)
 static int entry_matches(const entry *e, const char *key, int *dist)
 {
     char buf[64], tok[64];
-    normalise(e->b.name, buf, sizeof buf);
+    spall_bearing_name_key(e->b.name, buf, sizeof buf);
     int best = edit_distance(key, buf);
     const char *p = e->aliases;
     while (p && *p) {
@@ -317,7 +318,7 @@ static int entry_matches(const entry *e, const char *key, int *dist)
         if (len >= sizeof tok) len = sizeof tok - 1;
         memcpy(tok, p, len);
         tok[len] = '\0';
-        normalise(tok, buf, sizeof buf);
+        spall_bearing_name_key(tok, buf, sizeof buf);
         int d = edit_distance(key, buf);
         if (d < best) best = d;
         p = c ? c + 1 : NULL;
@@ -332,7 +333,7 @@ spall_status spall_catalogue_find(const char *name, spall_bearing *out)
 {
     if (!name || !out) return SPALL_ERROR(SPALL_EINVAL, "catalogue lookup: NULL argument");
     char key[64];
-    normalise(name, key, sizeof key);
+    spall_bearing_name_key(name, key, sizeof key);
     int dist[NCAT];
     for (size_t i = 0; i < NCAT; i++) {
         if (entry_matches(&catalogue[i], key, &dist[i])) {

@@ -50,15 +50,20 @@ int cli_print_json(cJSON *root);
 /* Resolve --bearing NAME (catalogue) into b. */
 spall_status cli_bearing(const char *name, spall_bearing *b);
 
+/* spall analyze --batch MANIFEST --out DIR (src/cli/cmd_analyze_batch.c); pass[npass]: the
+ * command line's other options ("--opt", "value" pairs and switches), given to every record. */
+int cli_analyze_batch(const char *manifest, const char *out, int force, int quiet, char **pass, int npass);
+
+/* The bearing options shared by freq and analyze: when a is --bearing, --geometry,
+ * --orders or --catalogue, store v in the matching pointer and return 1; else 0. */
+int cli_bearing_opt(const char *a, const char *v, const char **name, const char **geometry,
+                    const char **orders, const char **catalogue);
+
 /* The bearing of --bearing NAME, --geometry SPEC, --orders SPEC and --catalogue FILE (any
  * may be NULL; default_name when none of the first three is given): --geometry, --orders
  * and --bearing exclude each other (usage error); --bearing looks in FILE first, then in
  * the built-in catalogue. With --orders, *use_orders = 1 and *ord holds them (b is then a
  * stand-in named "orders" with no geometry). Returns 0, or the exit code after reporting. */
-/* spall analyze --batch MANIFEST --out DIR (src/cli/cmd_analyze_batch.c); pass[npass]: the
- * command line's other options ("--opt", "value" pairs and switches), given to every record. */
-int cli_analyze_batch(const char *manifest, const char *out, int force, int quiet, char **pass, int npass);
-
 int cli_bearing_choice(const char *cmd, const char *name, const char *geometry, const char *orders,
                        const char *catalogue, const char *default_name, spall_bearing *b,
                        spall_orders *ord, int *use_orders);

@@ -137,14 +137,8 @@ int cmd_analyze(int argc, char **argv)
             if ((st = cli_parse_double("--band (low edge)", lo, 0.0, 1e9, "Hz", &band_lo))) return cli_fail("analyze", st);
             if ((st = cli_parse_double("--band (high edge)", colon + 1, 0.0, 1e9, "Hz", &band_hi))) return cli_fail("analyze", st);
             if (band_hi <= band_lo) return cli_usage_error("analyze", "--band %s: the high edge must exceed the low edge", v);
-        } else if (cli_is(a, "--bearing"))
-            bearing_name = v;
-        else if (cli_is(a, "--geometry"))
-            geometry = v;
-        else if (cli_is(a, "--orders"))
-            orders = v;
-        else if (cli_is(a, "--catalogue"))
-            catalogue = v;
+        } else if (cli_bearing_opt(a, v, &bearing_name, &geometry, &orders, &catalogue))
+            ;
         else if (cli_is(a, "--batch"))
             batch = v;
         else if (cli_is(a, "--channel"))

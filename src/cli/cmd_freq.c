@@ -21,14 +21,8 @@ int cmd_freq(int argc, char **argv)
             continue;
         }
         if (!v) return cli_usage_error("freq", "option '%s' needs a value", a);
-        if (cli_is(a, "--bearing"))
-            name = v;
-        else if (cli_is(a, "--geometry"))
-            geometry = v;
-        else if (cli_is(a, "--orders"))
-            orders = v;
-        else if (cli_is(a, "--catalogue"))
-            catalogue = v;
+        if (cli_bearing_opt(a, v, &name, &geometry, &orders, &catalogue))
+            ;
         else if (cli_is(a, "--rpm")) {
             if ((st = cli_parse_double("--rpm", v, 0.0, 1e6, "rpm", &rpm))) return cli_fail("freq", st);
         } else if (cli_is(a, "--outer-rpm")) {

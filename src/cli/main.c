@@ -114,6 +114,19 @@ spall_status cli_bearing(const char *name, spall_bearing *b)
     return spall_catalogue_find(name, b);
 }
 
+int cli_bearing_opt(const char *a, const char *v, const char **name, const char **geometry,
+                    const char **orders, const char **catalogue)
+{
+    const char **to = cli_is(a, "--bearing")      ? name
+                      : cli_is(a, "--geometry")   ? geometry
+                      : cli_is(a, "--orders")     ? orders
+                      : cli_is(a, "--catalogue")  ? catalogue
+                                                  : NULL;
+    if (!to) return 0;
+    *to = v;
+    return 1;
+}
+
 int cli_bearing_choice(const char *cmd, const char *name, const char *geometry, const char *orders,
                        const char *catalogue, const char *default_name, spall_bearing *b,
                        spall_orders *ord, int *use_orders)

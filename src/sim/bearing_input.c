@@ -24,17 +24,6 @@ static const char *const geometry_keys[] = {
     "density",        "element_mass",  "preload"};
 #define N_GEOMETRY_KEYS (sizeof geometry_keys / sizeof geometry_keys[0])
 
-/* Name comparison as in the built-in catalogue: case and '-', '_', ' ' ignored. */
-static void normalise(const char *s, char *out, size_t n)
-{
-    size_t k = 0;
-    for (; *s && k + 1 < n; s++) {
-        if (*s == '-' || *s == '_' || *s == ' ') continue;
-        out[k++] = (char)tolower((unsigned char)*s);
-    }
-    out[k] = '\0';
-}
-
 static int is_set(const spall_case *c, const char *key)
 {
     char dotted[64];
@@ -186,7 +175,7 @@ spall_status spall_catalogue_file_find(const char *path, const char *name, spall
     FILE *f = fopen(path, "rb");
     if (!f) return SPALL_ERROR(SPALL_EIO, "--catalogue %s: cannot open: %s", path, strerror(errno));
     char key[64] = "";
-    if (name) normalise(name, key, sizeof key);
+    if (name) spall_bearing_name_key(name, key, sizeof key);
     user_entry e;
     memset(&e, 0, sizeof e);
     e.c = malloc(sizeof *e.c);
@@ -239,7 +228,7 @@ spall_status spall_catalogue_file_find(const char *path, const char *name, spall
             }
             if (in_entry && (st = finish_entry(path, &e, out, found))) goto done;
             char nn[64];
-            normalise(nm, nn, sizeof nn);
+            spall_bearing_name_key(nm, nn, sizeof nn);
             for (int i = 0; i < n_entries; i++)
                 if (strcmp(names[i], nn) == 0) {
                     st = SPALL_ERROR(SPALL_EPARSE, "%s:%d: [%s] is listed twice (first at line %d)",
@@ -316,7 +305,7 @@ spall_status spall_catalogue_file_find(const char *path, const char *name, spall
                 snprintf(tmp, sizeof tmp, "%s", v);
                 for (char *a = strtok(tmp, ","); a; a = strtok(NULL, ",")) {
                     char na[64];
-                    normalise(trim(a), na, sizeof na);
+                    spall_bearing_name_key(trim(a), na, sizeof na);
                     if (strcmp(na, key) == 0) e.matches = 1;
                 }
             }
