@@ -491,8 +491,29 @@ static void test_errors(void)
     CHECK_CONTAINS("formats: message lists the valid ones", spall_last_error(), "png, svg, pdf");
 }
 
+/* The amplitude axis of a spectrum follows the plotted window: a peak of 0.27 outside it
+ * (the CWRU 130 case: the axis ran to 0.27 for a visible maximum of 0.020) does not count. */
+static void test_visible_max(void)
+{
+    double f[6] = {0.0, 100.0, 200.0, 300.0, 400.0, 500.0}, a[6] = {0.27, 0.01, 0.020, 0.005, NAN, 0.3};
+    CHECK_CLOSE("visible maximum in [50, 450] Hz", 0.020, spall_plot_visible_max(f, a, 6, 50.0, 450.0), 0.0);
+    CHECK_CLOSE("visible maximum over the whole range", 0.3, spall_plot_visible_max(f, a, 6, 0.0, 500.0), 0.0);
+    CHECK_CLOSE("nothing visible: 0", 0.0, spall_plot_visible_max(f, a, 6, 600.0, 700.0), 0.0);
+    char out[64];
+    spall_axis_label("cage_slip (1)", out, sizeof out);
+    CHECK_CONTAINS("a unit of 1 is not shown", out, "cage_slip");
+    CHECK_INT("... and nothing is left of it", (long)strlen("cage_slip"), (long)strlen(out));
+    spall_axis_label("squared envelope (1)^2", out, sizeof out);
+    CHECK_INT("a unit of 1 squared is not shown", 0, strcmp(out, "squared envelope"));
+    spall_axis_label("amplitude (m/s^2)", out, sizeof out);
+    CHECK_INT("other units are kept", 0, strcmp(out, "amplitude (m/s^2)"));
+    spall_axis_label("x (10)", out, sizeof out);
+    CHECK_INT("(10) is not (1)", 0, strcmp(out, "x (10)"));
+}
+
 int main(void)
 {
+    test_visible_max();
     snprintf(outdir, sizeof outdir, "%s/test_plot_out", SPALL_BINARY_DIR);
     if (!tp_fresh_dir(outdir)) {
         printf("FAIL cannot create %s\n", outdir);

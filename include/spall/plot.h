@@ -63,6 +63,11 @@ typedef struct spall_plot_mark {
 /* Set every field of a figure to its default (path_base NULL: the caller must set it). */
 SPALL_API void spall_figure_init(spall_figure *fig);
 
+/* An axis label as shown: a dimensionless unit written "(1)" or "(1)^2" (an output whose
+ * unit is 1, e.g. a slip ratio) is dropped with the space before it; other text is kept.
+ * out holds at most cap - 1 characters. */
+SPALL_API void spall_axis_label(const char *label, char *out, size_t cap);
+
 /* Parse a comma-separated format list ("png,svg,pdf" or "all") into SPALL_PLOT_* bits. */
 SPALL_API spall_status spall_plot_formats_parse(const char *text, unsigned *out);
 

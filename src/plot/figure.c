@@ -273,6 +273,22 @@ static int axis_exponent(double lo, double hi)
 }
 
 /* "name (unit)" -> "name (10^e unit)"; "name (-)" -> "name (10^e)"; else append " (10^e)". */
+void spall_axis_label(const char *label, char *out, size_t cap)
+{
+    if (!out || cap == 0) return;
+    size_t k = 0;
+    for (const char *p = label ? label : ""; *p && k + 1 < cap;) {
+        size_t skip = strncmp(p, " (1)^2", 6) == 0 ? 6 : strncmp(p, " (1)", 4) == 0 ? 4 :
+                      strncmp(p, "(1)^2", 5) == 0 ? 5 : strncmp(p, "(1)", 3) == 0 ? 3 : 0;
+        if (skip) {
+            p += skip;
+            continue;
+        }
+        out[k++] = *p++;
+    }
+    out[k] = '\0';
+}
+
 static void scaled_axis_label(char *out, size_t cap, const char *label, int e)
 {
     const char *open = strrchr(label, '(');
@@ -316,8 +332,10 @@ void spall_plot_frame(const spall_figure *fig, const spall_plot_page *pg, double
     if (ex || ey) plslabelfunc(scaled_label, NULL);
     plbox(ex ? "bcnsto" : "bcnst", 0.0, 0, logy ? "bcnstl" : ey ? "bcnsto" : "bcnst", 0.0, 0);
     if (ex || ey) plslabelfunc(NULL, NULL);
-    char lab[512];
-    const char *xl = fig->xlabel ? fig->xlabel : "", *yl = fig->ylabel ? fig->ylabel : "";
+    char lab[512], xlb[512], ylb[512];
+    spall_axis_label(fig->xlabel, xlb, sizeof xlb);
+    spall_axis_label(fig->ylabel, ylb, sizeof ylb);
+    const char *xl = xlb, *yl = ylb;
     if (ex) {
         scaled_axis_label(lab, sizeof lab, xl, ex);
         plmtex("b", 2.8, 0.5, 0.5, lab);

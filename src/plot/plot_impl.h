@@ -52,6 +52,10 @@ int spall_plot_series_color(size_t s);
 /* Widen [lo, hi] to cover the finite values of v (lo > hi on entry: start empty). */
 void spall_plot_auto_range(const double *v, size_t n, double *lo, double *hi);
 
+/* The largest finite y[i] (>= 0) whose x[i] lies in [xlo, xhi]: a spectrum's amplitude axis
+ * follows what is plotted, not a peak outside the window; 0 when none. */
+double spall_plot_visible_max(const double *x, const double *y, size_t n, double xlo, double xhi);
+
 /* Pad [lo, hi] by pad * width on both sides; an empty range becomes a small one. */
 void spall_plot_fix_range(double *lo, double *hi, double pad);
 

@@ -305,6 +305,14 @@ typedef struct spectrum_data {
  * decade); dashed marker lines first, the spectrum over them, the labels last, written
  * upwards just left of their line, alternating between two heights when two labels would
  * touch. */
+double spall_plot_visible_max(const double *x, const double *y, size_t n, double xlo, double xhi)
+{
+    double m = 0.0;
+    for (size_t i = 0; i < n; i++)
+        if (isfinite(x[i]) && x[i] >= xlo && x[i] <= xhi && isfinite(y[i]) && y[i] > m) m = y[i];
+    return m;
+}
+
 static spall_status draw_spectrum(const spall_figure *fig, const spall_plot_page *pg,
                                   const void *vd)
 {
@@ -314,9 +322,7 @@ static spall_status draw_spectrum(const spall_figure *fig, const spall_plot_page
     spall_plot_fix_range(&xlo, &xhi, 0.0);
     limits_x(fig, &xlo, &xhi);
     const double *ya = d->a;
-    double amax = 0.0;
-    for (size_t i = 0; i < d->n; i++)
-        if (isfinite(d->a[i]) && d->a[i] > amax) amax = d->a[i];
+    double amax = spall_plot_visible_max(d->f, d->a, d->n, xlo, xhi);
     if (fig->log_y) {
         if (!(amax > 0.0)) amax = 1.0;
         double floor_ = amax * 1e-6;

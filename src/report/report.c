@@ -11,6 +11,7 @@
  * licence) and src/report/viewer.js, which draw the plots above the static pictures. A page
  * without scripts (spall_report_set_scripts, --no-js) has no <script> element at all. */
 #include "spall/report.h"
+#include "spall/plot.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -617,9 +618,12 @@ static spall_status plot_json(const spall_report_plot *p, sbuf *b)
                 return SPALL_ERROR(SPALL_EINVAL, "report plot (bands): row %zu is empty", r);
     }
     sb_printf(b, "{\"kind\":\"%s\",\"xlabel\":", kinds[p->kind]);
-    sb_jstr(b, p->xlabel ? p->xlabel : "");
+    char lab[512];
+    spall_axis_label(p->xlabel, lab, sizeof lab);
+    sb_jstr(b, lab);
     sb_puts(b, ",\"ylabel\":");
-    sb_jstr(b, p->ylabel ? p->ylabel : "");
+    spall_axis_label(p->ylabel, lab, sizeof lab);
+    sb_jstr(b, lab);
     if (p->note) {
         sb_puts(b, ",\"note\":");
         sb_jstr(b, p->note);
