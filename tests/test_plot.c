@@ -440,6 +440,17 @@ static void test_kurtogram_and_load(void)
         CHECK_TRUE("kurtogram SVG names the maximum cell", strstr(svg, mx) != NULL, mx);
     }
     free(svg);
+    /* the band an analysis used, marked: its subtitle names it in place of the maximum */
+    spall_plot_band used = {2500.0, 3750.0, 3.0, 500.0, "benchmark"};
+    base_fig(&fig, "kurtogram_used", 1000, 600);
+    svg = check_all(&fig, spall_plot_kurtogram_band(&fig, rows, nb, 6, levels, 10000.0, &used),
+                    "kurtogram with the band used: status");
+    if (svg) {
+        tp_decode_char_refs(svg);
+        const char *ub = ">benchmark: 2500-3750 Hz at level 3 (outlined), high-pass 500 Hz (dashed)</tspan>";
+        CHECK_TRUE("kurtogram SVG names the band used and the high-pass", strstr(svg, ub) != NULL, ub);
+    }
+    free(svg);
 
     /* Stribeck load distribution, Z = 9, Q = Qmax cos^1.5 psi within +-90 deg (Harris) */
     double psi[9], q[9];

@@ -173,6 +173,8 @@ typedef struct spall_analysis {
     spall_diagnosis diag;          /* combined verdict and evidence                             */
     spall_method_result method[SPALL_METHOD_COUNT]; /* each method's band, SES and evidence */
     int primary;                   /* the method whose band, SES and map are the fields above */
+    int kurtogram_method;          /* the method whose map `kurtogram` is (-1: none); the
+                                      primary one's when it has a map                          */
     double floor_rms;              /* standard deviation of the instrument floor added        */
     double synchronous_fraction;   /* share of the record's energy periodic at the shaft, cage
                                       or n ball-pass periods (removed for the benchmark method) */

@@ -115,6 +115,21 @@ SPALL_API spall_status spall_plot_kurtogram(const spall_figure *fig, const doubl
                                             const size_t *nbands, size_t nlevel,
                                             const double *levels, double fmax);
 
+/* The band an analysis demodulated, marked on its kurtogram: [lo, hi] Hz, outlined on the
+ * row of the level nearest `level` (none when level < 0), a dashed line at the high-pass
+ * frequency hp (none when hp <= 0), and the subtitle naming it; `method` (may be NULL)
+ * names the analysis whose map it is. */
+typedef struct spall_plot_band {
+    double lo, hi, level, hp;
+    const char *method;
+} spall_plot_band;
+
+/* spall_plot_kurtogram with the band used marked (used may be NULL: as above). */
+SPALL_API spall_status spall_plot_kurtogram_band(const spall_figure *fig, const double *const *rows,
+                                                 const size_t *nbands, size_t nlevel,
+                                                 const double *levels, double fmax,
+                                                 const spall_plot_band *used);
+
 /* Load distribution (polar): element k at angle psi[k] (rad, from the load line, counted
  * counter-clockwise; the load line points down) carries load q[k] (N, >= 0). */
 SPALL_API spall_status spall_plot_load_polar(const spall_figure *fig, const double *psi,

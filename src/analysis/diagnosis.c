@@ -947,6 +947,7 @@ spall_status spall_analysis_run(const double *x, size_t n, double fs, const spal
     int mapm = maps[prim].nrows > 0 ? prim : (maps[SPALL_METHOD_BENCHMARK].nrows > 0 ? SPALL_METHOD_BENCHMARK
                                                                                   : SPALL_METHOD_KURTOGRAM);
     a->kurtogram = maps[mapm];
+    a->kurtogram_method = maps[mapm].nrows > 0 ? mapm : -1;
     memset(&maps[mapm], 0, sizeof maps[mapm]);
     for (int m = 0; m < SPALL_METHOD_COUNT; m++) spall_kurtogram_map_clear(&maps[m]);
     spall_envelope_free(ws.env);

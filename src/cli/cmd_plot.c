@@ -167,10 +167,26 @@ static void analysis_figures(cli_figs *F, const char *dir, const cJSON *s)
     }
     const char *ch = str(an, "channel"), *unit = str(an, "unit");
     int okspec = sf && sa && sf->n == sa->n, okenv = ef && ea && ef->n == ea->n;
+    /* the band the kurtogram's own method demodulated (analysis.kurtogram_method) */
+    spall_plot_band used = {0.0, 0.0, -1.0, num(an, "highpass_hz"), NULL};
+    const cJSON *km = cJSON_GetObjectItemCaseSensitive(an, "kurtogram_method");
+    const cJSON *ms = cJSON_GetObjectItemCaseSensitive(an, "methods"), *mj;
+    if (cJSON_IsString(km) && cJSON_IsArray(ms))
+        cJSON_ArrayForEach(mj, ms) {
+            const char *mn = str(mj, "method");
+            if (mn && strcmp(mn, km->valuestring) == 0) {
+                used.lo = num(mj, "band_low_hz");
+                used.hi = num(mj, "band_high_hz");
+                used.level = num(mj, "kurtogram_level");
+                used.method = km->valuestring;
+            }
+        }
+    if (!(used.hp > 0.0)) used.hp = 0.0;
     cli_analysis_figures(F, ch ? ch : "?", unit ? unit : "1", &f, num(an, "sample_rate_hz"),
                          okspec ? sf->x : NULL, okspec ? sa->x : NULL, okspec ? sf->n : 0,
                          okenv ? ef->x : NULL, okenv ? ea->x : NULL, okenv ? ef->n : 0,
-                         num(band, "low_hz"), num(band, "high_hz"), nr ? rows : NULL, nb, lev, nr);
+                         num(band, "low_hz"), num(band, "high_hz"), nr ? rows : NULL, nb, lev, nr,
+                         &used);
     spall_record_free(sf);
     spall_record_free(sa);
     spall_record_free(ef);

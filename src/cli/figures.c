@@ -362,6 +362,8 @@ spall_status cli_analysis(const double *x, size_t n, double fs, const char *chan
     cli_json_num(o, "synchronous_energy_fraction", a->synchronous_fraction);
     cli_json_num(o, "discrete_energy_fraction", a->discrete_fraction);
     cli_json_num(o, "residual_over_floor_db", a->residual_over_floor_db);
+    if (a->kurtogram_method >= 0)
+        cJSON_AddStringToObject(o, "kurtogram_method", a->method[a->kurtogram_method].name);
     cJSON_AddNumberToObject(o, "subharmonic_order", a->subharmonic_order);
     cJSON_AddStringToObject(o, "primary_method", spall_method_name(a->primary));
     cJSON_AddItemToObject(o, "diagnosis", cli_diagnosis_json(&a->diag, 1));
@@ -384,9 +386,17 @@ spall_status cli_analysis(const double *x, size_t n, double fs, const char *chan
         const spall_kurtogram_map *km = &a->kurtogram;
         const double **rows = km->nrows > 0 ? malloc((size_t)km->nrows * sizeof *rows) : NULL;
         for (int r = 0; rows && r < km->nrows; r++) rows[r] = km->kurt + km->offset[r];
+        spall_plot_band used = {0.0, 0.0, -1.0, a->highpass, NULL};
+        if (a->kurtogram_method >= 0) {
+            const spall_method_result *mr = &a->method[a->kurtogram_method];
+            used.lo = mr->band_lo;
+            used.hi = mr->band_hi;
+            used.level = mr->band_level;
+            used.method = mr->name;
+        }
         cli_analysis_figures(F, channel, unit, f, fs, freq, amp, nb, sesf, a->ses, a->nbins,
                              a->band_lo, a->band_hi, rows, km->nbands, km->level,
-                             rows ? (size_t)km->nrows : 0);
+                             rows ? (size_t)km->nrows : 0, &used);
         free((void *)rows);
     }
     *json_out = o;
@@ -432,7 +442,7 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
                           double fs, const double *freq, const double *amp, size_t nb,
                           const double *sesf, const double *ses, size_t nses, double band_lo,
                           double band_hi, const double *const *rows, const size_t *nbands,
-                          const double *levels, size_t nrows)
+                          const double *levels, size_t nrows, const spall_plot_band *used)
 {
     spall_figure fig;
     spall_plot_mark marks[256];
@@ -466,7 +476,7 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
     }
     if (rows && nrows > 0) {
         cli_fig_begin(F, &fig, "kurtogram", "Fast kurtogram (Antoni 2007)", "frequency f (Hz)", "level k");
-        cli_fig_end(F, "kurtogram", spall_plot_kurtogram(&fig, rows, nbands, nrows, levels, fs / 2),
+        cli_fig_end(F, "kurtogram", spall_plot_kurtogram_band(&fig, rows, nbands, nrows, levels, fs / 2, used),
                     "Fast kurtogram: spectral kurtosis per band and level; the band of largest kurtosis is demodulated");
         spall_report_plot p;
         memset(&p, 0, sizeof p);

@@ -71,7 +71,7 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
                           double fs, const double *freq, const double *amp, size_t nb,
                           const double *sesf, const double *ses, size_t nses, double band_lo,
                           double band_hi, const double *const *rows, const size_t *nbands,
-                          const double *levels, size_t nrows);
+                          const double *levels, size_t nrows, const spall_plot_band *used);
 
 /* Write DIR/report.html from a result's summary JSON (case, bearing frequencies, diagnosis,
  * motion, counters, input) and the figures drawn; releases the figures' plot data. */

@@ -525,6 +525,7 @@ typedef struct kurt_data {
     size_t nl;
     const double *levels;
     double fmax;
+    const spall_plot_band *used;
 } kurt_data;
 
 /* Colour map 1: the five viridis anchor colours (matplotlib's perceptually uniform map,
@@ -590,10 +591,45 @@ static spall_status draw_kurtogram(const spall_figure *fig, const spall_plot_pag
     }
     plmtex("b", 2.8, 0.5, 0.5, fig->xlabel && fig->xlabel[0] ? fig->xlabel : "frequency f (Hz)");
     plmtex("l", 4.6, 0.5, 0.5, fig->ylabel && fig->ylabel[0] ? fig->ylabel : "level k");
-    char sub[160];
+    char sub[240];
     double bwm = d->fmax / (double)d->nb[rmax];
-    snprintf(sub, sizeof sub, "max SK = %.3g at level %.3g: centre %.4g Hz, bandwidth %.4g Hz",
-             kmax, d->levels ? d->levels[rmax] : (double)rmax, (jmax + 0.5) * bwm, bwm);
+    const spall_plot_band *u = d->used;
+    if (u && u->hi > u->lo) {
+        /* the band used: outlined on the row of the nearest level, in white and black */
+        if (u->level >= 0.0) {
+            size_t ru = 0;
+            for (size_t r = 1; r < d->nl; r++) {
+                double lr = d->levels ? d->levels[r] : (double)r, lb = d->levels ? d->levels[ru] : (double)ru;
+                if (fabs(lr - u->level) < fabs(lb - u->level)) ru = r;
+            }
+            double y0 = (double)(d->nl - 1 - ru), y1 = y0 + 1.0;
+            PLFLT px[5] = {u->lo, u->hi, u->hi, u->lo, u->lo}, py[5] = {y0, y0, y1, y1, y0};
+            plcol0(SPALL_PLOT_COL_BG);
+            plwidth(4.0);
+            plline(5, px, py);
+            plcol0(SPALL_PLOT_COL_AXES);
+            plwidth(1.5);
+            plline(5, px, py);
+            plwidth(1.0);
+        }
+        if (u->hp > 0.0 && u->hp < d->fmax) {
+            PLFLT hx[2] = {u->hp, u->hp}, hy[2] = {0.0, (double)d->nl};
+            pllsty(2);
+            plcol0(SPALL_PLOT_COL_BG);
+            plwidth(2.0);
+            plline(2, hx, hy);
+            pllsty(1);
+            plwidth(1.0);
+        }
+        plcol0(SPALL_PLOT_COL_AXES);
+        char hp[48] = "";
+        if (u->hp > 0.0) snprintf(hp, sizeof hp, ", high-pass %.0f Hz (dashed)", u->hp);
+        snprintf(sub, sizeof sub, "%s%s%.0f-%.0f Hz at level %.3g (outlined)%s", u->method ? u->method : "",
+                 u->method ? ": " : "", u->lo, u->hi, u->level, hp);
+    } else {
+        snprintf(sub, sizeof sub, "max SK = %.3g at level %.3g: centre %.4g Hz, bandwidth %.4g Hz",
+                 kmax, d->levels ? d->levels[rmax] : (double)rmax, (jmax + 0.5) * bwm, bwm);
+    }
     plschr(0.0, 0.9 * pg->scale);
     plmtex("t", 1.0, 0.5, 0.5, sub);
     if (fig->title && fig->title[0]) {
@@ -622,6 +658,13 @@ spall_status spall_plot_kurtogram(const spall_figure *fig, const double *const *
                                   const size_t *nbands, size_t nlevel, const double *levels,
                                   double fmax)
 {
+    return spall_plot_kurtogram_band(fig, rows, nbands, nlevel, levels, fmax, NULL);
+}
+
+spall_status spall_plot_kurtogram_band(const spall_figure *fig, const double *const *rows,
+                                       const size_t *nbands, size_t nlevel, const double *levels,
+                                       double fmax, const spall_plot_band *used)
+{
     spall_status st = check_arrays(fig, "kurtogram", nlevel, 1);
     if (st != SPALL_OK) return st;
     CHECK_PTR(fig, "kurtogram", rows);
@@ -633,7 +676,7 @@ spall_status spall_plot_kurtogram(const spall_figure *fig, const double *const *
         if (!rows[r] || nbands[r] < 1)
             return SPALL_ERROR(SPALL_EINVAL, "kurtogram plot %s: level row %zu is empty",
                                fig->path_base, r);
-    kurt_data d = {rows, nbands, nlevel, levels, fmax};
+    kurt_data d = {rows, nbands, nlevel, levels, fmax, used};
     return spall_plot_render(fig, draw_kurtogram, &d);
 }
 
