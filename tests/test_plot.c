@@ -502,6 +502,40 @@ static void test_errors(void)
     CHECK_CONTAINS("formats: message lists the valid ones", spall_last_error(), "png, svg, pdf");
 }
 
+/* Marker labels never overlap: six marks 2 Hz apart in a 0-4000 Hz window (a text height is
+ * about 40 Hz there) get one label per tier, three, and the other three are left out. */
+static void test_mark_labels(void)
+{
+    double f[400], a[400];
+    for (int i = 0; i < 400; i++) {
+        f[i] = 10.0 * i;
+        a[i] = 1.0 + 0.1 * sin(0.3 * i);
+    }
+    spall_plot_mark mk[6];
+    const char *lab[6] = {"MA", "MB", "MC", "MD", "ME", "MF"};
+    for (int k = 0; k < 6; k++) {
+        mk[k].freq = 10.0 + 2.0 * k;
+        mk[k].family = 0;
+        snprintf(mk[k].label, sizeof mk[k].label, "%s", lab[k]);
+    }
+    spall_figure fig;
+    base_fig(&fig, "spectrum_close_marks", 1000, 650);
+    char *svg = check_all(&fig, spall_plot_spectrum(&fig, f, a, 400, mk, 6), "close marks: status");
+    if (svg) {
+        tp_decode_char_refs(svg);
+        long drawn = 0;
+        for (int k = 0; k < 6; k++) {
+            char tag[32];
+            snprintf(tag, sizeof tag, ">%s</tspan>", lab[k]);
+            drawn += strstr(svg, tag) != NULL;
+        }
+        CHECK_INT("close marks: one label per tier (3 tiers), the rest left out", 3, drawn);
+        CHECK_TRUE("close marks: the first three are the ones labelled",
+                   strstr(svg, ">MA</tspan>") && strstr(svg, ">MB</tspan>") && strstr(svg, ">MC</tspan>"), NULL);
+    }
+    free(svg);
+}
+
 /* The amplitude axis of a spectrum follows the plotted window: a peak of 0.27 outside it
  * (the CWRU 130 case: the axis ran to 0.27 for a visible maximum of 0.020) does not count. */
 static void test_visible_max(void)
@@ -524,6 +558,7 @@ static void test_visible_max(void)
 
 int main(void)
 {
+    test_mark_labels();
     test_visible_max();
     snprintf(outdir, sizeof outdir, "%s/test_plot_out", SPALL_BINARY_DIR);
     if (!tp_fresh_dir(outdir)) {

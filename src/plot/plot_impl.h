@@ -25,6 +25,8 @@
 
 /* Colour map 0 indices (palette in figure.c). */
 #define SPALL_PLOT_NCOL0 20
+/* Tiers of marker labels in a spectrum (chosen: three fit above the tallest line). */
+#define SPALL_PLOT_MARK_TIERS 3
 #define SPALL_PLOT_COL_BG 0
 #define SPALL_PLOT_COL_AXES 1
 #define SPALL_PLOT_COL_GRID 2

@@ -370,17 +370,20 @@ static spall_status draw_spectrum(const spall_figure *fig, const spall_plot_page
     plgspa(&px0, &px1, &py0, &py1);
     double vp_mm = (vx1 - vx0) * (px1 - px0);
     double ch_x = vp_mm > 0.0 ? 1.2 * chht / vp_mm * (xhi - xlo) : 0.0;
-    double last_x = -DBL_MAX;
-    int tier = 0;
+    /* labels in up to SPALL_PLOT_MARK_TIERS tiers: each goes to the highest tier whose last
+     * label is at least one text height to its left; with none free it is left out (its
+     * line stays, coloured by family), so no two labels overlap. Marks come sorted by
+     * frequency (spall_plot_marks_bearing). */
+    double last_x[SPALL_PLOT_MARK_TIERS];
+    for (int k = 0; k < SPALL_PLOT_MARK_TIERS; k++) last_x[k] = -DBL_MAX;
     for (size_t m = 0; m < d->nmarks; m++) {
         double f = d->marks[m].freq;
         if (!(f >= xlo && f <= xhi)) continue;
-        int fam = d->marks[m].family;
-        if (f - last_x < ch_x)
-            tier = !tier;
-        else
-            tier = 0;
-        last_x = f;
+        int fam = d->marks[m].family, tier = -1;
+        for (int k = 0; k < SPALL_PLOT_MARK_TIERS && tier < 0; k++)
+            if (f - last_x[k] >= ch_x) tier = k;
+        if (tier < 0) continue;
+        last_x[tier] = f;
         double y = yhi - (0.015 + 0.2 * tier) * (yhi - ylo);
         plcol0(fam >= 0 && fam < 5 ? SPALL_PLOT_COL_MARK + fam : SPALL_PLOT_COL_GREY);
         plptex(f - SPALL_PLOT_MARK_GAP * (xhi - xlo), y, 0.0, 1.0, 1.0, d->marks[m].label);
