@@ -558,7 +558,6 @@ static void test_visible_max(void)
 
 int main(void)
 {
-    test_mark_labels();
     test_visible_max();
     snprintf(outdir, sizeof outdir, "%s/test_plot_out", SPALL_BINARY_DIR);
     if (!tp_fresh_dir(outdir)) {
@@ -571,6 +570,7 @@ int main(void)
     fflush(stderr);
     if (!freopen(errpath, "w", stderr)) printf("note: stderr not captured\n");
     test_marks();
+    test_mark_labels();
     test_spectrum(0);
     test_spectrum(1);
     test_lines();
