@@ -276,6 +276,17 @@ def to_px(b, k, xv, yv=None):
         k, xv, 'r.top + r.height / 2' if yv is None else 'r.top + p.u.valToPos(%r, "y")' % yv))
 
 
+def drag(b, a, y, z, dy, steps, pause):
+    """A real horizontal mouse drag: press at (a, y), move in `steps` steps to x = z at
+    y + dy, release there, and let the page react for `pause` seconds."""
+    b.mouse('mouseMoved', a, y)
+    b.mouse('mousePressed', a, y, clickCount=1, buttons=1)
+    for i in range(1, steps + 1):
+        b.mouse('mouseMoved', a + (z - a) * i / steps, y + dy, buttons=1)
+    b.mouse('mouseReleased', z, y + dy, clickCount=1)
+    time.sleep(pause)
+
+
 def scroll_to(b, k):
     b.eval('spallPlots[%d].u.root.scrollIntoView({block: "center"})' % k)
     time.sleep(0.1)
@@ -294,12 +305,7 @@ def spectrum_checks(b, S):
     # box zoom: a real drag from 0.8 BPFO to 1.25 BPFO
     a, y = to_px(b, k, 0.8 * bpfo)
     z, _ = to_px(b, k, 1.25 * bpfo)
-    b.mouse('mouseMoved', a, y)
-    b.mouse('mousePressed', a, y, clickCount=1, buttons=1)
-    for i in range(1, 11):
-        b.mouse('mouseMoved', a + (z - a) * i / 10, y + 5, buttons=1)
-    b.mouse('mouseReleased', z, y + 5, clickCount=1)
-    time.sleep(0.2)
+    drag(b, a, y, z, dy=5, steps=10, pause=0.2)
     g1 = plot_geom(b, k)
     tol = 2 * (g0['X'] - g0['x']) / g0['width']  # two pixels of the old range
     check('box zoom: x range %.6g..%.6g Hz, dragged %.6g..%.6g Hz (+-%.3g)' % (
@@ -342,12 +348,7 @@ def spectrum_checks(b, S):
     check('harmonic cursor switched on by its checkbox', on is True)
     a, y = to_px(b, k, 2 * 0.93 * bpfo)
     z, _ = to_px(b, k, 2 * bpfo)
-    b.mouse('mouseMoved', a, y)
-    b.mouse('mousePressed', a, y, clickCount=1, buttons=1)
-    for i in range(1, 6):
-        b.mouse('mouseMoved', a + (z - a) * i / 5, y, buttons=1)
-    b.mouse('mouseReleased', z, y, clickCount=1)
-    time.sleep(0.15)
+    drag(b, a, y, z, dy=0, steps=5, pause=0.15)
     f = b.eval('spallPlots[%d].hc.f' % k)
     g4 = plot_geom(b, k)
     onepx = (g4['X'] - g4['x']) / g4['width']
@@ -365,12 +366,7 @@ def spectrum_checks(b, S):
     f = b.eval('spallPlots[%d].hc.f' % k)
     a, y = to_px(b, k, 3 * f + 0.6 * fs_)
     z, _ = to_px(b, k, 3 * f + fs_)
-    b.mouse('mouseMoved', a, y)
-    b.mouse('mousePressed', a, y, clickCount=1, buttons=1)
-    for i in range(1, 6):
-        b.mouse('mouseMoved', a + (z - a) * i / 5, y, buttons=1)
-    b.mouse('mouseReleased', z, y, clickCount=1)
-    time.sleep(0.15)
+    drag(b, a, y, z, dy=0, steps=5, pause=0.15)
     sp = b.eval('spallPlots[%d].hc.s' % k)
     check('sideband cursor dragged: spacing %.6g Hz, shaft %.6g Hz (+- one pixel = %.3g Hz)' % (sp, fs_, onepx),
           b.eval('spallPlots[%d].hc.sbOn' % k) is True and abs(sp - fs_) <= onepx)
@@ -597,12 +593,7 @@ def spectrum_panel_checks(b, k, grp, folder):
     # box zoom (a real drag) from 0.5 f1 to 1.5 f1
     a, y = px(0.5 * f1)
     z, _ = px(1.5 * f1)
-    b.mouse('mouseMoved', a, y)
-    b.mouse('mousePressed', a, y, clickCount=1, buttons=1)
-    for i in range(1, 11):
-        b.mouse('mouseMoved', a + (z - a) * i / 10, y + 5, buttons=1)
-    b.mouse('mouseReleased', z, y + 5, clickCount=1)
-    time.sleep(0.2)
+    drag(b, a, y, z, dy=5, steps=10, pause=0.2)
     g1 = geom()
     tol = 2 * (g0['X'] - g0['x']) / g0['width']
     check('spectrum box zoom: expected x %.6g..%.6g Hz (+-%.3g), got %.6g..%.6g Hz' % (
