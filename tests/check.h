@@ -85,6 +85,16 @@ static inline int check_str_contains_(const char *what, const char *haystack, co
         check_skipped_++;                                                                          \
     } while (0)
 
+/* A number the docs quote from this test: printed as "VALUE id = v unit" (all digits), read
+ * by validation/validate.py for the claims with `value = "id"` of a [[run]] with `test`
+ * (validation/claims.toml), so that the docs' copy of it is checked, never typed by hand. */
+static inline void check_value_(const char *id, double v, const char *unit)
+{
+    printf("VALUE %s = %.17g%s%s\n", id, v, unit && *unit ? " " : "", unit ? unit : "");
+    fflush(stdout);
+}
+#define CHECK_VALUE(id, v, unit) check_value_((id), (v), (unit))
+
 /* Parts of a test that may be skipped as a whole are ctest entries of their own (a line
  * "/\* ctest part: NAME *\/" in the source; CMakeLists.txt runs them as "test --part NAME").
  * check_part(argc, argv, "NAME") says whether to run part NAME: with "--part NAME", only that

@@ -158,6 +158,17 @@ static double pure_rolling(double scale)
     printf("  traction x %g: mean cage speed %.4f rad/s (pure rolling %.4f); loaded roller: max abs(spin slip "
            "ratio) %.3g, max abs(slide-to-roll ratio) %.3g over %zu samples; cage within 5 %% after %.3f ms\n",
            scale, mean, wc0, slip_max, srr_max, nload, t_up * 1e3);
+    {
+        char id[64];
+        snprintf(id, sizeof id, "rolling_x%g.cage_speed", scale);
+        CHECK_VALUE(id, mean, "rad/s");
+        snprintf(id, sizeof id, "rolling_x%g.slip_max", scale);
+        CHECK_VALUE(id, slip_max, "");
+        snprintf(id, sizeof id, "rolling_x%g.srr_max", scale);
+        CHECK_VALUE(id, srr_max, "");
+        snprintf(id, sizeof id, "rolling_x%g.t_up", scale);
+        CHECK_VALUE(id, t_up * 1e3, "ms");
+    }
     CHECK_CLOSE("initial spin slip ratio (at rest) = 1", 1.0, slip0, 1e-12);
     CHECK_CLOSE("mean cage speed 20-40 ms vs pure rolling 88.609 rad/s (1 %)", wc0, mean, 0.01);
     CHECK_TRUE("roller 1 passed through the load zone", nload > 10, "see the values printed above");
@@ -218,6 +229,8 @@ static void test_energy(void)
     double scale = p.fr * p.clearance; /* 0.01 J */
     printf("  E0 = %.12g J, E(6 ms) = %.12g J, drift %.3g J (scale F_r c = %.3g J)\n", e0, e1, e1 - e0, scale);
     CHECK_CLOSE_ABS("energy drift / (F_r c) (conservative, with notch)", 0.0, (e1 - e0) / scale, 1e-5);
+    CHECK_VALUE("energy.e0", e0, "J");
+    CHECK_VALUE("energy.drift", e1 - e0, "J");
     rec_free(&r);
     free(y);
     spall_model_destroy(&m);
@@ -257,6 +270,8 @@ static void test_momentum(void)
     CHECK_CLOSE_ABS("p_x conserved (relative to m_s v_0)", 0.0, (p1[0] - p0[0]) / pref, 1e-7);
     CHECK_CLOSE_ABS("p_y conserved (relative to m_s v_0)", 0.0, (p1[1] - p0[1]) / pref, 1e-7);
     CHECK_CLOSE("L about the origin conserved", l0, l1, 1e-9);
+    CHECK_VALUE("momentum.p_rel", hypot(p1[0] - p0[0], p1[1] - p0[1]) / pref, "");
+    CHECK_VALUE("momentum.l_rel", fabs(l1 - l0) / fabs(l0), "");
     /* the shaft really hit the rollers: its velocity changed */
     CHECK_TRUE("shaft velocity changed by the impacts", fabs(y[SPALL_CRB_VXS] * sc[SPALL_CRB_VXS] - 0.021) > 1e-3, "see the values printed above");
     free(y);
@@ -337,13 +352,23 @@ static void analyse(const rec *r, const spall_model *m, double t_from, passage *
     ps->w_change = w_after - w_before;
 }
 
-static void print_passage(const char *what, const passage *ps)
+static void print_passage(const char *what, const char *key, const passage *ps)
 {
     printf("  %s: stages at %.4f/%.4f/%.4f ms; Qi before %.1f N, min in stage 1 %.1f N, max in stage 2 "
            "%.1f N, max after %.1f N; max |Ft| %.2f N; ay_r peak %.1f vs quiet rms %.1f m/s^2; "
            "spin change %.3f, max spin dev %.3f, max orbit dev %.4f rad/s\n",
            what, ps->t_st[0] * 1e3, ps->t_st[1] * 1e3, ps->t_st[2] * 1e3, ps->q_before, ps->q_min1,
            ps->q_max2, ps->q_max3, ps->ft_max, ps->a_peak, ps->a_quiet, ps->w_change, ps->w_dev, ps->W_dev);
+    static const char *const nm[] = {"q_before", "q_min1", "q_max2", "q_max3", "ft_max", "a_peak",
+                                     "a_quiet", "w_dev", "W_dev"};
+    const double v[] = {ps->q_before, ps->q_min1, ps->q_max2, ps->q_max3, ps->ft_max, ps->a_peak,
+                        ps->a_quiet, ps->w_dev, ps->W_dev};
+    static const char *const un[] = {"N", "N", "N", "N", "N", "m/s^2", "m/s^2", "rad/s", "rad/s"};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
+        char id[64];
+        snprintf(id, sizeof id, "%s.%s", key, nm[i]);
+        CHECK_VALUE(id, v[i], un[i]);
+    }
 }
 
 static int run_defect(int finite, int direction, passage *ps, const passage *window)
@@ -372,14 +397,17 @@ static void test_stages(passage *ps)
     passage h;
     CHECK_INT("defect run", 0, run_defect(1, 1, ps, NULL));
     CHECK_INT("healthy run", 0, run_defect(1, 1, &h, ps));
-    print_passage("finite size + direction", ps);
-    print_passage("healthy, same window   ", &h);
+    print_passage("finite size + direction", "passage", ps);
+    print_passage("healthy, same window   ", "healthy", &h);
     spall_crb_params p;
     defect_case(&p, 1, 1);
     double wc0, ws0;
     spall_crb_pure_rolling(&p, &wc0, &ws0);
     double half = (p.defect_width / p.d) / fabs(ws0 - wc0); /* 150.5 us */
     CHECK_CLOSE("stage 1 duration vs alpha/|w - W| (pure rolling), 3 %", half, ps->t_st[1] - ps->t_st[0], 0.03);
+    CHECK_VALUE("passage.stage1", (ps->t_st[1] - ps->t_st[0]) * 1e6, "us");
+    CHECK_VALUE("passage.stage2", (ps->t_st[2] - ps->t_st[1]) * 1e6, "us");
+    CHECK_VALUE("passage.t1", ps->t_st[0] * 1e3, "ms");
     CHECK_CLOSE("stage 2 duration vs alpha/|w - W| (pure rolling), 3 %", half, ps->t_st[2] - ps->t_st[1], 0.03);
     /* passages: one per roller revolution relative to the cage, 1/BSF = 9.455 ms apart; the
      * first inner passage is at (pi - 0.3 - alpha)/|w - W| */
@@ -403,8 +431,8 @@ static void test_switches(const passage *ref)
     passage pm, nd;
     CHECK_INT("defect run, point-mass search", 0, run_defect(0, 1, &pm, NULL));
     CHECK_INT("defect run, no direction change", 0, run_defect(1, 0, &nd, NULL));
-    print_passage("point-mass search     ", &pm);
-    print_passage("no direction change   ", &nd);
+    print_passage("point-mass search     ", "point_mass", &pm);
+    print_passage("no direction change   ", "no_direction", &nd);
     /* point mass: no edge catches the roller, so it drops to the notch floor (H = 50 um)
      * and is struck hard when the back edge passes the line of centres and the full
      * penetration returns at once */

@@ -1,10 +1,10 @@
-/* The crb model's roller-defect signature in the frequency domain (issue 10 acceptance):
+/* The crb model's roller-defect signature in the frequency domain:
  * the sensor acceleration of a bearing with one notched roller, run through the diagnosis
  * pipeline (diagnosis.h: pre-whitening, kurtogram band, squared-envelope spectrum), must
  * be diagnosed as a rolling-element fault with the 2 x BSF line found within the
  * pipeline's tolerance of the pure-rolling value, and with the sidebands at +- FTF (the
  * cage-rate modulation of the load zone) above the local median; the healthy bearing must
- * not show the 2 x BSF line. Expected lines from the kinematics (Harris & Kotzalas 2006 ch. 8): at 2000 rpm,
+ * give "no fault detected". Expected lines from the kinematics (Harris & Kotzalas 2006 ch. 8): at 2000 rpm,
  * Z = 14, D = 10 mm, d_m = 65 mm: BSF = 105.769 Hz, 2 BSF = 211.538 Hz, FTF = 14.103 Hz. */
 #include <math.h>
 #include <stdio.h>
@@ -105,17 +105,24 @@ int main(void)
     spall_analysis *a = NULL;
     spall_diag_options opt;
     spall_diag_options_init(&opt);
-    /* demodulate in the band of the sensor resonance (6 kHz, chosen in crb.c): 4-9 kHz.
-     * (The default kurtogram band also gave the rolling-element verdict and 2 BSF, with one
-     * FTF sideband above threshold: docs/parts/crb.md.) */
-    opt.band = SPALL_BAND_FIXED;
-    opt.band_lo = 4000.0;
-    opt.band_hi = 9000.0;
+    /* the default analysis, as `spall simulate` runs it (the kurtogram picks the band). In a
+     * fixed band at the 6 kHz sensor resonance (4-9 kHz) the benchmark method's removal of
+     * discrete lines takes the 2 BSF lines of this deterministic model (a roller defect
+     * without random slip responds in discrete lines) and the family is reported periodic
+     * there: docs/parts/crb.md. */
     CHECK_INT("analysis", 0, spall_analysis_run(x, n, FS, &f, &opt, &a));
     if (a) {
         const spall_hypothesis *h = &a->diag.hyp[SPALL_FAULT_ELEMENT];
-        printf("  verdict: %s; band %.0f-%.0f Hz; element score %.1f\n", a->diag.verdict, a->band_lo,
-               a->band_hi, h->score);
+        printf("  verdict: %s; band %.0f-%.0f Hz; element score %.1f\n  evidence: %s\n", a->diag.verdict,
+               a->band_lo, a->band_hi, h->score, a->diag.evidence);
+        printf("  benchmark pre-processing: %.3f of the energy periodic (shaft, cage, ball-pass), %.3f "
+               "of the rest in other discrete lines\n", a->synchronous_fraction, a->discrete_fraction);
+        for (int m = 0; m < SPALL_METHOD_COUNT; m++)
+            if (a->method[m].ran)
+                printf("  %-9s element level %d, p %.2e, depth %.3f\n", a->method[m].name,
+                       (int)a->method[m].diag.hyp[SPALL_FAULT_ELEMENT].level,
+                       a->method[m].diag.hyp[SPALL_FAULT_ELEMENT].p_family,
+                       a->method[m].diag.hyp[SPALL_FAULT_ELEMENT].depth);
         for (int k = 0; k < h->nharm; k++) {
             char nm[32]; /* room for any int: -Wformat-truncation in the ASan build */
             snprintf(nm, sizeof nm, "%d x 2BSF", k + 1);
@@ -123,6 +130,13 @@ int main(void)
             print_line("  - FTF", &h->sb_lo[k]);
             print_line("  + FTF", &h->sb_hi[k]);
         }
+        CHECK_VALUE("roller.band_lo", a->band_lo, "Hz");
+        CHECK_VALUE("roller.band_hi", a->band_hi, "Hz");
+        CHECK_VALUE("roller.bsf2_hz", h->harm[0].f, "Hz");
+        CHECK_VALUE("roller.bsf2_db", h->harm[0].snr_db, "dB");
+        CHECK_VALUE("roller.harmonics", h->harmonics_found, "");
+        CHECK_VALUE("roller.sidebands", h->sidebands_found, "");
+        CHECK_VALUE("roller.depth", h->depth, "");
         CHECK_INT("verdict: rolling-element fault", SPALL_FAULT_ELEMENT, a->diag.fault);
         CHECK_TRUE("2 BSF line found", h->harm[0].found, "see the lines above");
         CHECK_CLOSE("2 BSF line position (Hz) vs kinematics, within 2 % (slip)", f.bsf2, h->harm[0].f, 0.02);
@@ -139,8 +153,9 @@ int main(void)
         CHECK_INT("analysis (healthy)", 0, spall_analysis_run(x, n, FS, &f, &opt, &a));
         if (a) {
             printf("  healthy verdict: %s\n", a->diag.evidence);
-            CHECK_TRUE("healthy: not diagnosed as a rolling-element fault", a->diag.fault != SPALL_FAULT_ELEMENT,
-                       a->diag.verdict);
+            CHECK_VALUE("healthy.bpfo_depth", a->diag.hyp[SPALL_FAULT_OUTER].depth, "");
+            CHECK_INT("healthy: no fault detected (fault index -1)", -1, (int)a->diag.fault);
+            CHECK_TRUE("healthy: no family clear", a->diag.fault < 0 && !a->diag.confident, a->diag.verdict);
         }
         spall_analysis_free(a);
         free(x);

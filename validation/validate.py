@@ -5,7 +5,9 @@ validation/claims.toml lists
   * [[run]]: one spall command (`args`, relative paths from the repository root, '@PATH'
     a path under $SPALL_SHARED_DIR, default ../shared; `--set` overrides in `set`),
     `slow = true` for runs kept out of the fast set, `requires` a path under the shared
-    folder without which the run is skipped (measured data);
+    folder without which the run is skipped (measured data); or one ctest executable
+    (`test`, found beside the spall binary, with `args`, e.g. ["--part", "NAME"]) whose
+    printed values (tests/check.h CHECK_VALUE) the docs quote;
   * [[claim]]: one reproduced number or label of a run: `run` (the run's id) and `quantity`
     (a path into the run's summary.json, e.g. statistics.x.std or
     analysis.diagnosis.ranked[line=bsf2].harmonics[0].peak_hz; `[k]` indexes a list,
@@ -17,7 +19,8 @@ validation/claims.toml lists
     label, period-N for a periodic point), or `script` and `key` (the entry `key` of
     validation/SCRIPT.py's quantities(out, ref) for the run's folder; `ref`: a run whose
     folder is passed as ref; the run needs `timeseries = true` when the script reads
-    timeseries.csv); `unit`; `paper` (the paper's value, as text) and
+    timeseries.csv), or `value` (the number a test prints as 'VALUE ID = V', for a run
+    with `test`); `unit`; `paper` (the paper's value, as text) and
     `source` (figure/table/section of the seed); `pinned` (spall's value: a number, or the
     exact text of a label); `tol` (absolute) or `rtol` (relative) for numbers; `reason`
     where spall's value differs from the paper's.
@@ -92,9 +95,11 @@ def load_claims(path):
         if c["id"] in ids:
             die("%s: duplicate id" % where)
         ids.add(c["id"])
-        kinds = [k for k in ("quantity", "expr", "sweep", "sweep_col", "script") if k in c]
+        kinds = [k for k in ("quantity", "expr", "sweep", "sweep_col", "script", "value") if k in c]
         if len(kinds) != 1:
-            die("%s: give exactly one of quantity, expr, sweep, sweep_col, script" % where)
+            die("%s: give exactly one of quantity, expr, sweep, sweep_col, script, value" % where)
+        if "value" in c and "test" not in runs.get(c.get("run"), {}):
+            die("%s: a value claim needs a run with test = (a ctest executable)" % where)
         if "script" in c and not os.path.exists(os.path.join(HERE, c["script"] + ".py")):
             die("%s: no script validation/%s.py" % (where, c["script"]))
         if "expr" not in c and c.get("run") not in runs:
@@ -224,8 +229,40 @@ def sweep_spec(spec):
     return f
 
 
+def run_test(spall, run, out):
+    """A [[run]] with test = NAME: the test executable NAME beside the spall binary (the build
+    folder), with args; its stdout kept as out/test.out for the claims with value = ID (its
+    'VALUE ID = V' lines, tests/check.h CHECK_VALUE). A test that fails its own checks fails
+    the run."""
+    exe = os.path.join(os.path.dirname(os.path.abspath(spall)), run["test"])
+    if not os.access(exe, os.X_OK):
+        return None, 0.0, "no test executable %s (build it: cmake --build build)" % exe
+    os.makedirs(out, exist_ok=True)
+    t0 = time.time()
+    p = subprocess.run([exe] + list(run.get("args", [])), stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, text=True, cwd=out)
+    dt = time.time() - t0
+    with open(os.path.join(out, "test.out"), "w") as f:
+        f.write(p.stdout)
+    if p.returncode != 0:
+        fails = [l for l in p.stdout.splitlines() if l.startswith("FAIL")]
+        return None, dt, "exit %d: %s" % (p.returncode, "; ".join(fails[:3]) or p.stderr.strip()[-400:])
+    return out, dt, None
+
+
+def test_values(out):
+    vals = {}
+    for line in open(os.path.join(out, "test.out")):
+        m = re.match(r"VALUE (\S+) = (\S+)", line)
+        if m:
+            vals[m.group(1)] = float(m.group(2))
+    return vals
+
+
 def run_one(spall, run, tmp):
     out = os.path.join(tmp, run["id"])
+    if "test" in run:
+        return run_test(spall, run, out)
     args = list(run["args"])
     cmd = [spall, args[0]]
     for a in args[1:]:
@@ -428,7 +465,11 @@ def main():
                 if c["run"] not in outs:
                     continue
                 out = outs[c["run"]]
-                if "script" in c:
+                if "value" in c:
+                    if out not in scripted:
+                        scripted[out] = test_values(out)
+                    val = scripted[out][c["value"]] * c.get("scale", 1.0)
+                elif "script" in c:
                     key = (c["run"], c["script"], c.get("ref"))
                     if key not in scripted:
                         sys.path.insert(0, HERE)

@@ -180,6 +180,7 @@ typedef struct spall_case_crb {
     double resonator_frequency; /* Hz                                              6 kHz */
     double resonator_damping_ratio; /* -                                           0.05 */
     double contact_damping;    /* N s/m                                             200 */
+    double contact_damping_ramp; /* m: damping grows as (pen/ramp)^(10/9) below it  1e-6 */
     char traction[SPALL_CASE_NAME_LEN]; /* traction curve name           "illustrative-a" */
     double traction_scale;     /* multiplies mu                                       1 */
     int cage;                  /* bool                                             true */

@@ -69,6 +69,9 @@ typedef struct spall_crb_params {
     /* contact */
     double k_line;         /* Palmgren K_l, N/m^(10/9) (0 = spall_palmgren_k(length))       */
     double c_contact;      /* normal contact damping, N s/m (chosen)                  (200) */
+    double c_ramp;         /* penetration below which the damping is c_contact
+                              (pen / c_ramp)^(10/9) (Hunt & Crossley 1975), m; 0: viscous
+                              from first touch (chosen)                            (1e-6) */
     spall_traction_curve traction; /* mu(s), s = slide-to-roll ratio                        */
     double traction_scale; /* multiplies mu (large = "infinite" traction)             (1)   */
     double u_roll_min;     /* floor of the rolling speed in s = v_slip/u, m/s (chosen) (0.05) */

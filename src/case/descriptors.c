@@ -343,7 +343,12 @@ const spall_case_key spall_case_keys_[] = {
     {"crb", "resonator_damping_ratio", D, NODIM, OFF(crb.resonator_damping_ratio), "0.05", 0, 10, 0, NULL, NULL,
      "damping ratio of the resonator", "chosen"},
     {"crb", "contact_damping", D, SPALL_DIM_DAMPING, OFF(crb.contact_damping), "200 N*s/m", 0, 1e8, 0, NULL, NULL,
-     "normal damping of each roller-race contact while in contact", "chosen"},
+     "normal damping of each roller-race contact while in contact (above contact_damping_ramp)", "chosen"},
+    {"crb", "contact_damping_ramp", D, SPALL_DIM_LENGTH, OFF(crb.contact_damping_ramp), "1 um", 0, 1e-3, 0, NULL,
+     "um", "penetration over which the contact damping grows from 0 as (pen / ramp)^(10/9), so that the "
+     "contact force starts from zero at first touch; 0 = viscous from first touch (a force step of "
+     "contact_damping times the approach speed)",
+     "Hunt & Crossley (1975) for the form; the 1 um (about a loaded roller's deflection) is chosen"},
     {"crb", "traction", S, NODIM, OFF(crb.traction), "illustrative-a", 0, 0, 0, NULL, NULL,
      "traction curve mu(s) by name (traction.h; s = slide-to-roll ratio); none = frictionless",
      "the illustrative sets are constructed (chosen), not Niu's"},

@@ -198,7 +198,14 @@ static void race_contact(crb *m, int j, int k, const double *yr, const double *P
     double vR0 = vC[0] - wrace * X1, vR1 = vC[1] + wrace * X0;
     double dd = mx * (vX0 - vC[0]) + my * (vX1 - vC[1]); /* d|X - C|/dt */
     double pend = k == 0 ? -dd : dd;
-    double q = p->k_line * pow109(pen) + p->c_contact * pend;
+    /* the damping grows with the elastic force below c_ramp, as Hunt & Crossley's (1975)
+     * c pen^(10/9) pend, so that the force starts from zero at first touch: a viscous
+     * c pend would step to c times the approach speed as each roller comes into the load
+     * zone, a force jump that rings the housing and sensor at the ball-pass rate of a
+     * healthy bearing */
+    double cd = p->c_contact;
+    if (pen < p->c_ramp) cd *= pow109(pen / p->c_ramp);
+    double q = p->k_line * pow109(pen) + cd * pend;
     if (q <= 0.0) return;
     double sgn = k == 0 ? 1.0 : -1.0; /* normal force on roller: +m inner, -m outer */
     double fnx = sgn * q * mx, fny = sgn * q * my;
@@ -599,6 +606,8 @@ spall_status spall_crb_params_from_bearing(const spall_bearing *b, double omega_
     p->roller_mass = spall_bearing_element_mass(b);
     p->k_line = b->length > 0 ? spall_palmgren_k(b->length) : 0.0;
     p->c_contact = 200.0;     /* chosen: ~7 % of critical for a 6 g roller at 3.6e8 N/m */
+    p->c_ramp = 1e-6;         /* chosen: about a loaded roller's deflection (1.0 um at 290 N
+                                 on a 9.6 mm roller, Palmgren's line-contact law) */
     const spall_traction_curve *tc = NULL;
     spall_status st = spall_traction_find("illustrative-a", &tc);
     if (st) return st;
@@ -641,6 +650,7 @@ spall_status spall_crb_create(const spall_crb_params *p, spall_model *mm)
     if ((st = spall_model_check_param("crb", "roller inertia (kg m^2)", p->roller_inertia, 0.0, 0, 1e3))) return st;
     if ((st = spall_model_check_param("crb", "line stiffness K_l (N/m^(10/9))", p->k_line, 0.0, 1, 1e16))) return st;
     if ((st = spall_model_check_param("crb", "contact damping (N s/m)", p->c_contact, 0.0, 0, 1e8))) return st;
+    if ((st = spall_model_check_param("crb", "contact damping ramp (m)", p->c_ramp, 0.0, 0, 1e-3))) return st;
     if ((st = spall_model_check_param("crb", "traction scale", p->traction_scale, 0.0, 0, 1e6))) return st;
     if ((st = spall_model_check_param("crb", "minimum rolling speed (m/s)", p->u_roll_min, 0.0, 1, 1e3))) return st;
     if ((st = spall_model_check_param("crb", "shaft mass (kg)", p->shaft_mass, 0.0, 1, 1e6))) return st;

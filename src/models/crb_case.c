@@ -38,6 +38,7 @@ spall_status spall_crb_create_from_case(const struct spall_case *cc, const spall
     p.res_k = k->resonator_mass * wr * wr;
     p.res_c = 2.0 * k->resonator_damping_ratio * sqrt(p.res_k * p.res_mass);
     p.c_contact = k->contact_damping;
+    p.c_ramp = k->contact_damping_ramp;
     const spall_traction_curve *tc = NULL;
     if ((st = spall_traction_find(k->traction, &tc))) return st;
     p.traction = *tc;
