@@ -10,10 +10,10 @@ import os
 import re
 import sys
 
-ORDER = ["lead", "physics", "case", "integrators", "signal", "io", "plot", "housing", "sweep",
+ORDER = ["rotor2dof", "physics", "case", "integrators", "signal", "io", "plot", "housing", "sweep",
          "bench", "reliability", "ballbearing", "crb", "railway"]
 TITLES = {
-    "lead": "2-DOF rotor, defects, simulation driver, CLI",
+    "rotor2dof": "2-DOF rotor, defects, simulation driver, CLI",
     "physics": "Bearings, contact, kinematics, quasi-static loads",
     "case": "Case files and units",
     "integrators": "Integrators and nonlinear analysis",
