@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""Merge docs/parts/<module>.md into the final docs.
+"""Merge docs/parts/<module>.md into docs/models.md, docs/validation.md, docs/performance.md.
 
-Each part has sections headed '## For docs/<name>.md'. Their text is collected per target
-doc, in the order of ORDER, under a heading per module, between the markers
-'<!-- parts:begin -->' and '<!-- parts:end -->' of the target (created if missing). The
-hand-written text of each target outside the markers is kept. Run from the repository root.
+Each part has sections headed '## For docs/<name>.md', <name> one of TARGETS. Their text is
+collected per target doc, in the order of ORDER, under a heading per module, between the
+markers '<!-- parts:begin -->' and '<!-- parts:end -->' of the target (created if missing).
+The hand-written text of each target outside the markers is kept. Other h2 sections of a
+part are the module's own reference and are not merged. docs/architecture.md is written by
+hand. Run from the repository root.
 """
 import os
 import re
@@ -36,8 +38,8 @@ HEAD = {
                      "Numbers are from the tests named in each section (`ctest`), unless marked as a\n"
                      "reproduction script under examples/ or bench/.\n",
     "performance.md": "# Performance\n\nBenchmarks live in bench/ and are never part of the test suite.\n",
-    "architecture.md": "",
 }
+TARGETS = sorted(HEAD)
 BEGIN, END = "<!-- parts:begin -->", "<!-- parts:end -->"
 
 
@@ -59,6 +61,10 @@ def main():
     for n in names:
         with open(os.path.join(root, "parts", n + ".md"), encoding="utf-8") as f:
             for tgt, bodies in sections(f.read()).items():
+                if tgt not in TARGETS:
+                    sys.exit("merge-doc-parts.py: docs/parts/%s.md: section '## For docs/%s': "
+                             "not a merged doc; the merged docs are %s (docs/architecture.md "
+                             "is written by hand)" % (n, tgt, ", ".join("docs/" + t for t in TARGETS)))
                 collected.setdefault(tgt, []).append((n, "\n\n".join(bodies)))
     for tgt, items in collected.items():
         path = os.path.join(root, tgt)

@@ -112,7 +112,7 @@ const cli_command cli_commands[] = {
      "shaft speed, as makers publish them; 2xBSF = 2 bsf); one of the three.\n"
      "--batch: the records of a CSV manifest (columns file, channel, fs, rpm, bearing,\n"
      "geometry, orders, label), each run as above into DIR/NNN-NAME; one table batch.csv,\n"
-     "batch.json and, with labels, confusion.csv (docs/architecture.md, io part).\n"
+     "batch.json and, with labels, confusion.csv (docs/parts/io.md, \"A whole data set\").\n"
      "\nINPUT is CSV (column by name or number; a t/time column gives fs), WAV or any libsndfile\n"
      "format (channel number), a MATLAB .mat (variable such as X105_DE_time, or a struct field\n"
      "bearing.gs with the rate in bearing.sr), or a spall result folder (timeseries.csv; the\n"
