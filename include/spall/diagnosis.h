@@ -33,7 +33,7 @@ typedef enum spall_fault_kind {
     SPALL_FAULT_COUNT = 4
 } spall_fault_kind;
 
-/* Graded evidence for one line family (chosen levels; docs/models.md "Fault diagnosis"). */
+/* Graded evidence for one line family (chosen levels; docs/models.md "Diagnosis"). */
 typedef enum spall_evidence_level {
     SPALL_EVIDENCE_ABSENT = 0, /* family p-value >= pfa_weak and the line rule not met        */
     SPALL_EVIDENCE_WEAK = 1,   /* p < pfa_weak, or the line rule met without a clear family   */

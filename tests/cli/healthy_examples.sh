@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every healthy bearing in examples/ must be diagnosed "no fault detected": the varying-
 # compliance vibration of a healthy bearing sits at BPFO and is periodic, and the diagnosis must
-# tell it from impacts (docs/models.md, "Fault diagnosis"). Exit code 0 and a summary.json for
+# tell it from impacts (docs/models.md, "Diagnosis"). Exit code 0 and a summary.json for
 # each. The rotor rattling in its 0.1 mm clearance (seed004_2300rpm, chaotic) is not listed: it
 # impacts at the ball-pass rate, which envelope analysis cannot tell from an outer-race spall
 # (docs/models.md, same section).
