@@ -1,5 +1,6 @@
-/* spall: the registry of contact laws, chosen by name (STYLE.md: one const table feeds
- * lookup, --help and listing), and the per-bearing stiffness / load convenience functions. */
+/* spall: the registry of contact laws, chosen by name (one const table feeds lookup, --help
+ * and listing: docs/architecture.md, "Registries"), and the per-bearing stiffness / load
+ * convenience functions. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>

@@ -10,7 +10,7 @@
 
 typedef spall_status (*reader_fn)(const char *path, const char *channel, spall_record **out);
 
-/* The registry of file kinds: extension -> reader (one list, see STYLE.md). */
+/* The registry of file kinds: extension -> reader (one list, docs/architecture.md "Registries"). */
 static const struct {
     const char *ext;
     reader_fn read;
