@@ -426,6 +426,58 @@ static void test_bounded_memory(void)
     spall_outdir_close(d);
 }
 
+/* The one temporary-file convention (src/io/outdir.c): the temporary of DIR/NAME is the
+ * hidden DIR/.NAME.tmp-XXXXXX (13 + strlen(NAME) characters), recognised by
+ * spall_temp_is/spall_temp_exists; spall_temp_publish renames it onto NAME (contents
+ * kept) or, after a failed write, removes it; nothing else is left in DIR. */
+static void test_temporaries(void)
+{
+    char dir[1300], fin[1400], buf[1500];
+    snprintf(dir, sizeof dir, "%s/temps", io_scratch_);
+    mkdir(dir, 0777);
+    snprintf(fin, sizeof fin, "%s/fig.png", dir);
+    char *tmp = NULL;
+    CHECK_INT("spall_temp_create", SPALL_OK, spall_temp_create(fin, &tmp));
+    const char *leaf = tmp ? strrchr(tmp, '/') + 1 : "";
+    snprintf(buf, sizeof buf, "%s (in %s)", leaf, dir);
+    CHECK_TRUE("the temporary is .fig.png.tmp-XXXXXX in the same folder",
+               tmp && !strncmp(tmp, dir, strlen(dir)) && tmp[strlen(dir)] == '/' &&
+                   !strncmp(leaf, ".fig.png.tmp-", 13) && strlen(leaf) == 19,
+               buf);
+    CHECK_TRUE("spall_temp_is recognises it", spall_temp_is(leaf), leaf);
+    CHECK_TRUE("spall_temp_exists(dir, fig.png)", spall_temp_exists(dir, "fig.png"), dir);
+    CHECK_TRUE("no temporary of fig.svg", !spall_temp_exists(dir, "fig.svg"), dir);
+    CHECK_TRUE("spall_temp_is: a plain name is not one", !spall_temp_is("fig.png"), "fig.png");
+    CHECK_TRUE("spall_temp_is: the lock file is not one", !spall_temp_is(".spall-lock"),
+               ".spall-lock");
+    io_write(tmp, "PNG", 3); /* written by name, as PLplot does */
+    CHECK_INT("spall_temp_publish (ok)", SPALL_OK, spall_temp_publish(tmp, fin, SPALL_OK));
+    size_t len = 0;
+    char *got = io_slurp(fin, &len);
+    CHECK_TRUE("published under its name with its contents", got && len == 3 && !memcmp(got, "PNG", 3),
+               fin);
+    free(got);
+    /* a failed drawing: the temporary goes, the old file stays */
+    CHECK_INT("spall_temp_create (second)", SPALL_OK, spall_temp_create(fin, &tmp));
+    CHECK_INT("spall_temp_publish after a failure returns the failure", SPALL_ESYS,
+              spall_temp_publish(tmp, fin, SPALL_ESYS));
+    /* an atomic buffer write */
+    snprintf(fin, sizeof fin, "%s/report.html", dir);
+    CHECK_INT("spall_file_write_atomic", SPALL_OK, spall_file_write_atomic(fin, "<html>", 6));
+    int n = io_list(dir, buf, sizeof buf);
+    CHECK_TRUE("the folder holds fig.png and report.html, no temporary",
+               n == 2 && !strcmp(buf, "fig.png report.html"), buf);
+    /* --force's removal: results and temporaries go, other files stay */
+    snprintf(fin, sizeof fin, "%s/notes.txt", dir);
+    io_write(fin, "x", 1);
+    snprintf(fin, sizeof fin, "%s/.bifurcation_xp.svg.tmp-Ab12Cd", dir);
+    io_write(fin, "x", 1);
+    spall_dir_remove_results(dir);
+    n = io_list(dir, buf, sizeof buf);
+    CHECK_TRUE("spall_dir_remove_results leaves only notes.txt", n == 1 && !strcmp(buf, "notes.txt"),
+               buf);
+}
+
 int main(void)
 {
     io_scratch("out");
@@ -435,6 +487,7 @@ int main(void)
     test_table();
     test_long_mat73();
     test_bounded_memory();
+    test_temporaries();
     io_rm_rf(io_scratch_);
     return check_summary();
 }

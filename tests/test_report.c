@@ -10,6 +10,7 @@
 
 #include "check.h"
 #include "spall/report.h"
+#include "spall/io.h"
 #include "test_plot_util.h"
 #include "test_report_util.h"
 
@@ -107,7 +108,7 @@ int main(void)
     if (d) {
         struct dirent *e;
         while ((e = readdir(d)) != NULL)
-            if (strstr(e->d_name, ".tmp.")) leftovers++;
+            if (spall_temp_is(e->d_name) || strstr(e->d_name, "tmp")) leftovers++;
         closedir(d);
     }
     CHECK_INT("report: temporary files left", 0, leftovers);

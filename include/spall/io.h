@@ -73,13 +73,6 @@ SPALL_API spall_status spall_outdir_close(spall_outdir *d);
  * default (0) renames at each commit, so a committed file can be read back at once. */
 SPALL_API void spall_outdir_set_deferred(spall_outdir *d, int on);
 
-/* Record DIR/NAME, which another route (a plotting library, the report writer) wrote
- * completely under the hidden temporary TMP_PATH in DIR, as committed by this run: it is
- * renamed onto NAME now (or, deferred, by close with the others); abort removes it.
- * TMP_PATH NULL: the file already has its final name (abort removes it). */
-SPALL_API spall_status spall_outdir_adopt(spall_outdir *d, const char *tmp_path,
-                                          const char *name);
-
 /* ---------------------------------------------------------------- atomic file */
 
 typedef struct spall_afile spall_afile;
@@ -114,6 +107,37 @@ SPALL_API spall_status spall_outdir_write_file(spall_outdir *d, const char *name
  * SPALL_ESYS naming PATH and the errno text (SPALL_EIO when the temporary cannot be
  * created because the folder is missing or not writable). */
 SPALL_API spall_status spall_file_write_atomic(const char *path, const void *data, size_t len);
+
+/* ---------------------------------------------------------------- temporaries
+ * The one temporary-file convention of spall's outputs: DIR/NAME is written as the hidden
+ * DIR/.NAME.tmp-XXXXXX (same folder, so the rename onto DIR/NAME is atomic) and removed
+ * on failure; a run stopped by SIGINT/SIGTERM removes its temporaries (spall_outdir_abort
+ * or spall_outdir_close), --force removes a killed run's. spall_afile, the spools,
+ * spall_file_write_atomic and the two calls below all make their names this way. */
+
+/* Reserve the temporary of PATH (an empty file DIR/.NAME.tmp-XXXXXX) for a file another
+ * library writes by name (a figure); *tmp (malloc'd) receives its path. */
+SPALL_API spall_status spall_temp_create(const char *path, char **tmp);
+
+/* Finish a temporary from spall_temp_create: with st == SPALL_OK fsync it, rename it onto
+ * PATH and fsync the folder; otherwise (or when that fails) remove it. Frees tmp (NULL:
+ * nothing to do). Returns st, or SPALL_ESYS naming PATH when the publication fails. */
+SPALL_API spall_status spall_temp_publish(char *tmp, const char *path, spall_status st);
+
+/* 1 if NAME (an entry of a folder) is a spall temporary. */
+SPALL_API int spall_temp_is(const char *name);
+
+/* 1 if DIR holds a temporary of NAME (being written, or committed and waiting for
+ * spall_outdir_close to publish it). */
+SPALL_API int spall_temp_exists(const char *dir, const char *name);
+
+/* Remove from DIR (top level, regular files only) every spall temporary and every file a
+ * result folder holds: summary.json, report.html, tables (.csv, .mat) and figures (.png,
+ * .svg, .pdf). What --force removes before a new run: no file of the old run stays. */
+SPALL_API void spall_dir_remove_results(const char *dir);
+
+/* Remove from DIR (top level) every spall temporary. */
+SPALL_API void spall_dir_remove_temps(const char *dir);
 
 /* ---------------------------------------------------------------- column writers */
 

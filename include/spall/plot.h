@@ -43,6 +43,9 @@ typedef struct spall_figure {
     double xmin, xmax;        /* x limits; xmin >= xmax = automatic       (0, 0)               */
     double ymin, ymax;        /* y limits; ymin >= ymax = automatic       (0, 0)               */
     double font_scale;        /* multiplies PLplot's default text height  (1.0)                */
+    const char *file[3];      /* the file each format (PNG, SVG, PDF) is drawn into, or NULL:
+                                 path_base + extension (NULL). Output folders give their
+                                 temporaries here (spall_temp_create, spall_afile_tmp_path) */
 } spall_figure;
 
 /* A vertical marker line in a spectrum, e.g. 2 x BPFO. */

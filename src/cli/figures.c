@@ -19,34 +19,55 @@ void cli_fig_begin(cli_figs *F, spall_figure *fig, const char *name, const char 
                    const char *xlabel, const char *ylabel)
 {
     spall_figure_init(fig);
-    snprintf(F->tmp, sizeof F->tmp, "%s/.tmp-fig-%s", F->dir, name);
-    fig->path_base = F->tmp;
+    snprintf(F->base, sizeof F->base, "%s/%s", F->dir, name);
+    fig->path_base = F->base;
     fig->formats = F->formats;
     fig->title = title;
     fig->xlabel = xlabel;
     fig->ylabel = ylabel;
+    F->begin_st = SPALL_OK;
+    for (int k = 0; k < 3; k++) {
+        F->af[k] = NULL;
+        F->tmpf[k] = NULL;
+        if (!(F->formats & bit[k]) || F->begin_st != SPALL_OK) continue;
+        char leaf[64], to[4200];
+        snprintf(leaf, sizeof leaf, "%s%s", name, ext[k]);
+        spall_status st;
+        if (F->od) { /* a file of the run: committed, published and aborted with it */
+            st = spall_afile_open(F->od, leaf, &F->af[k]);
+            if (st == SPALL_OK) st = spall_afile_detach(F->af[k]);
+            if (st == SPALL_OK) fig->file[k] = spall_afile_tmp_path(F->af[k]);
+        } else {
+            snprintf(to, sizeof to, "%s/%s", F->dir, leaf);
+            st = spall_temp_create(to, &F->tmpf[k]);
+            fig->file[k] = F->tmpf[k];
+        }
+        if (st != SPALL_OK) {
+            F->begin_st = st;
+            snprintf(F->begin_msg, sizeof F->begin_msg, "%s", spall_last_error());
+        }
+    }
+    if (F->begin_st != SPALL_OK) fig->formats = 0; /* nothing is drawn: end reports why */
 }
 
 void cli_fig_end(cli_figs *F, const char *name, spall_status st, const char *caption)
 {
-    char from[4200], to[4200];
+    if (F->begin_st != SPALL_OK) {
+        st = SPALL_ERROR(F->begin_st, "%s", F->begin_msg);
+        F->begin_st = SPALL_OK;
+    }
     for (int k = 0; k < 3; k++) {
-        if (!(F->formats & bit[k])) continue;
-        snprintf(from, sizeof from, "%s/.tmp-fig-%s%s", F->dir, name, ext[k]);
+        char to[4200];
         snprintf(to, sizeof to, "%s/%s%s", F->dir, name, ext[k]);
-        if (st == SPALL_OK && F->od) {
-            /* published with the run's other files when the folder is closed */
-            char leaf[64];
-            snprintf(leaf, sizeof leaf, "%s%s", name, ext[k]);
-            st = spall_outdir_adopt(F->od, from, leaf);
-        } else if (st == SPALL_OK) {
-            if (rename(from, to) != 0) {
-                int e = errno;
-                st = SPALL_ERROR(SPALL_ESYS, "cannot rename figure %s: %s", to, strerror(e));
-                remove(from);
-            }
-        } else {
-            remove(from);
+        if (F->af[k]) {
+            if (st == SPALL_OK)
+                st = spall_afile_commit(F->af[k]);
+            else
+                spall_afile_abort(F->af[k]);
+            F->af[k] = NULL;
+        } else if (F->tmpf[k]) {
+            st = spall_temp_publish(F->tmpf[k], to, st);
+            F->tmpf[k] = NULL;
         }
     }
     if (st != SPALL_OK) {
@@ -775,12 +796,22 @@ spall_status cli_report_from_summary(const char *dir, const cJSON *s, cli_figs *
     spall_report_section(r, "Figures");
     cli_figs_report(F, r);
     if (F->failed) spall_report_note(r, SPALL_NOTE_WARNING, "Some figures could not be drawn.");
-    char path[4200];
-    /* in a run, the report waits under a hidden name and is published with the rest */
-    snprintf(path, sizeof path, F->od ? "%s/.tmp-fig-report.html" : "%s/report.html", dir);
-    st = spall_report_write(r, path);
+    if (F->od) {
+        /* in a run, the report is one of its files, published with the rest */
+        spall_afile *af = NULL;
+        st = spall_afile_open(F->od, "report.html", &af);
+        if (st == SPALL_OK) st = spall_afile_detach(af);
+        if (st == SPALL_OK) st = spall_report_write(r, spall_afile_tmp_path(af));
+        if (st == SPALL_OK)
+            st = spall_afile_commit(af);
+        else
+            spall_afile_abort(af);
+    } else {
+        char path[4200];
+        snprintf(path, sizeof path, "%s/report.html", dir);
+        st = spall_report_write(r, path);
+    }
     spall_report_free(r);
-    if (st == SPALL_OK && F->od) st = spall_outdir_adopt(F->od, path, "report.html");
     figs_release(F);
     return st;
 }

@@ -1,5 +1,7 @@
-/* spall CLI: figures and the report of a result folder. Each figure is drawn under a
- * hidden temporary name and renamed into place when complete, then listed in the report. */
+/* spall CLI: figures and the report of a result folder. Each figure is drawn into its
+ * temporaries (the io module's DIR/.NAME.EXT.tmp-XXXXXX: files of the run's folder, or
+ * spall_temp_create without one) and renamed into place when complete (with the run's
+ * other files, when the folder defers), then listed in the report. */
 #ifndef SPALL_CLI_FIGURES_H
 #define SPALL_CLI_FIGURES_H
 
@@ -25,18 +27,23 @@ typedef struct cli_figs {
     size_t n;             /* figures drawn                                  */
     char name[32][40];    /* their names (file base)                        */
     char caption[32][200];/* and captions                                   */
-    char tmp[4096];       /* scratch: temporary path base                   */
+    char base[4096];      /* scratch: the figure's path base (messages)     */
+    struct spall_afile *af[3]; /* the figure being drawn: its files in od (PNG, SVG, PDF) */
+    char *tmpf[3];        /* or, without od, its temporaries (owned)        */
+    spall_status begin_st;/* the temporaries could not be made              */
+    char begin_msg[512];  /* its message                                    */
     char *plot[32];       /* owned: each figure's interactive plot, encoded
                              (cli_fig_plot), or NULL; released by
                              cli_report_from_summary                         */
 } cli_figs;
 
-/* Prepare fig for figure `name` (temporary path base, size, labels). */
+/* Prepare fig for figure `name` (its temporaries, size, labels). */
 void cli_fig_begin(cli_figs *F, spall_figure *fig, const char *name, const char *title,
                    const char *xlabel, const char *ylabel);
 
-/* Finish figure `name`: on success rename the files into place and add it to the report
- * (to be listed by cli_figs_report); on failure count it and remove the temporaries. */
+/* Finish figure `name`: on success commit its files (renamed into place) and add it to the
+ * report (to be listed by cli_figs_report); on failure count it and remove the
+ * temporaries. */
 void cli_fig_end(cli_figs *F, const char *name, spall_status st, const char *caption);
 
 /* Give the figure just finished as `name` its interactive plot in report.html (the data

@@ -1,8 +1,14 @@
-/* spall: result folder and atomic files (see include/spall/io.h).
+/* spall: result folder and atomic files (see include/spall/io.h), and the one
+ * temporary-file convention every spall output follows.
  *
  * The pattern is the classic one for crash-safe files on POSIX: write to a temporary in
  * the same folder (same file system, so rename(2) is atomic), fflush + fsync the file,
  * rename(2) it onto the final name, then fsync the folder so the rename itself is durable.
+ * The temporary of DIR/NAME is always DIR/.NAME.tmp-XXXXXX (hidden; mkstemp's six
+ * characters), whoever writes it: spall's own streams (spall_afile, spools), a whole
+ * buffer (spall_file_write_atomic: sweep records, manifest, report) and files another
+ * library writes by name (spall_temp_create + spall_temp_publish: the figures). Only
+ * temp_template() below builds that name and only spall_temp_is() recognises it.
  * With spall_outdir_set_deferred() the renames of a run wait for spall_outdir_close():
  * until then every committed file keeps its hidden name, so a run killed at any point
  * (SIGKILL while plotting included) leaves no visible result file. */
@@ -30,7 +36,7 @@ struct spall_outdir {
     size_t ntemps, captemps;
     char **done; /* owned: committed final paths */
     char **pend; /* owned: per done[i], its hidden temporary until close publishes it (NULL
-                  * once published, or for a file adopted under its final name) */
+                  * once published) */
     size_t ndone, capdone;
     int partial;
     int defer; /* publish committed files at close only (spall_outdir_set_deferred) */
@@ -79,15 +85,69 @@ static int dir_nonempty(const char *path)
     return any;
 }
 
-/* 1 if name looks like a spall temporary: ".NAME.tmp-XXXXXX" (mkstemp's 6 characters),
- * a figure being drawn (".tmp-fig-NAME.EXT") or the lock file. */
+#define SPALL_TEMP_MARK ".tmp-" /* DIR/.NAME.tmp-XXXXXX */
+
+/* 1 if name is a spall temporary (".NAME.tmp-XXXXXX", see temp_template) or the lock
+ * file. */
 static int is_spall_temp(const char *name)
 {
     size_t n = strlen(name);
     if (!strcmp(name, SPALL_OUTDIR_LOCK)) return 1;
     if (name[0] != '.') return 0;
-    if (!strncmp(name, ".tmp-fig-", 9)) return 1;
-    return n >= 13 && !strncmp(name + n - 11, ".tmp-", 5);
+    return n >= 13 && !strncmp(name + n - 11, SPALL_TEMP_MARK, 5);
+}
+
+int spall_temp_is(const char *name)
+{
+    return name && strcmp(name, SPALL_OUTDIR_LOCK) != 0 && is_spall_temp(name);
+}
+
+/* The temporary of PATH = DIR/NAME: "DIR/.NAME.tmp-XXXXXX" (malloc'd, the X's for
+ * mkstemp), or NULL when out of memory. The only place the name is built. */
+static char *temp_template(const char *path)
+{
+    size_t plen = strlen(path);
+    char *tmp = malloc(plen + 16);
+    if (!tmp) return NULL;
+    const char *slash = strrchr(path, '/');
+    size_t dlen = slash ? (size_t)(slash - path) + 1 : 0;
+    memcpy(tmp, path, dlen);
+    snprintf(tmp + dlen, plen - dlen + 16, ".%s" SPALL_TEMP_MARK "XXXXXX", path + dlen);
+    return tmp;
+}
+
+/* Create the temporary of PATH (mode 0666 less 0022: results are shareable); *tmp gets
+ * its path (malloc'd), *fd an open descriptor. */
+static spall_status temp_make(const char *path, char **tmp, int *fd)
+{
+    *tmp = temp_template(path);
+    if (!*tmp) return SPALL_ERROR(SPALL_ENOMEM, "out of memory writing %s", path);
+    *fd = mkstemp(*tmp);
+    if (*fd < 0) {
+        int e = errno;
+        free(*tmp);
+        *tmp = NULL;
+        return SPALL_ERROR(spall_status_from_errno(e), "cannot create %s: %s", path, strerror(e));
+    }
+    (void)fchmod(*fd, 0666 & ~(mode_t)0022); /* mkstemp makes 0600 */
+    return SPALL_OK;
+}
+
+int spall_temp_exists(const char *dir, const char *name)
+{
+    if (!dir || !name || !name[0]) return 0;
+    DIR *dp = opendir(dir[0] ? dir : ".");
+    if (!dp) return 0;
+    size_t n = strlen(name);
+    struct dirent *e;
+    int hit = 0;
+    while (!hit && (e = readdir(dp)) != NULL) {
+        const char *m = e->d_name;
+        hit = m[0] == '.' && strlen(m) == n + 12 && !strncmp(m + 1, name, n) &&
+              !strncmp(m + 1 + n, SPALL_TEMP_MARK, 5);
+    }
+    closedir(dp);
+    return hit;
 }
 
 /* 1 if name is a file a spall result folder holds at its top level: summary.json,
@@ -147,6 +207,23 @@ static void fsync_dir(const char *path)
         (void)fsync(fd); /* best effort: some file systems refuse fsync on folders */
         close(fd);
     }
+}
+
+/* fsync the folder that holds PATH (its rename durable). */
+static void fsync_parent(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash) {
+        fsync_dir(".");
+        return;
+    }
+    size_t dlen = (size_t)(slash - path) + 1;
+    char *dir = malloc(dlen + 1);
+    if (!dir) return;
+    memcpy(dir, path, dlen);
+    dir[dlen] = '\0';
+    fsync_dir(dir);
+    free(dir);
 }
 
 /* mkdir -p that remembers which folders it made, outermost first. */
@@ -496,19 +573,19 @@ static spall_status reserve_temp(spall_outdir *d, const char *name, int *fd_out,
         d->temps = nt;
         d->captemps = nc;
     }
-    size_t n = strlen(d->path) + strlen(name) + 16;
-    char *tmp = malloc(n);
-    if (!tmp) return SPALL_ERROR(SPALL_ENOMEM, "out of memory opening %s/%s", d->path, name);
-    snprintf(tmp, n, "%s/.%s.tmp-XXXXXX", d->path, name);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        int e = errno;
-        spall_status s =
-            SPALL_ERROR(SPALL_ESYS, "cannot create %s/%s: %s", d->path, name, strerror(e));
-        free(tmp);
-        return s;
+    char *final = join(d->path, name);
+    if (!final) return SPALL_ERROR(SPALL_ENOMEM, "out of memory opening %s/%s", d->path, name);
+    char *tmp = NULL;
+    int fd = -1;
+    spall_status s = temp_make(final, &tmp, &fd);
+    free(final);
+    /* inside a folder this run holds, any failure to create a file is a system one */
+    if (s == SPALL_EIO) {
+        char msg[512];
+        snprintf(msg, sizeof msg, "%s", spall_last_error());
+        return SPALL_ERROR(SPALL_ESYS, "%s", msg);
     }
-    (void)fchmod(fd, 0666 & ~(mode_t)0022); /* mkstemp makes 0600; results are shareable */
+    if (s != SPALL_OK) return s;
     d->temps[d->ntemps] = tmp;
     *slot = d->ntemps++;
     *fd_out = fd;
@@ -657,35 +734,6 @@ void spall_outdir_set_deferred(spall_outdir *d, int on)
     if (d) d->defer = on != 0;
 }
 
-spall_status spall_outdir_adopt(spall_outdir *d, const char *tmp_path, const char *name)
-{
-    if (!d || !name || !name[0] || strchr(name, '/'))
-        return SPALL_ERROR(SPALL_EINVAL, "spall_outdir_adopt: a plain file name is needed");
-    char *p = join(d->path, name);
-    char *t = tmp_path ? dup_str(tmp_path) : NULL;
-    if (!p || (tmp_path && !t)) {
-        free(p);
-        free(t);
-        if (tmp_path) (void)unlink(tmp_path);
-        return SPALL_ERROR(SPALL_ENOMEM, "out of memory recording %s/%s", d->path, name);
-    }
-    if (t && !d->defer) {
-        if (rename(t, p) != 0) {
-            int e = errno;
-            spall_status s =
-                SPALL_ERROR(SPALL_ESYS, "cannot rename %s onto %s: %s", t, p, strerror(e));
-            (void)unlink(t);
-            free(p);
-            free(t);
-            return s;
-        }
-        free(t);
-        t = NULL;
-        fsync_dir(d->path);
-    }
-    return add_done(d, p, t);
-}
-
 void spall_afile_abort(spall_afile *f)
 {
     if (!f) return;
@@ -743,20 +791,10 @@ const char *spall_outdir_temp_path(const spall_outdir *d, size_t slot)
 spall_status spall_file_write_atomic(const char *path, const void *data, size_t len)
 {
     if (!path || !path[0]) return SPALL_ERROR(SPALL_EINVAL, "atomic write: empty path");
-    size_t plen = strlen(path);
-    char *tmp = malloc(plen + 16);
-    if (!tmp) return SPALL_ERROR(SPALL_ENOMEM, "out of memory writing %s", path);
-    const char *slash = strrchr(path, '/');
-    size_t dlen = slash ? (size_t)(slash - path) + 1 : 0;
-    memcpy(tmp, path, dlen);
-    snprintf(tmp + dlen, plen - dlen + 16, ".%s.tmp-XXXXXX", path + dlen);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        int e = errno;
-        free(tmp);
-        return SPALL_ERROR(spall_status_from_errno(e), "cannot create %s: %s", path, strerror(e));
-    }
-    (void)fchmod(fd, 0666 & ~(mode_t)0022);
+    char *tmp = NULL;
+    int fd = -1;
+    spall_status s = temp_make(path, &tmp, &fd);
+    if (s != SPALL_OK) return s;
     const unsigned char *p = (const unsigned char *)data;
     size_t left = len;
     int e = 0;
@@ -789,16 +827,55 @@ spall_status spall_file_write_atomic(const char *path, const void *data, size_t 
         return SPALL_ERROR(SPALL_ESYS, "%s %s failed: %s", what, path, strerror(e));
     }
     free(tmp);
-    if (dlen) {
-        char *dir = malloc(dlen + 1);
-        if (dir) {
-            memcpy(dir, path, dlen);
-            dir[dlen] = '\0';
-            fsync_dir(dir);
-            free(dir);
-        }
-    } else {
-        fsync_dir(".");
-    }
+    fsync_parent(path);
     return SPALL_OK;
+}
+
+spall_status spall_temp_create(const char *path, char **tmp)
+{
+    if (!tmp) return SPALL_ERROR(SPALL_EINVAL, "spall_temp_create: tmp is NULL");
+    *tmp = NULL;
+    if (!path || !path[0]) return SPALL_ERROR(SPALL_EINVAL, "temporary file: empty path");
+    int fd = -1;
+    spall_status s = temp_make(path, tmp, &fd);
+    if (s == SPALL_OK) close(fd);
+    return s;
+}
+
+spall_status spall_temp_publish(char *tmp, const char *path, spall_status st)
+{
+    if (!tmp) return st;
+    if (st == SPALL_OK) {
+        int e = 0;
+        const char *what = "fsync of";
+        int fd = open(tmp, O_RDONLY);
+        if (fd < 0) {
+            e = errno;
+            what = "reopening";
+        } else {
+            if (fsync(fd) != 0 && errno != EINVAL) e = errno;
+            close(fd);
+        }
+        if (!e && rename(tmp, path) != 0) {
+            e = errno;
+            what = "renaming into place";
+        }
+        if (e) st = SPALL_ERROR(SPALL_ESYS, "%s %s failed: %s", what, path, strerror(e));
+        else fsync_parent(path);
+    }
+    if (st != SPALL_OK) (void)unlink(tmp);
+    free(tmp);
+    return st;
+}
+
+void spall_dir_remove_results(const char *dir)
+{
+    size_t nall, ntemp;
+    if (dir && dir[0]) (void)scan_dir(dir, 2, &nall, &ntemp);
+}
+
+void spall_dir_remove_temps(const char *dir)
+{
+    size_t nall, ntemp;
+    if (dir && dir[0]) (void)scan_dir(dir, 1, &nall, &ntemp);
 }

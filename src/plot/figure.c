@@ -1,9 +1,9 @@
 /* spall: the figure engine over PLplot (see include/spall/plot.h, docs/parts/plot.md).
  *
  * One call of render() draws one figure in every requested format. Per format it
- *   1. builds the file name (path_base + ".png" / ".svg" / ".pdf") and checks that the file
- *      can be created, so that PLplot's driver never meets an unwritable path (PLplot would
- *      print and exit() there);
+ *   1. builds the file name (fig->file[k], or path_base + ".png" / ".svg" / ".pdf") and checks
+ *      that the file can be created, so that PLplot's driver never meets an unwritable path
+ *      (PLplot would print and exit() there);
  *   2. makes a fresh PLplot stream (plmkstrm), selects the device (pngcairo, svg, pdfcairo),
  *      file and page size, loads spall's palette, plinit;
  *   3. calls the plot type's draw function, which uses the helpers below (frame, legend,
@@ -202,7 +202,9 @@ spall_status spall_plot_render(const spall_figure *fig, spall_plot_draw_fn draw,
         unsigned fmt = order[i];
         if (!(fig->formats & fmt)) continue;
         char path[4096];
-        int len = snprintf(path, sizeof path, "%s.%s", fig->path_base, format_ext(fmt));
+        int len = fig->file[i] && fig->file[i][0]
+                      ? snprintf(path, sizeof path, "%s", fig->file[i])
+                      : snprintf(path, sizeof path, "%s.%s", fig->path_base, format_ext(fmt));
         if (len < 0 || (size_t)len >= sizeof path)
             return SPALL_ERROR(SPALL_EINVAL, "figure %s: path longer than %zu characters",
                                fig->path_base, sizeof path - 5);

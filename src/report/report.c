@@ -858,14 +858,13 @@ static int file_exists_near(const char *report_path, const char *rel)
     if (n < 0 || (size_t)n >= sizeof full) return 0;
     struct stat st;
     if (stat(full, &st) == 0 && S_ISREG(st.st_mode)) return 1;
-    /* a figure of the same run still under its hidden name (".tmp-fig-NAME.EXT"): the
+    /* a figure of the same run still under its hidden temporary (spall_temp_exists): the
      * folder publishes it with the report (spall_outdir_close) */
     if (rel[0] == '/' || strchr(rel, '/')) return 0;
-    n = slash ? snprintf(full, sizeof full, "%.*s/.tmp-fig-%s", (int)(slash - report_path),
-                         report_path, rel)
-              : snprintf(full, sizeof full, ".tmp-fig-%s", rel);
+    n = slash ? snprintf(full, sizeof full, "%.*s", (int)(slash - report_path), report_path)
+              : snprintf(full, sizeof full, ".");
     if (n < 0 || (size_t)n >= sizeof full) return 0;
-    return stat(full, &st) == 0 && S_ISREG(st.st_mode);
+    return spall_temp_exists(full, rel);
 }
 
 static void render_figure(sbuf *b, const report_fig *f, size_t idx, const char *path,

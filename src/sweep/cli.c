@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "spall/io.h"
 #include "spall/nonlinear.h"
 #include "spall/plot.h"
 #include "spall/report.h"
@@ -314,25 +315,42 @@ spall_status spall_sweep_figures_ex(const char *dir, const spall_sweep_summary *
     return st;
 }
 
-/* A figure is drawn under DIR/.tmp-fig-NAME.EXT (the hidden name every spall figure has
- * while drawn) and renamed onto DIR/NAME.EXT when complete: a kill while plotting leaves
- * no half-drawn figure under a visible name. On failure the temporaries are removed. */
-static spall_status fig_publish(const char *dir, const char *name, unsigned fmts, spall_status st)
+static const struct {
+    unsigned bit;
+    const char *ext;
+} fig_fmt[3] = {{SPALL_PLOT_PNG, "png"}, {SPALL_PLOT_SVG, "svg"}, {SPALL_PLOT_PDF, "pdf"}};
+
+/* A figure is drawn into the io module's temporaries of DIR/NAME.EXT (spall_temp_create:
+ * hidden, in DIR) and renamed onto DIR/NAME.EXT when complete: a kill while plotting
+ * leaves no half-drawn figure under a visible name. fig_prepare reserves them (fig->file),
+ * fig_publish renames them, or removes them when st (the drawing) failed. */
+static spall_status fig_prepare(const char *dir, const char *name, unsigned fmts,
+                                spall_figure *fig, char *tmp[3])
 {
-    static const struct {
-        unsigned bit;
-        const char *ext;
-    } f[3] = {{SPALL_PLOT_PNG, "png"}, {SPALL_PLOT_SVG, "svg"}, {SPALL_PLOT_PDF, "pdf"}};
+    spall_status st = SPALL_OK;
     for (int k = 0; k < 3; k++) {
-        if (!(fmts & f[k].bit)) continue;
-        char from[4300], to[4300];
-        snprintf(from, sizeof from, "%s/.tmp-fig-%s.%s", dir, name, f[k].ext);
-        snprintf(to, sizeof to, "%s/%s.%s", dir, name, f[k].ext);
-        if (st == SPALL_OK && rename(from, to) != 0) {
-            int e = errno;
-            st = SPALL_ERROR(SPALL_ESYS, "cannot rename figure %s: %s", to, strerror(e));
+        tmp[k] = NULL;
+        if (!(fmts & fig_fmt[k].bit) || st != SPALL_OK) continue;
+        char to[4300];
+        snprintf(to, sizeof to, "%s/%s.%s", dir, name, fig_fmt[k].ext);
+        st = spall_temp_create(to, &tmp[k]);
+        fig->file[k] = tmp[k];
+    }
+    if (st != SPALL_OK)
+        for (int k = 0; k < 3; k++) {
+            (void)spall_temp_publish(tmp[k], "", st);
+            tmp[k] = NULL;
         }
-        if (st != SPALL_OK) (void)remove(from);
+    return st;
+}
+
+static spall_status fig_publish(const char *dir, const char *name, char *tmp[3], spall_status st)
+{
+    for (int k = 0; k < 3; k++) {
+        char to[4300];
+        snprintf(to, sizeof to, "%s/%s.%s", dir, name, fig_fmt[k].ext);
+        st = spall_temp_publish(tmp[k], to, st);
+        tmp[k] = NULL;
     }
     return st;
 }
@@ -360,7 +378,7 @@ static spall_status sweep_figures(const char *dir, const spall_sweep_summary *s,
             snprintf(leaf, sizeof leaf, "bifurcation");
         else
             snprintf(leaf, sizeof leaf, "bifurcation_%s", s->output_name[q]);
-        snprintf(base, sizeof base, "%s/.tmp-fig-%s", dir, leaf);
+        snprintf(base, sizeof base, "%s/%s", dir, leaf);
         snprintf(yl, sizeof yl, "%s at the Poincare points (%s)", s->output_name[q],
                  s->output_unit[q]);
         snprintf(tl, sizeof tl, "Bifurcation diagram%s%s", title ? ": " : "", title ? title : "");
@@ -369,7 +387,9 @@ static spall_status sweep_figures(const char *dir, const spall_sweep_summary *s,
         fig.title = tl;
         fig.xlabel = xl;
         fig.ylabel = yl;
-        st = fig_publish(dir, leaf, fmts, spall_plot_bifurcation(&fig, s->bif_param, v, s->n_bif));
+        char *tmp[3];
+        st = fig_prepare(dir, leaf, fmts, &fig, tmp);
+        if (!st) st = fig_publish(dir, leaf, tmp, spall_plot_bifurcation(&fig, s->bif_param, v, s->n_bif));
         free(v);
         if (st) return st;
         have_bif = (int)q + 1;
@@ -410,7 +430,7 @@ static spall_status sweep_figures(const char *dir, const spall_sweep_summary *s,
             static const char *const nm_cont[] = {"sweep up", "sweep down", NULL};
             spall_figure fig;
             spall_figure_init(&fig);
-            snprintf(base, sizeof base, "%s/.tmp-fig-rms", dir);
+            snprintf(base, sizeof base, "%s/rms", dir);
             snprintf(yl, sizeof yl, "RMS of %s (%s)", s->output_name[0], s->output_unit[0]);
             snprintf(tl, sizeof tl, "RMS against %s", s->axis_key[0]);
             fig.path_base = base;
@@ -419,7 +439,9 @@ static spall_status sweep_figures(const char *dir, const spall_sweep_summary *s,
             fig.xlabel = xl;
             fig.ylabel = yl;
             if (both) fig.names = nm_cont;
-            st = fig_publish(dir, "rms", fmts, spall_plot_rms_speed(&fig, x, n, ys, both ? 2 : 1));
+            char *tmp[3];
+            st = fig_prepare(dir, "rms", fmts, &fig, tmp);
+            if (!st) st = fig_publish(dir, "rms", tmp, spall_plot_rms_speed(&fig, x, n, ys, both ? 2 : 1));
             if (!st) have_rms = 1;
         }
         free(x);

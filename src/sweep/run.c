@@ -25,6 +25,7 @@
 #include <cJSON.h>
 #include <omp.h>
 
+#include "spall/io.h"
 #include "spall/json.h"
 #include "sweep/sweep_impl.h"
 
@@ -82,29 +83,12 @@ static void unlink_path_in(const char *dir, const char *name)
     unlink(path);
 }
 
-/* Every top-level result file of a sweep folder: summary.json, report.html, the tables
- * (.csv, .mat), the figures (.png, .svg, .pdf, any variable: bifurcation_xp of a housing
- * sweep too) and hidden temporaries; manifest.json and points/ are kept. */
+/* Every top-level result file of a sweep folder and every spall temporary there
+ * (spall_dir_remove_results: what --force removes from a simulation's folder too, so the
+ * figures of any model's outputs go); manifest.json and points/ are kept. */
 void spall_sweep_remove_results(const char *dir)
 {
-    static const char *const ext[] = {".csv", ".mat", ".png", ".svg", ".pdf"};
-    DIR *d = opendir(dir);
-    if (!d) return;
-    struct dirent *e;
-    while ((e = readdir(d))) {
-        const char *nm = e->d_name;
-        size_t l = strlen(nm);
-        int hit = !strcmp(nm, "summary.json") || !strcmp(nm, "report.html") ||
-                  (nm[0] == '.' && strstr(nm, ".tmp-") != NULL);
-        for (size_t i = 0; !hit && i < sizeof ext / sizeof ext[0]; i++)
-            hit = l > 4 && !strcmp(nm + l - 4, ext[i]);
-        if (!hit) continue;
-        char path[4400];
-        struct stat st;
-        snprintf(path, sizeof path, "%s/%s", dir, nm);
-        if (lstat(path, &st) == 0 && S_ISREG(st.st_mode)) unlink(path);
-    }
-    closedir(d);
+    spall_dir_remove_results(dir);
 }
 
 /* Remove what a sweep writes (records, temporaries, tables, figures, manifest), and
@@ -119,7 +103,7 @@ static void clear_sweep(const char *dir)
         while ((e = readdir(d))) {
             const char *nm = e->d_name;
             size_t l = strlen(nm);
-            if ((nm[0] == 'p' && l > 4 && strcmp(nm + l - 4, ".bin") == 0) || strstr(nm, ".tmp-")) {
+            if (nm[0] == 'p' && l > 4 && strcmp(nm + l - 4, ".bin") == 0) {
                 char f[4400];
                 snprintf(f, sizeof f, "%s/%s", path, nm);
                 unlink(f);
@@ -127,24 +111,9 @@ static void clear_sweep(const char *dir)
         }
         closedir(d);
     }
+    spall_dir_remove_temps(path);
     unlink_path_in(dir, "manifest.json");
     spall_sweep_remove_results(dir);
-}
-
-/* Remove hidden record temporaries (".pNNNNNNNN.bin.tmp-PID-N") from a points folder. */
-static void remove_temporaries(const char *pdir)
-{
-    DIR *d = opendir(pdir);
-    if (!d) return;
-    struct dirent *e;
-    while ((e = readdir(d))) {
-        if (e->d_name[0] == '.' && e->d_name[1] == 'p' && strstr(e->d_name, ".bin.tmp-")) {
-            char f[4400];
-            snprintf(f, sizeof f, "%s/%s", pdir, e->d_name);
-            unlink(f);
-        }
-    }
-    closedir(d);
 }
 
 /* Read DIR/manifest.json's hash. */
@@ -275,7 +244,7 @@ spall_status spall_sweep_run(const spall_case *base, const spall_sweep_opts *o, 
         st = spall_sweep_write_atomic(dir, "manifest.json", manifest, strlen(manifest));
     /* a killed run can leave hidden temporaries of records it was writing; only the
      * preparing process removes them (in an MPI run the others are not writing yet) */
-    if (!st && resume && (ph & SPALL_SWEEP_PHASE_PREPARE)) remove_temporaries(pdir);
+    if (!st && resume && (ph & SPALL_SWEEP_PHASE_PREPARE)) spall_dir_remove_temps(pdir);
     free(manifest);
     if (st) return st;
 

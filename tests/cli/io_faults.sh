@@ -181,7 +181,7 @@ report "two simulates on one --out, 6 trials" "$(case "$res" in *00*|*22*|*1*) ;
 
 # --- --force replaces every result file
 "$EXE" simulate "${SHORT[@]}" --no-plots --set operating.speed=9000rpm --out "$W/force" >/dev/null 2>&1
-touch "$W/force/.tmp-fig-orbit.png" "$W/force/.report.html.tmp-Ab12Cd"
+touch "$W/force/.orbit.png.tmp-Xy34Zw" "$W/force/.report.html.tmp-Ab12Cd"
 "$EXE" simulate "${SHORT[@]}" --no-plots --set output.timeseries=false --force --out "$W/force" >/dev/null 2>&1
 rc=$?
 left=$(ls -a "$W/force" | tr '\n' ' ')

@@ -31,14 +31,14 @@ n=$(ls "$T/killed/points" 2>/dev/null | grep -c '^p.*\.bin$')
 echo "records when killed: $n of 12"
 check "the kill happened mid-run (1..11 records)" "[ $n -ge 1 ] && [ $n -lt 12 ]"
 check "a killed sweep leaves no summary.json" "[ ! -e $T/killed/summary.json ]"
-touch "$T/killed/points/.p00000011.bin.tmp-999999-0"  # as a kill during a commit leaves it
+touch "$T/killed/points/.p00000011.bin.tmp-Ab12Cd"  # as a kill during a commit leaves it
 
 "$SPALL" sweep "$CASE" "${ARGS[@]}" --out "$T/killed" --threads 2 --resume
 check "--resume exits 0" "[ $? -eq 0 ]"
 for f in sweep.csv bifurcation.csv; do
   check "$f after kill -9 + --resume is byte-identical to the uninterrupted run" "cmp -s $T/ref/$f $T/killed/$f"
 done
-check "--resume removed the stale record temporary" "[ ! -e $T/killed/points/.p00000011.bin.tmp-999999-0 ]"
+check "--resume removed the stale record temporary" "[ ! -e $T/killed/points/.p00000011.bin.tmp-Ab12Cd ]"
 check "summary.json after resume says partial: false" "grep -q '\"partial\":[[:space:]]*false' $T/killed/summary.json"
 
 # resume with another --set is refused (manifest hash), exit 2, nothing changed
