@@ -559,12 +559,12 @@ static void w3_run(spall_model *m, const char *method, double knob, double t1, c
     double wall[64], cpu[64], y[4];
     spall_counters c;
     /* "rk4-generic", "dopri5-generic": the stepper without the model's fused kernel
-     * (SPALL_FUSED=0, read when the integrator is created): the integrators compared on
-     * one right-hand side */
+     * (opts.fused_off, case key solver.fused = false): the integrators compared on one
+     * right-hand side */
     const int generic = strstr(method, "-generic") != NULL;
     const char *stepper = strcmp(method, "rk4-generic") == 0 ? "rk4"
                           : strcmp(method, "dopri5-generic") == 0 ? "dopri5" : method;
-    if (generic) setenv("SPALL_FUSED", "0", 1);
+    io.fused_off = generic;
     /* short runs (ms) are repeated inside one timing, at least 0.05 s of work */
     double c0 = cpu_s();
     fast_integrate(m, stepper, &io, t1, y, &c);
@@ -578,7 +578,6 @@ static void w3_run(spall_model *m, const char *method, double knob, double t1, c
         wall[r] = (now_s() - t0) / inner;
         cpu[r] = (cpu_s() - c0) / inner;
     }
-    if (generic) unsetenv("SPALL_FUSED");
     pt->method = method;
     pt->knob = knob;
     pt->err = ref ? w3_error(y, ref) : 0.0;

@@ -68,9 +68,15 @@ static double rel_err(const double *a, const double *ref)
 }
 
 /* dopri5 as bench W3 runs it (atol: 10 um and 10 mm/s times rtol) from rest to t_end. */
+/* The controller switches of the next runs (case keys solver.kink_landing and
+ * solver.kink_memory = false). */
+static int g_kink_landing_off, g_kink_memory_off;
+
 static long run_w3_rej(spall_model *m, double rtol, double t_end, double *y, long *kinks, long *rej)
 {
     spall_integrator_opts o = spall_integrator_opts_default();
+    o.kink_landing_off = g_kink_landing_off;
+    o.kink_memory_off = g_kink_memory_off;
     double atol[4] = {rtol * 1e-5, rtol * 1e-5, rtol * 1e-2, rtol * 1e-2};
     o.rtol = rtol;
     o.atol_vec = atol;
@@ -199,9 +205,9 @@ static void test_kinks(void)
         double yk[4], yn[4];
         long nk, nn;
         long ck = run_w3(&m, rt[k], 100.0 * T, yk, &nk);
-        setenv("SPALL_KINK", "0", 1);
+        g_kink_landing_off = 1; /* solver.kink_landing = false */
         long cn = run_w3(&m, rt[k], 100.0 * T, yn, &nn);
-        unsetenv("SPALL_KINK");
+        g_kink_landing_off = 0;
         kinks_on += nk;
         kinks_off += nn;
         ek[k] = hypot(yk[0] - ref[0], yk[1] - ref[1]) / hypot(ref[0], ref[1]);
@@ -226,9 +232,9 @@ static void test_kinks(void)
             double ym[4], yo[4];
             long r1, r0;
             run_w3_rej(&m, rt[k], 100.0 * T, ym, &nk, &r1);
-            setenv("SPALL_KINK_MEMORY", "0", 1);
+            g_kink_memory_off = 1; /* solver.kink_memory = false */
             run_w3_rej(&m, rt[k], 100.0 * T, yo, &nk, &r0);
-            unsetenv("SPALL_KINK_MEMORY");
+            g_kink_memory_off = 0;
             const double e1 = hypot(ym[0] - ref[0], ym[1] - ref[1]) / hypot(ref[0], ref[1]);
             const double e0 = hypot(yo[0] - ref[0], yo[1] - ref[1]) / hypot(ref[0], ref[1]);
             printf("  dopri5 rtol %.0e: with the kink memory %ld rejections, error %.3g; without %ld, %.3g\n",
@@ -244,9 +250,9 @@ static void test_kinks(void)
     }
     /* an onset and a loss each ball-pass period on the steady orbit (one element enters
      * the load zone and one leaves it): about 200 a run */
-    snprintf(det, sizeof det, "%ld steps ended on onsets over 4 runs of 100 T; with SPALL_KINK=0: %ld",
+    snprintf(det, sizeof det, "%ld steps ended on onsets over 4 runs of 100 T; with kink_landing off: %ld",
              kinks_on, kinks_off);
-    CHECK_TRUE("the landing steps are counted (about 2 a period), none with SPALL_KINK=0",
+    CHECK_TRUE("the landing steps are counted (about 2 a period), none with kink_landing off",
                kinks_on >= 4 * 180 && kinks_on <= 4 * 260 && kinks_off == 0, det);
     spall_model_destroy(&m);
 }

@@ -2,12 +2,12 @@
  *  - the phasor (src/models/phasor_impl.h) against cos/sin of the phase, and its result
  *    independent of the order of the queries;
  *  - the fused RK4 kernel (ode.rk4_fused) against the generic "rk4" stepper
- *    (SPALL_FUSED=0), bit for bit, with and without defects of every kind, friction,
+ *    (spall_integrator_opts.fused_off, case key solver.fused = false), bit for bit, with and without defects of every kind, friction,
  *    unbalance and support, through spall_integrate with output sampling and through
  *    spall_sim_run with Poincare sections;
  *  - the fused kernel on the portable path (SPALL_KERNEL=scalar) against the AVX one;
  *  - the reuse of the defect-window decisions against the full test on every evaluation
- *    (SPALL_WINDOW_REUSE=0), bit for bit. */
+ *    (spall_rotor2dof_params.full_window_test), bit for bit. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,6 +21,31 @@
 #include "spall/sim.h"
 
 #define RPM(x) ((x) * 2.0 * M_PI / 60.0)
+
+/* The variant of the next runs: the generic stepper (opts.fused_off), the portable
+ * element kernel (SPALL_KERNEL=scalar, an environment switch of the same bits), the full
+ * window test (params.full_window_test). */
+enum { V_DEFAULT, V_GENERIC, V_SCALAR, V_FULL_WINDOW };
+static const char *const v_name[] = {"default", "fused_off", "SPALL_KERNEL=scalar",
+                                     "full_window_test"};
+static int g_variant = V_DEFAULT;
+
+static void set_variant(int v)
+{
+    g_variant = v;
+    if (v == V_SCALAR)
+        setenv("SPALL_KERNEL", "scalar", 1);
+    else
+        unsetenv("SPALL_KERNEL");
+}
+
+/* opts with the variant's switch */
+static spall_integrator_opts opts_variant(void)
+{
+    spall_integrator_opts o = spall_integrator_opts_default();
+    o.fused_off = g_variant == V_GENERIC;
+    return o;
+}
 
 enum { CFG_HEALTHY, CFG_OUTER, CFG_INNER2, CFG_FINITE, CFG_ELEMENT, CFG_FRICTION, CFG_N };
 static const char *const cfg_name[CFG_N] = {
@@ -70,6 +95,7 @@ static void params(int cfg, double rpm, spall_rotor2dof_params *p)
     default:
         break;
     }
+    p->full_window_test = g_variant == V_FULL_WINDOW;
 }
 
 /* rk4 from rest over n_steps of T/1000, sampling every `sample` steps (0: none; 7.3 is
@@ -117,7 +143,7 @@ static int integrate(int cfg, double rpm, long n_steps, double sample, run_rec *
         return 1;
     }
     const double T = 1.0 / m.freqs.bpfo, h = T / 1000.0;
-    spall_integrator_opts o = spall_integrator_opts_default();
+    spall_integrator_opts o = opts_variant();
     o.h = h;
     spall_integrator *w = NULL;
     if (spall_integrator_create("rk4", 4, &o, &w)) return 1;
@@ -129,17 +155,15 @@ static int same_bits(const double *a, const double *b, size_t n)
     return memcmp(a, b, n * sizeof *a) == 0;
 }
 
-static void compare_runs(int cfg, double rpm, long n_steps, double sample, const char *env,
-                         const char *val, const char *what)
+static void compare_runs(int cfg, double rpm, long n_steps, double sample, int variant,
+                         const char *what)
 {
     run_rec a, b;
-    unsetenv("SPALL_FUSED");
-    unsetenv("SPALL_WINDOW_REUSE");
-    unsetenv("SPALL_KERNEL");
+    set_variant(V_DEFAULT);
     int ea = integrate(cfg, rpm, n_steps, sample, &a);
-    setenv(env, val, 1);
+    set_variant(variant);
     int eb = integrate(cfg, rpm, n_steps, sample, &b);
-    unsetenv(env);
+    set_variant(V_DEFAULT);
     char nm[160], det[200];
     char smp[48] = "";
     if (sample > 0) snprintf(smp, sizeof smp, ", sampled every %g steps", sample);
@@ -153,7 +177,7 @@ static void compare_runs(int cfg, double rpm, long n_steps, double sample, const
     }
     snprintf(nm, sizeof nm, "%s, %s: rhs calls", what, cfg_name[cfg]);
     CHECK_INT(nm, b.calls, a.calls);
-    if (strcmp(env, "SPALL_FUSED") == 0) {
+    if (variant == V_GENERIC) {
         /* the comparison means something only if the fused kernel took the steps: all but
          * the first and the last one */
         snprintf(nm, sizeof nm, "%s, %s: fused steps (of %ld) >= 85 %%; generic run: 0", what,
@@ -169,7 +193,7 @@ static void compare_sim(int cfg, double rpm, double out_per_step)
 {
     spall_sim_result r[2];
     for (int pass = 0; pass < 2; pass++) {
-        if (pass) setenv("SPALL_FUSED", "0", 1);
+        set_variant(pass ? V_GENERIC : V_DEFAULT);
         spall_rotor2dof_params p;
         params(cfg, rpm, &p);
         spall_model m;
@@ -177,6 +201,7 @@ static void compare_sim(int cfg, double rpm, double out_per_step)
         const double T = 1.0 / m.freqs.bpfo;
         spall_sim_opts o = spall_sim_opts_default();
         o.integrator = "rk4";
+        o.iopts.fused_off = g_variant == V_GENERIC;
         o.iopts.h = T / 1000.0;
         o.t_end = 60 * T;
         o.t_transient = 20 * T;
@@ -186,7 +211,7 @@ static void compare_sim(int cfg, double rpm, double out_per_step)
         snprintf(o.section_name[0], sizeof o.section_name[0], "shaft");
         if (spall_sim_run(&m, &o, NULL, &r[pass])) printf("sim failed: %s\n", spall_last_error());
         spall_model_destroy(&m);
-        unsetenv("SPALL_FUSED");
+        set_variant(V_DEFAULT);
     }
     char nm[160], det[160];
     snprintf(nm, sizeof nm, "spall_sim_run, %s: Poincare points (%zu)", cfg_name[cfg], r[0].n_points[0]);
@@ -216,7 +241,7 @@ static int integrate_dopri5(int cfg, double rpm, double rtol, double n_periods, 
     spall_model m;
     if (spall_rotor2dof_create(&p, &m)) return 1;
     const double T = 1.0 / m.freqs.bpfo;
-    spall_integrator_opts o = spall_integrator_opts_default();
+    spall_integrator_opts o = opts_variant();
     double atol[4] = {rtol * 1e-5, rtol * 1e-5, rtol * 1e-2, rtol * 1e-2};
     o.rtol = rtol;
     o.atol_vec = atol;
@@ -225,26 +250,25 @@ static int integrate_dopri5(int cfg, double rpm, double rtol, double n_periods, 
     return run_from_rest(w, &m, n_periods * T, dt_out * T, r);
 }
 
-/* The fused DOPRI5 kernel against the dopri5 stepper (SPALL_FUSED=0) and the portable
+/* The fused DOPRI5 kernel against the dopri5 stepper (opts.fused_off) and the portable
  * kernel against AVX: final states, samples and counters bit for bit; it took the steps. */
 static void test_dopri5_fused(void)
 {
     const double rt[3] = {1e-6, 1e-9, 1e-11};
     const double samp[3] = {0.0, 0.37, 0.0};
     const double rpm[3] = {12000.0, 12000.0, 7000.0};
-    const char *env[2] = {"SPALL_FUSED", "SPALL_KERNEL"}, *val[2] = {"0", "scalar"};
+    const int var[2] = {V_GENERIC, V_SCALAR};
     for (int k = 0; k < 3; k++)
         for (int e = 0; e < 2; e++) {
             run_rec a, b;
-            unsetenv("SPALL_FUSED");
-            unsetenv("SPALL_KERNEL");
+            set_variant(V_DEFAULT);
             int ea = integrate_dopri5(CFG_HEALTHY, rpm[k], rt[k], 30.0, samp[k], &a);
-            setenv(env[e], val[e], 1);
+            set_variant(var[e]);
             int eb = integrate_dopri5(CFG_HEALTHY, rpm[k], rt[k], 30.0, samp[k], &b);
-            unsetenv(env[e]);
+            set_variant(V_DEFAULT);
             char nm[160], det[220];
-            snprintf(nm, sizeof nm, "fused dopri5, %.0f rpm, rtol %.0e%s, %s=%s: states, samples, calls",
-                     rpm[k], rt[k], samp[k] > 0 ? ", sampled every 0.37 T" : "", env[e], val[e]);
+            snprintf(nm, sizeof nm, "fused dopri5, %.0f rpm, rtol %.0e%s, %s: states, samples, calls",
+                     rpm[k], rt[k], samp[k] > 0 ? ", sampled every 0.37 T" : "", v_name[var[e]]);
             snprintf(det, sizeof det, "x %.17g vs %.17g; calls %ld vs %ld; fused %ld of %ld steps, other %ld",
                      a.y[0], b.y[0], a.calls, b.calls, a.fused, a.steps, b.fused);
             int same = !ea && !eb && same_bits(a.y, b.y, 4) && a.calls == b.calls && a.steps == b.steps &&
@@ -273,7 +297,7 @@ static int integrate_batch(const double *rpm, size_t k, long n_steps, double *y,
         printf("batch create failed: %s\n", spall_last_error());
         return 1;
     }
-    spall_integrator_opts o = spall_integrator_opts_default();
+    spall_integrator_opts o = opts_variant();
     o.h = 1.0 / 1000.0;
     spall_integrator *w = NULL;
     if (spall_integrator_create("rk4", 4 * k, &o, &w)) return 1;
@@ -296,16 +320,15 @@ static void test_batch(void)
     for (size_t k = 2; k <= 3; k++) {
         double ya[12], yb[12];
         long sa, fa, sb, fb;
-        const char *env[2] = {"SPALL_FUSED", "SPALL_KERNEL"}, *val[2] = {"0", "scalar"};
+        const int var[2] = {V_GENERIC, V_SCALAR};
         for (int e = 0; e < 2; e++) {
-            unsetenv("SPALL_FUSED");
-            unsetenv("SPALL_KERNEL");
+            set_variant(V_DEFAULT);
             int ea = integrate_batch(rpm, k, 20000, ya, &sa, &fa);
-            setenv(env[e], val[e], 1);
+            set_variant(var[e]);
             int eb = integrate_batch(rpm, k, 20000, yb, &sb, &fb);
-            unsetenv(env[e]);
+            set_variant(V_DEFAULT);
             char nm[120], det[160];
-            snprintf(nm, sizeof nm, "batch of %zu, %s=%s: the same final state bits", k, env[e], val[e]);
+            snprintf(nm, sizeof nm, "batch of %zu, %s: the same final state bits", k, v_name[var[e]]);
             snprintf(det, sizeof det, "x1 %.17g vs %.17g; fused %ld of %ld steps, other run %ld", ya[0],
                      yb[0], fa, sa, fb);
             CHECK_TRUE(nm, !ea && !eb && same_bits(ya, yb, 4 * k) && fa >= 0.85 * (double)sa &&
@@ -320,7 +343,7 @@ static void test_batch(void)
         int eb = integrate_batch(rpm, 2, 20000, yb, &sb, &fb);
         for (int i = 0; i < 2; i++) {
             run_rec a;
-            unsetenv("SPALL_FUSED");
+            set_variant(V_DEFAULT);
             int ea = integrate(CFG_HEALTHY, rpm[i], 20000, 0, &a);
             double d = hypot(yb[4 * i] - a.y[0], yb[4 * i + 1] - a.y[1]) / hypot(a.y[0], a.y[1]);
             char nm[120], det[160];
@@ -416,22 +439,22 @@ int main(void)
     /* 2. fused RK4 = generic rk4, every configuration; 12000 rpm, 30 periods; one
      * sampled run; one at a low speed */
     for (int cfg = 0; cfg < CFG_N; cfg++)
-        compare_runs(cfg, 12000.0, 30000, 0, "SPALL_FUSED", "0", "fused vs generic rk4");
-    compare_runs(CFG_OUTER, 12000.0, 20000, 7.3, "SPALL_FUSED", "0", "fused vs generic rk4");
-    compare_runs(CFG_INNER2, 3000.0, 20000, 7.3, "SPALL_FUSED", "0", "fused vs generic rk4");
-    compare_runs(CFG_OUTER, 12000.0, 20000, 1.0, "SPALL_FUSED", "0", "fused vs generic rk4");
-    compare_runs(CFG_FINITE, 12000.0, 20000, 2.0, "SPALL_FUSED", "0", "fused vs generic rk4");
+        compare_runs(cfg, 12000.0, 30000, 0, V_GENERIC, "fused vs generic rk4");
+    compare_runs(CFG_OUTER, 12000.0, 20000, 7.3, V_GENERIC, "fused vs generic rk4");
+    compare_runs(CFG_INNER2, 3000.0, 20000, 7.3, V_GENERIC, "fused vs generic rk4");
+    compare_runs(CFG_OUTER, 12000.0, 20000, 1.0, V_GENERIC, "fused vs generic rk4");
+    compare_runs(CFG_FINITE, 12000.0, 20000, 2.0, V_GENERIC, "fused vs generic rk4");
     /* the fused kernel on the portable path (scalar ring kernel, C window fill) against the
      * default (AVX where the CPU has it): the same bits, on a periodic case (healthy
      * 12000 rpm, period-1) and with a defect */
-    compare_runs(CFG_HEALTHY, 12000.0, 30000, 0, "SPALL_KERNEL", "scalar", "portable vs default kernel");
-    compare_runs(CFG_OUTER, 12000.0, 30000, 7.3, "SPALL_KERNEL", "scalar", "portable vs default kernel");
+    compare_runs(CFG_HEALTHY, 12000.0, 30000, 0, V_SCALAR, "portable vs default kernel");
+    compare_runs(CFG_OUTER, 12000.0, 30000, 7.3, V_SCALAR, "portable vs default kernel");
     compare_sim(CFG_HEALTHY, 12000.0, 1000.0 / 37.0);
     compare_sim(CFG_OUTER, 9000.0, 1000.0 / 37.0);
     compare_sim(CFG_OUTER, 12000.0, 1.0); /* spall simulate's default: a sample every step */
     /* 3. window-decision reuse = full test on every evaluation */
-    compare_runs(CFG_OUTER, 12000.0, 30000, 7.3, "SPALL_WINDOW_REUSE", "0", "window reuse vs full test");
-    compare_runs(CFG_INNER2, 7000.0, 30000, 0, "SPALL_WINDOW_REUSE", "0", "window reuse vs full test");
+    compare_runs(CFG_OUTER, 12000.0, 30000, 7.3, V_FULL_WINDOW, "window reuse vs full test");
+    compare_runs(CFG_INNER2, 7000.0, 30000, 0, V_FULL_WINDOW, "window reuse vs full test");
     /* 4. the batch of models side by side */
     test_batch();
     /* 5. the fused DOPRI5 kernel */

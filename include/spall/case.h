@@ -252,6 +252,9 @@ typedef struct spall_case_solver {
     double min_step;                      /* adaptive: smallest step / period    1e-12 */
     double max_steps_per_period;          /* adaptive: step budget per period      1e6 */
     double max_wall;                      /* s, wall-time budget, 0 = none          0 */
+    int kink_landing;                     /* bool: adaptive steps end on contact onsets 1 */
+    int kink_memory;                      /* bool: step memory per kind of kink      1 */
+    int fused;                            /* bool: a model's fused kernel when offered 1 */
 } spall_case_solver;
 
 typedef struct spall_case_output {

@@ -74,8 +74,8 @@ typedef struct spall_adaptive_ctl {
     const double *atol_vec;
     double h_max;          /* INFINITY: none                                   */
     double h_min;          /* opts.h_min                                       */
-    int kink_off;          /* SPALL_KINK=0: no landing on next_kink            */
-    int kink_mem_off;      /* SPALL_KINK_MEMORY=0: no step memory of kinks     */
+    int kink_off;          /* opts.kink_landing_off: no landing on next_kink   */
+    int kink_mem_off;      /* opts.kink_memory_off: no step memory of kinks    */
     int kink_pending;      /* kind of the kink the last step landed on, or -1 */
     double kink_h[SPALL_KINK_KINDS]; /* step memory per kink kind, s (0: none) */
     long steps, rejected, rhs_calls, kinks;
@@ -107,15 +107,14 @@ typedef struct spall_ode {
     spall_event_action_fn on_event;               /* optional (NULL): action at an event */
     spall_next_kink_fn next_kink;                 /* optional (NULL): adaptive steppers
                                                      land on predicted contact onsets;
-                                                     SPALL_KINK=0 turns it off           */
+                                                     opts.kink_landing_off turns it off  */
     spall_dopri5_fused_fn dopri5_fused;           /* optional (NULL): used by the driver
                                                      for dopri5 runs without events or
-                                                     discontinuities (SPALL_FUSED=0 off) */
+                                                     discontinuities (opts.fused_off: off) */
     spall_rk4_fused_fn rk4_fused;                 /* optional (NULL): used by the driver
                                                      for rk4 runs that neither stop at
                                                      discontinuities nor have events;
-                                                     SPALL_FUSED=0 in the environment
-                                                     turns it off                        */
+                                                     opts.fused_off turns it off         */
 } spall_ode;
 
 /* Work counters of a run. */
@@ -162,6 +161,15 @@ typedef struct spall_integrator_opts {
     volatile int *stop_flag; /* borrowed, or NULL: once *stop_flag is non-zero (a SIGINT/
                           SIGTERM handler sets it) spall_integrate returns
                           SPALL_EINTERRUPTED, t and y at the last step taken  default NULL */
+    /* Switches of the adaptive controller and of the fast path (case keys solver.kink_landing,
+     * solver.kink_memory, solver.fused; recorded in summary.json and the sweep manifest): */
+    int kink_landing_off; /* 1: adaptive steppers ignore ode.next_kink (no step ends on a
+                          predicted contact onset); changes the steps taken   default 0 */
+    int kink_memory_off; /* 1: no step-size memory per kind of kink (spall_kink_memory);
+                          changes the steps taken                          default 0 */
+    int fused_off;     /* 1: the generic stepper even where the model offers a fused kernel
+                          (ode.rk4_fused, ode.dopri5_fused): the same bits, slower;
+                          for comparisons                                 default 0 */
 } spall_integrator_opts;
 
 /* The most steps a model's fused kernel takes between two checks of the guard. */

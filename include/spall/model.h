@@ -71,6 +71,9 @@ struct spall_model {
     size_t analysis_output;        /* output analysed by default (spectra, diagnosis):
                                       e.g. displacement x for rotor2dof, the sensor
                                       acceleration for housing models              (0) */
+    const char *kernel;            /* the element-loop kernel the model uses ("scalar",
+                                      "sse2", "avx", "pow"; static), or NULL for none:
+                                      summary.json solver.kernel_used            (NULL) */
 };
 
 SPALL_API size_t spall_model_count(void);

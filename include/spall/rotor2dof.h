@@ -60,6 +60,9 @@ typedef struct spall_rotor2dof_params {
     double r_inner;     /* inner race (groove-bottom) radius, m                            */
     double r_outer;     /* outer race (groove-bottom) radius, m                            */
     int element_forces; /* 1: output Q_1..Q_Z                                    (0)       */
+    int full_window_test; /* 1: test every defect window at every evaluation instead of
+                           reusing the last step's decisions: the same bits, slower (for
+                           comparisons)                                       (0)       */
     size_t n_defects;
     spall_rotor2dof_defect defects[SPALL_ROTOR2DOF_MAX_DEFECTS];
 } spall_rotor2dof_params;

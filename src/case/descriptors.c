@@ -312,6 +312,18 @@ const spall_case_key spall_case_keys_[] = {
      "chosen: 50x the most steps per period of the examples (about 1700)"},
     {"solver", "max_wall", D, SPALL_DIM_TIME, OFF(solver.max_wall), "0", 0, 1e9, 0, NULL, NULL,
      "wall-time budget of the integration; spent, the run ends (exit 1); 0 = none", NULL},
+    {"solver", "kink_landing", B, NODIM, OFF(solver.kink_landing), "true", 0, 0, 0, NULL, NULL,
+     "adaptive integrators end a step on the next contact onset the model predicts "
+     "(ode.next_kink); false: they step across it (other steps, other bits)",
+     "chosen: landing keeps the error within [0.1, 30] rtol (test_rotor2dof)"},
+    {"solver", "kink_memory", B, NODIM, OFF(solver.kink_memory), "true", 0, 0, 0, NULL, NULL,
+     "adaptive integrators start the step after a contact onset or loss from the step that "
+     "followed the last one of that kind; false: from the free-flight step (more rejections, "
+     "other bits)",
+     "chosen: under 60 % of the rejections without it (test_rotor2dof)"},
+    {"solver", "fused", B, NODIM, OFF(solver.fused), "true", 0, 0, 0, NULL, NULL,
+     "use the model's fused kernel of the integrator when it has one (rotor2dof: rk4, dopri5); "
+     "false: the generic stepper, the same bits, slower (for comparisons)", NULL},
 
     /* ---- [output] */
     {"output", "timeseries", B, NODIM, OFF(output.timeseries), "true", 0, 0, 0, NULL, NULL,

@@ -247,6 +247,16 @@ spall_status spall_case_markdown(FILE *f)
             }
             fputs(" |\n", f);
         }
+        if (strcmp(sec, "solver") == 0)
+            fputs("\nThe switches `kink_landing`, `kink_memory` and `fused` (valid: true, false) are recorded\n"
+                  "in summary.json (`solver`) and in a sweep's manifest.json and summary.json; `spall sweep\n"
+                  "--resume` under another value is refused, naming the key. `kink_landing` and `kink_memory`\n"
+                  "change the steps an adaptive integrator takes (other bits); `fused = false` gives the same\n"
+                  "bits, slower. The element-loop kernel of rotor2dof (scalar, sse2, avx: the same bits) is\n"
+                  "the fastest the CPU runs, or the one the environment variable `SPALL_KERNEL=scalar|sse2|avx`\n"
+                  "names; summary.json records it as `solver.kernel_used` (`pow` for a contact exponent other\n"
+                  "than 3/2, null for a model without one).\n",
+                  f);
     }
     fputs("\n## The built-in default case\n\n"
           "`spall simulate` with no case file runs this (seed 000, SKF 6002, 12000 rpm, 1 mm outer-race defect):\n\n"

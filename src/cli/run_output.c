@@ -448,6 +448,16 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
     cli_json_num(run, "step_budget_per_s", so.iopts.step_budget_rate);
     cli_json_num(run, "max_wall_s", so.iopts.max_wall_s);
     cJSON_AddNumberToObject(run, "samples", (double)r.n_samples);
+    /* the solver switches of the case and the element kernel the model used (an
+     * environment choice, SPALL_KERNEL, of the same bits) */
+    cJSON *sv = cJSON_AddObjectToObject(root, "solver");
+    cJSON_AddBoolToObject(sv, "kink_landing", !so.iopts.kink_landing_off);
+    cJSON_AddBoolToObject(sv, "kink_memory", !so.iopts.kink_memory_off);
+    cJSON_AddBoolToObject(sv, "fused", !so.iopts.fused_off);
+    if (m.kernel)
+        cJSON_AddStringToObject(sv, "kernel_used", m.kernel);
+    else
+        cJSON_AddNullToObject(sv, "kernel_used");
     cJSON_AddItemToObject(root, "counters", counters_json(&r.counters));
     cJSON_AddItemToObject(root, "statistics", stats_json(&m, &r));
     spall_motion_info mi;

@@ -82,7 +82,7 @@ static inline double spall_ctl_shrink(double q, double expo1)
  * that served last time (tests/test_rotor2dof.c, docs/parts/bench.md). The memory only
  * caps the step, so a wrong one costs a few short steps, never accuracy. *pending is the
  * kind of the kink the step before landed on (-1: none); landed and kind describe this
- * step; *h_next is the controller's proposal, capped here. off (SPALL_KINK_MEMORY=0)
+ * step; *h_next is the controller's proposal, capped here. off (opts.kink_memory_off)
  * leaves everything as it is. */
 static inline void spall_kink_memory(int off, int *pending, double *mem, int landed, int kind,
                                      double *h_next)

@@ -65,9 +65,11 @@ struct spall_integrator {
     int last_rejected;                       /* the previous attempt was rejected          */
     double fixed_pending;                    /* fixed step: rest of a step cut by rhs > 0  */
     int landed_disc;                         /* the last step landed on a discontinuity    */
-    int fused_off;                           /* SPALL_FUSED=0: never use ode.rk4_fused      */
-    int kink_off;                            /* SPALL_KINK=0: never land on ode.next_kink   */
-    int kink_mem_off;                        /* SPALL_KINK_MEMORY=0: no step memory of kinks */
+    int fused_off;                           /* opts.fused_off: never use a fused kernel    */
+    int kink_off;                            /* opts.kink_landing_off: never land on
+                                                ode.next_kink                            */
+    int kink_mem_off;                        /* opts.kink_memory_off: no step memory of
+                                                kinks                                    */
     int kink_pending;                        /* kind of the kink the last step landed on
                                                 (-1: none), see spall_kink_memory       */
     double kink_h[SPALL_KINK_KINDS];         /* per kind: the step proposed after the first

@@ -40,6 +40,9 @@ spall_integrator_opts spall_integrator_opts_default(void)
     o.step_budget_rate = 0.0;
     o.max_wall_s = 0.0;
     o.stop_flag = NULL;
+    o.kink_landing_off = 0;
+    o.kink_memory_off = 0;
+    o.fused_off = 0;
     return o;
 }
 
@@ -201,16 +204,10 @@ spall_status spall_integrator_create(const char *name, size_t n, const spall_int
     w->st = st;
     w->n = n;
     w->opts = o;
-    /* SPALL_FUSED=0 forces the generic stepper where a model offers a fused kernel (the
-     * tests compare the two bit for bit; benchmarks) */
-    const char *fz = getenv("SPALL_FUSED");
-    w->fused_off = fz && strcmp(fz, "0") == 0;
-    /* SPALL_KINK=0: adaptive steppers ignore ode.next_kink (comparisons) */
-    const char *kz = getenv("SPALL_KINK");
-    w->kink_off = kz && strcmp(kz, "0") == 0;
-    /* SPALL_KINK_MEMORY=0: no step-size memory per kind of kink (comparisons) */
-    const char *km = getenv("SPALL_KINK_MEMORY");
-    w->kink_mem_off = km && strcmp(km, "0") == 0;
+    /* the switches of the options (solver.fused, solver.kink_landing, solver.kink_memory) */
+    w->fused_off = o.fused_off != 0;
+    w->kink_off = o.kink_landing_off != 0;
+    w->kink_mem_off = o.kink_memory_off != 0;
     spall_integrator_reset(w);
     w->t_budget0 = NAN;
     *out = w;

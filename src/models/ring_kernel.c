@@ -249,14 +249,24 @@ const spall_ring_kernel *spall_ring_kernel_find(const char *name)
     return NULL;
 }
 
+const char *spall_ring_kernel_chosen(const spall_ring *r)
+{
+    if (r->n != 1.5) return "pow";
+    /* SPALL_KERNEL=scalar|sse2|avx forces one implementation (benchmarks, and running the
+     * test suite on the portable path; they give the same bits, test_ring_kernel and
+     * test_rotor2dof_fast check it): an environment switch, recorded in summary.json as
+     * solver.kernel_used. An unknown or unavailable name is ignored. */
+    const spall_ring_kernel *forced = spall_ring_kernel_find(getenv("SPALL_KERNEL"));
+    if (forced) return forced->name;
+    for (size_t i = spall_ring_kernel_count(); i-- > 0;)
+        if (kernels[i].available()) return kernels[i].name;
+    return "scalar";
+}
+
 spall_ring_kernel_fn spall_ring_kernel_choose(const spall_ring *r)
 {
-    if (r->n != 1.5) return spall_ring_kernel_pow;
-    /* SPALL_KERNEL=scalar|sse2|avx forces one implementation (benchmarks, and running the
-     * test suite on the portable path); an unknown or unavailable name is ignored */
-    const spall_ring_kernel *forced = spall_ring_kernel_find(getenv("SPALL_KERNEL"));
-    if (forced) return forced->fn;
-    for (size_t i = spall_ring_kernel_count(); i-- > 0;)
-        if (kernels[i].available()) return kernels[i].fn;
-    return kernel_scalar;
+    const char *name = spall_ring_kernel_chosen(r);
+    if (!strcmp(name, "pow")) return spall_ring_kernel_pow;
+    const spall_ring_kernel *k = spall_ring_kernel_find(name);
+    return k ? k->fn : kernel_scalar;
 }

@@ -77,9 +77,11 @@ size_t spall_ring_kernel_count(void);
 const spall_ring_kernel *spall_ring_kernel_get(size_t i);
 /* By name; NULL (no report) when unknown or not available on this CPU. */
 const spall_ring_kernel *spall_ring_kernel_find(const char *name);
-/* The kernel to use for r: the fastest available one for n = 1.5, else the scalar pow
- * kernel. */
+/* The kernel to use for r: the fastest available one for n = 1.5 (or the one SPALL_KERNEL
+ * names), else the scalar pow kernel; spall_ring_kernel_chosen gives its name ("scalar",
+ * "sse2", "avx", "pow": a static string), the model records it (spall_model.kernel). */
 spall_ring_kernel_fn spall_ring_kernel_choose(const spall_ring *r);
+const char *spall_ring_kernel_chosen(const spall_ring *r);
 
 /* Angle of element j relative to a window when element 1's is a1 (wrapped to
  * [-pi, pi]): a1 + stepj[j], wrapped once each way, the arithmetic of every window test. */

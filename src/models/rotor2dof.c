@@ -55,7 +55,7 @@ typedef struct rotor2dof {
                                       within the bound in one compare                     */
     tslot slot;                    /* the time-dependent data of the last evaluation  */
     int wref_valid;                /* the last full window test (window_ref)          */
-    int wref_off;                  /* SPALL_WINDOW_REUSE=0: always the full test      */
+    int wref_off;                  /* params.full_window_test: always the full test   */
     double wref_a1[SPALL_ROTOR2DOF_MAX_DEFECTS], wref_margin[SPALL_ROTOR2DOF_MAX_DEFECTS];
     double wref_drop[SPALL_RING_MAX];
     tslot fslot[2];                /* the fused kernel's: half step, step end         */
@@ -457,8 +457,7 @@ spall_status spall_rotor2dof_create(const spall_rotor2dof_params *p, spall_model
     m->kernel = spall_ring_kernel_choose(&m->ring);
     m->slot.t = m->slot.td = NAN;
     m->cur = &m->slot;
-    const char *wr = getenv("SPALL_WINDOW_REUSE"); /* tests compare the two, bit for bit */
-    m->wref_off = wr && strcmp(wr, "0") == 0;
+    m->wref_off = p->full_window_test != 0; /* tests compare the two, bit for bit */
     m->fslot[0].t = m->fslot[0].td = m->fslot[1].t = m->fslot[1].td = NAN;
     spall_phasor_init(&m->az, p->omega_c, p->phase0);
     spall_phasor_init(&m->unb, p->omega_i, 0.0);
@@ -507,6 +506,7 @@ spall_status spall_rotor2dof_create(const spall_rotor2dof_params *p, spall_model
     }
     mm->type = spall_rotor2dof_type();
     mm->self = m;
+    mm->kernel = spall_ring_kernel_chosen(&m->ring);
     mm->n_state = NSTATE;
     mm->state_names = state_names;
     mm->state_units = state_units;
@@ -662,6 +662,7 @@ spall_status spall_rotor2dof_batch_create(const spall_rotor2dof_params *p, size_
         }
     mm->type = &rotor2dof_batch_type;
     mm->self = b;
+    mm->kernel = b->sub[0].kernel;
     mm->n_state = NSTATE * k;
     mm->state_names = b->name_ptr;
     mm->state_units = b->unit_ptr;

@@ -171,6 +171,9 @@ static spall_status setup_sim(const spall_case *c, const spall_model *m, spall_s
     }
     o->iopts.max_wall_s = s->max_wall;
     o->iopts.stop_at_discontinuities = s->stop_at_discontinuities;
+    o->iopts.kink_landing_off = !s->kink_landing;
+    o->iopts.kink_memory_off = !s->kink_memory;
+    o->iopts.fused_off = !s->fused;
     o->t_end = s->duration > 0 ? s->duration : s->periods * T;
     /* time mode (duration given): the transient is solver.transient (default 0);
      * period mode: transient_periods periods */

@@ -286,6 +286,12 @@ spall_status spall_sweep_assemble(const char *dir, const char *extra_json, spall
     cJSON_AddStringToObject(root, "model", jstr(mf.root, "model"));
     cJSON_AddStringToObject(root, "case_source", jstr(mf.root, "case_source"));
     cJSON_AddBoolToObject(root, "continuation", mf.continuation);
+    {
+        /* the solver switches and the element kernel the points were computed with */
+        const cJSON *sv = cJSON_GetObjectItemCaseSensitive(mf.root, "solver");
+        cJSON *cp = cJSON_IsObject(sv) ? cJSON_Duplicate(sv, 1) : NULL;
+        if (cp) cJSON_AddItemToObject(root, "solver", cp);
+    }
     cJSON_AddStringToObject(
         root, "section", jstr(mf.root, "section")[0] ? jstr(mf.root, "section") : "(case default)");
     cJSON *jaxes = cJSON_AddArrayToObject(root, "axes");

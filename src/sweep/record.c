@@ -354,6 +354,30 @@ void spall_sweep_point_free(spall_sweep_point *p)
  * assembly needs without the case file (axis values and texts, output names and units,
  * state names). The hash covers the case echo, the axis texts and the options that
  * change a point; shard numbers and thread counts are not part of it. */
+const spall_sweep_switch spall_sweep_switches[SPALL_SWEEP_N_SWITCHES] = {
+    {"kink_landing", offsetof(spall_case_solver, kink_landing)},
+    {"kink_memory", offsetof(spall_case_solver, kink_memory)},
+    {"fused", offsetof(spall_case_solver, fused)},
+};
+
+int spall_sweep_switch_value(const spall_case *c, size_t k)
+{
+    return *(const int *)((const char *)&c->solver + spall_sweep_switches[k].offset) != 0;
+}
+
+cJSON *spall_sweep_solver_json(const spall_case *base, const char *kernel)
+{
+    cJSON *sv = cJSON_CreateObject();
+    if (!sv) return NULL;
+    for (size_t k = 0; k < SPALL_SWEEP_N_SWITCHES; k++)
+        cJSON_AddBoolToObject(sv, spall_sweep_switches[k].key, spall_sweep_switch_value(base, k));
+    if (kernel)
+        cJSON_AddStringToObject(sv, "kernel_used", kernel);
+    else
+        cJSON_AddNullToObject(sv, "kernel_used");
+    return sv;
+}
+
 static cJSON *manifest_json(const spall_case *base, const spall_sweep_opts *o, uint64_t *hash_out)
 {
     cJSON *root = cJSON_CreateObject();
@@ -428,6 +452,8 @@ static cJSON *manifest_json(const spall_case *base, const spall_sweep_opts *o, u
         for (size_t i = 0; i < m.n_state; i++)
             cJSON_AddItemToArray(sn, cJSON_CreateString(m.state_names[i]));
         cJSON_AddStringToObject(root, "model", m.type->name);
+        cJSON *sv = spall_sweep_solver_json(base, m.kernel);
+        if (sv) cJSON_AddItemToObject(root, "solver", sv);
         spall_model_destroy(&m);
     }
     cJSON_AddStringToObject(root, "case", echo);

@@ -139,6 +139,34 @@ static spall_status manifest_hash(const char *dir, char *hash, size_t n)
     return SPALL_OK;
 }
 
+/* --resume under other solver switches (solver.kink_landing, ...): refused naming the
+ * key. A manifest without a "solver" object was written with every switch on (true).
+ * The element kernel (kernel_used) is not compared: every kernel gives the same bits. */
+static spall_status resume_switches(const char *dir, const spall_case *base)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/manifest.json", dir);
+    cJSON *j = NULL;
+    if (spall_json_read(path, &j) != SPALL_OK) return SPALL_OK; /* manifest_hash said why */
+    const cJSON *sv = cJSON_GetObjectItemCaseSensitive(j, "solver");
+    spall_status st = SPALL_OK;
+    for (size_t k = 0; k < SPALL_SWEEP_N_SWITCHES && st == SPALL_OK; k++) {
+        const char *key = spall_sweep_switches[k].key;
+        const cJSON *v = cJSON_IsObject(sv) ? cJSON_GetObjectItemCaseSensitive(sv, key) : NULL;
+        int was = v ? cJSON_IsTrue(v) : 1, now = spall_sweep_switch_value(base, k);
+        if (was != now)
+            st = SPALL_ERROR(SPALL_EINVAL,
+                             "--resume: the points in %s were computed with solver.%s = %s, this "
+                             "sweep has solver.%s = %s (valid: true, false): resuming would mix "
+                             "two settings; resume with --set solver.%s=%s, or use another --out "
+                             "to start a new sweep",
+                             dir, key, was ? "true" : "false", key, now ? "true" : "false", key,
+                             was ? "true" : "false");
+    }
+    cJSON_Delete(j);
+    return st;
+}
+
 /* Does this shard own point index i (continuation: its branch)? */
 static int owns(const spall_sweep_opts *o, uint64_t i)
 {
@@ -216,6 +244,7 @@ spall_status spall_sweep_run(const spall_case *base, const spall_sweep_opts *o, 
     if (resume) {
         char old[64];
         st = manifest_hash(dir, old, sizeof old);
+        if (!st) st = resume_switches(dir, base);
         if (!st && strcmp(old, hx) != 0)
             st = SPALL_ERROR(
                 SPALL_EINVAL,

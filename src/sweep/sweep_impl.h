@@ -18,8 +18,22 @@ size_t spall_sweep_grid_size(const spall_sweep_opts *o);
 void spall_sweep_locate(const spall_sweep_opts *o, uint64_t index, size_t *grid, int *branch,
                         int *direction, int *step);
 
-/* Write len bytes to dir/name atomically (temporary name unique to this process and
- * name, fsync of the file, rename). Thread-safe: only system calls. */
+/* The solver switches that are case keys (solver.kink_landing, solver.kink_memory,
+ * solver.fused: bools of spall_case_solver): recorded in the manifest's "solver" object
+ * (with the element kernel used, "kernel_used") and in summary.json; --resume under
+ * another value is refused naming the key. */
+#define SPALL_SWEEP_N_SWITCHES 3
+typedef struct spall_sweep_switch {
+    const char *key;  /* key in [solver] */
+    size_t offset;    /* of its int in spall_case_solver */
+} spall_sweep_switch;
+extern const spall_sweep_switch spall_sweep_switches[SPALL_SWEEP_N_SWITCHES];
+int spall_sweep_switch_value(const spall_case *c, size_t k);
+struct cJSON;
+struct cJSON *spall_sweep_solver_json(const spall_case *base, const char *kernel);
+
+/* Write len bytes to dir/name atomically (the io module's temporary, fsync of the file,
+ * rename). Thread-safe: only system calls. */
 spall_status spall_sweep_write_atomic(const char *dir, const char *name, const void *data,
                                       size_t len);
 
