@@ -271,9 +271,13 @@ spall_status spall_sweep_run(const spall_case *base, const spall_sweep_opts *o, 
     /* every shard writes the same manifest; writing it again on resume is harmless */
     if (!st && (ph & SPALL_SWEEP_PHASE_PREPARE))
         st = spall_sweep_write_atomic(dir, "manifest.json", manifest, strlen(manifest));
-    /* a killed run can leave hidden temporaries of records it was writing; only the
-     * preparing process removes them (in an MPI run the others are not writing yet) */
-    if (!st && resume && (ph & SPALL_SWEEP_PHASE_PREPARE)) spall_dir_remove_temps(pdir);
+    /* a killed run can leave hidden temporaries of records, tables or figures it was
+     * writing; only the preparing process removes them (in an MPI run the others are not
+     * writing yet) */
+    if (!st && resume && (ph & SPALL_SWEEP_PHASE_PREPARE)) {
+        spall_dir_remove_temps(pdir);
+        spall_dir_remove_temps(dir);
+    }
     free(manifest);
     if (st) return st;
 

@@ -32,6 +32,7 @@ echo "records when killed: $n of 12"
 check "the kill happened mid-run (1..11 records)" "[ $n -ge 1 ] && [ $n -lt 12 ]"
 check "a killed sweep leaves no summary.json" "[ ! -e $T/killed/summary.json ]"
 touch "$T/killed/points/.p00000011.bin.tmp-Ab12Cd"  # as a kill during a commit leaves it
+touch "$T/killed/.bifurcation.png.tmp-Xy34Zw"       # ... and a kill while plotting
 
 "$SPALL" sweep "$CASE" "${ARGS[@]}" --out "$T/killed" --threads 2 --resume
 check "--resume exits 0" "[ $? -eq 0 ]"
@@ -39,6 +40,7 @@ for f in sweep.csv bifurcation.csv; do
   check "$f after kill -9 + --resume is byte-identical to the uninterrupted run" "cmp -s $T/ref/$f $T/killed/$f"
 done
 check "--resume removed the stale record temporary" "[ ! -e $T/killed/points/.p00000011.bin.tmp-Ab12Cd ]"
+check "--resume removed the stale figure temporary" "[ ! -e $T/killed/.bifurcation.png.tmp-Xy34Zw ]"
 check "summary.json after resume says partial: false" "grep -q '\"partial\":[[:space:]]*false' $T/killed/summary.json"
 
 # resume with another --set is refused (manifest hash), exit 2, nothing changed
