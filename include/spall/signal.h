@@ -294,6 +294,72 @@ SPALL_API spall_status spall_shaft_speed_estimate(const double *x, size_t n, dou
                                                   double search, int harmonics,
                                                   spall_speed_estimate *out);
 
+/* ---------------------------------------------------------------- order tracking */
+
+/* Tachometer threshold hysteresis, as a fraction of the channel's range max - min (chosen:
+ * noise below 10 % of the pulse height gives one pulse per edge). */
+#define SPALL_TACH_HYSTERESIS 0.1
+
+/* Anti-alias cut-off, as a fraction of the Nyquist frequency of the angular sampling at the
+ * lowest shaft speed, S f_min / 2 (chosen: 0.8), and the Butterworth order of its |H|^2
+ * (chosen: 10; 1/(1 + 1.25^20) = -39 dB at that Nyquist frequency). */
+#define SPALL_ORDER_CUTOFF_FRACTION 0.8
+#define SPALL_ORDER_FILTER_ORDER 10
+
+/* Most samples of an angle-domain record (chosen: 2^25). */
+#define SPALL_ORDER_MAX_SAMPLES ((size_t)1 << 25)
+
+/* Pulse times of a tachometer channel x[0..n-1] sampled at fs, first sample at t0 s: with
+ * mid = (max + min)/2 and h = SPALL_TACH_HYSTERESIS (max - min), a pulse is a rise above
+ * mid + h after the channel was below mid - h, timed at its last upward crossing of mid
+ * before that, interpolated linearly between the two samples. Up to cap times go into
+ * times[]; *count receives the number of pulses found (a constant channel has none).
+ * level_lo, level_hi (may be NULL): mid - h and mid + h. */
+SPALL_API spall_status spall_tach_pulses(const double *x, size_t n, double fs, double t0,
+                                         double *times, size_t cap, size_t *count,
+                                         double *level_lo, double *level_hi);
+
+/* Options of spall_order_resample; spall_order_options_init sets the defaults shown. */
+typedef struct spall_order_options {
+    int samples_per_rev;    /* S; 0: the smallest even S >= fs / f_min (0)              */
+    double cutoff_fraction; /* anti-alias cut-off / (S f_min / 2), (0, 1]
+                               (SPALL_ORDER_CUTOFF_FRACTION)                            */
+    int filter_order;       /* Butterworth order of the low-pass |H|^2 (SPALL_ORDER_FILTER_ORDER) */
+} spall_order_options;
+
+SPALL_API void spall_order_options_init(spall_order_options *o);
+
+/* An angle-domain record: sample j at shaft angle rev0 + j / samples_per_rev rev. */
+typedef struct spall_order_result {
+    double *x;           /* [n] resampled record (owned; spall_order_result_free)     */
+    size_t n;            /* samples                                                  */
+    int samples_per_rev; /* S                                                        */
+    double rev0;         /* angle of sample 0, rev                                   */
+    double revolutions;  /* (n - 1) / S                                              */
+    double f_min, f_max; /* lowest and highest mean shaft rate between angle points, rev/s */
+    double f_mean;       /* revolutions between the first and last point / their time, rev/s */
+    double cutoff_hz;    /* anti-alias cut-off, Hz (0: not filtered: it would be >= fs/2) */
+    double cutoff_order; /* the same in orders at the lowest speed, cutoff_hz / f_min  */
+    int filter_order;    /* Butterworth order used (0: not filtered)                  */
+} spall_order_result;
+
+/* Computed order tracking of x[0..n-1] (fs, first sample at t0 s) given the shaft angle at
+ * nk >= 2 points: time kt[k] s at angle krev[k] rev, both strictly increasing (a tachometer
+ * with N pulses per revolution: kt = pulse times, krev = k / N). The record is low-passed
+ * (zero phase, FFT domain, gain spall_bandpass_gain(f, 0, fc, order)) at
+ * fc = cutoff_fraction S f_min / 2, f_min the lowest rate between points (skipped when
+ * fc >= fs/2); the time of each angle rev0 + j/S comes from the monotone cubic
+ * (Fritsch-Carlson, as pchip) of time against angle through the points, and the low-passed
+ * record is read there by Keys' cubic convolution. Only angles whose time lies inside both
+ * the points and the record are kept. *out holds the angle-domain record. */
+SPALL_API spall_status spall_order_resample(const double *x, size_t n, double fs, double t0,
+                                            const double *kt, const double *krev, size_t nk,
+                                            const spall_order_options *opt,
+                                            spall_order_result *out);
+
+/* Free the record of a result and zero it (NULL is a no-op). */
+SPALL_API void spall_order_result_free(spall_order_result *r);
+
 /* ---------------------------------------------------------------- helpers */
 
 /* Largest n' <= n whose prime factors are all <= 7 (fast FFT length); 0 for n = 0. */
