@@ -37,6 +37,10 @@ extern "C" {
 #define SPALL_HOUSING_MAX_ELEMENTS SPALL_ROTOR2DOF_MAX_ELEMENTS
 #define SPALL_HOUSING_NDOF 5 /* x_s, y_s, x_p, y_p, u_r */
 
+/* The output `tach` is 1 while the shaft angle's fractional revolution is below this
+ * (chosen: a quarter-revolution pulse, rising at every whole revolution), else 0. */
+#define SPALL_HOUSING_TACH_DUTY 0.25
+
 /* Parameters. Defaults (spall_housing_params_default) in parentheses; "chosen" = no
  * published value (Sawalhi & Randall's 2008 table was not retrieved). */
 typedef struct spall_housing_params {

@@ -252,7 +252,10 @@ const spall_case_key spall_case_keys_[] = {
     {"housing", "slip_seed", I, CNT, OFF(housing.slip_seed), "1", 0, 2147483647.0, 0, NULL, NULL,
      "seed of the slip offsets (same seed, same offsets)", "chosen"},
     {"housing", "speed_fluctuation", D, NODIM, OFF(housing.speed_fluctuation), "0", 0, 0.5, 0, NULL, NULL,
-     "speed fluctuation amplitude A: speed = mean (1 + A sin(2 pi f t))", NULL},
+     "speed fluctuation amplitude A: speed = mean (1 + A sin(2 pi f t)); over 0 <= t <= 1/(4 f) a run-up "
+     "from the mean to (1 + A) times it. The outputs shaft_angle (rev) and tach (1 over the first quarter of "
+     "every revolution, else 0) give the angle to order tracking (spall analyze DIR --tach tach --ppr 1)",
+     NULL},
     {"housing", "speed_fluctuation_frequency", D, SPALL_DIM_FREQUENCY, OFF(housing.speed_fluctuation_frequency),
      "0", 0, 1e5, 0, NULL, NULL, "speed fluctuation frequency f; 0 = none", NULL},
     {"housing", "noise_snr", D, NODIM, OFF(housing.noise_snr), "inf", -100, INF, SPALL_KEY_ALLOW_INF, NULL,

@@ -1,5 +1,6 @@
 /* spall analyze: envelope analysis and fault diagnosis of a measured or simulated record
  * (CSV, WAV, MATLAB .mat or a spall result folder). */
+#include <errno.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -13,6 +14,7 @@
 #include "spall/io.h"
 #include "spall/kinematics.h"
 #include "spall/record.h"
+#include "spall/signal.h"
 
 /* chosen: largest |sample| analysed; squares and sums of 1e7 squares stay far from
  * DBL_MAX (1.8e308), and no physical signal in any unit comes near it */
@@ -69,10 +71,170 @@ static void result_folder_defaults(const char *dir, char *bearing, size_t n, dou
 #define SPEED_HARMONICS 5
 #define SPEED_NOTE 0.005
 
+
+/* --speed-profile FILE: rows "time, rpm" (s, rev/min), comma- or blank-separated; blank
+ * lines and '#' comments skipped, a first line that is not two numbers is a header. Times
+ * strictly increase, speeds lie in (0, 1e6] rpm, at least 2 rows. *t and *rpm are new
+ * arrays (free both). */
+static spall_status read_speed_profile(const char *path, double **t, double **rpm, size_t *n)
+{
+    *t = *rpm = NULL;
+    *n = 0;
+    FILE *f = fopen(path, "rb");
+    if (!f) return SPALL_ERROR(SPALL_EIO, "--speed-profile %s: cannot open: %s", path, strerror(errno));
+    size_t cap = 0, m = 0, line = 0;
+    int seen_data = 0;
+    char buf[512];
+    spall_status st = SPALL_OK;
+    double *tt = NULL, *rr = NULL;
+    while (fgets(buf, sizeof buf, f)) {
+        line++;
+        char *p = buf;
+        char *hash = strchr(p, '#');
+        if (hash) *hash = '\0';
+        p[strcspn(p, "\r\n")] = '\0';
+        while (*p == ' ' || *p == '\t') p++;
+        if (*p == '\0' || *p == '\n' || *p == '\r') continue;
+        char *e1, *e2;
+        double a = strtod(p, &e1);
+        char *q = e1;
+        while (*q == ' ' || *q == '\t' || *q == ',' || *q == ';') q++;
+        double b = e1 != p ? strtod(q, &e2) : 0.0;
+        int ok = e1 != p && e2 != q;
+        if (ok) {
+            while (*e2 == ' ' || *e2 == '\t' || *e2 == '\r' || *e2 == '\n') e2++;
+            ok = *e2 == '\0';
+        }
+        if (!ok) {
+            if (!seen_data && m == 0) {
+                seen_data = 1; /* the header */
+                continue;
+            }
+            st = SPALL_ERROR(SPALL_EPARSE, "--speed-profile %s:%zu: expected two numbers 'time_s, rpm', got '%.60s'",
+                             path, line, p);
+            break;
+        }
+        seen_data = 1;
+        if (!isfinite(a) || !isfinite(b) || !(b > 0.0) || b > 1e6) {
+            st = SPALL_ERROR(SPALL_ERANGE, "--speed-profile %s:%zu: speed %g rpm at t = %g s: valid (0, 1e6] rpm "
+                             "(a finite time)", path, line, b, a);
+            break;
+        }
+        if (m > 0 && !(a > tt[m - 1])) {
+            st = SPALL_ERROR(SPALL_ERANGE, "--speed-profile %s:%zu: time %g s does not follow %g s: times must "
+                             "increase", path, line, a, tt[m - 1]);
+            break;
+        }
+        if (m == cap) {
+            cap = cap ? 2 * cap : 256;
+            double *t2 = realloc(tt, cap * sizeof *t2), *r2 = t2 ? realloc(rr, cap * sizeof *r2) : NULL;
+            if (t2) tt = t2;
+            if (!t2 || !r2) {
+                st = SPALL_ERROR(SPALL_ENOMEM, "--speed-profile %s: out of memory", path);
+                break;
+            }
+            rr = r2;
+        }
+        tt[m] = a;
+        rr[m] = b;
+        m++;
+    }
+    fclose(f);
+    if (!st && m < 2)
+        st = SPALL_ERROR(SPALL_EPARSE, "--speed-profile %s: %zu rows of 'time_s, rpm'; at least 2 needed", path, m);
+    if (st) {
+        free(tt);
+        free(rr);
+        return st;
+    }
+    *t = tt;
+    *rpm = rr;
+    *n = m;
+    return SPALL_OK;
+}
+
+/* The shaft angle at the record's sample times inside a speed profile: the speed linear
+ * between the profile's rows, the angle its exact integral (rev, 0 at the profile's start).
+ * kt, kr hold n entries; *nk receives those filled. */
+static void profile_angles(const double *pt, const double *prpm, size_t np, double t0, double fs, size_t n,
+                           double *kt, double *kr, size_t *nk)
+{
+    size_t m = 0, seg = 0;
+    double rev_at = 0.0; /* angle at pt[seg] */
+    for (size_t i = 0; i < n; i++) {
+        double t = t0 + (double)i / fs;
+        if (t < pt[0] || t > pt[np - 1]) continue;
+        while (seg + 2 < np && t > pt[seg + 1]) {
+            rev_at += 0.5 * (prpm[seg] + prpm[seg + 1]) / 60.0 * (pt[seg + 1] - pt[seg]);
+            seg++;
+        }
+        double h = pt[seg + 1] - pt[seg], u = t - pt[seg];
+        double r0 = prpm[seg] / 60.0, r1 = prpm[seg + 1] / 60.0;
+        kt[m] = t;
+        kr[m] = rev_at + r0 * u + 0.5 * (r1 - r0) / h * u * u;
+        m++;
+    }
+    *nk = m;
+}
+
+/* Copy of a JSON object with every key ending in "_hz" ending in "_order" instead (the
+ * diagnosis of the order domain, whose frequencies are orders). */
+static cJSON *json_hz_to_order(const cJSON *o)
+{
+    char *text = cJSON_PrintUnformatted(o);
+    if (!text) return NULL;
+    size_t len = strlen(text), cnt = 0;
+    for (const char *p = text; (p = strstr(p, "_hz\"")); p += 4) cnt++;
+    char *out = malloc(len + 3 * cnt + 1);
+    if (!out) {
+        free(text);
+        return NULL;
+    }
+    char *w = out;
+    for (const char *p = text; *p;) {
+        if (strncmp(p, "_hz\"", 4) == 0) {
+            memcpy(w, "_order\"", 7);
+            w += 7;
+            p += 4;
+        } else {
+            *w++ = *p++;
+        }
+    }
+    *w = '\0';
+    cJSON *r = cJSON_Parse(out);
+    free(out);
+    free(text);
+    return r;
+}
+
+/* The diagnosis's words in the order domain: "line at 3.58 Hz (kinematic 3.58 Hz)" becomes
+ * "line at order 3.58 (kinematic 3.58)". */
+static void order_words(char *ev, size_t cap)
+{
+    char buf[2048];
+    size_t w = 0;
+    for (const char *p = ev; *p && w + 16 < sizeof buf;) {
+        if (strncmp(p, "line at ", 8) == 0) {
+            memcpy(buf + w, "line at order ", 14);
+            w += 14;
+            p += 8;
+        } else if (strncmp(p, " Hz", 3) == 0) {
+            p += 3;
+        } else {
+            buf[w++] = *p++;
+        }
+    }
+    if (w >= cap) w = cap - 1;
+    memcpy(ev, buf, w);
+    ev[w] = '\0';
+}
+
 int cmd_analyze(int argc, char **argv)
 {
     const char *input = NULL, *channel = NULL, *out = "spall-analysis", *bearing_name = NULL;
     const char *geometry = NULL, *orders = NULL, *catalogue = NULL, *batch = NULL;
+    const char *tach = NULL, *speed_profile = NULL;
+    double ppr_d = NAN;
     char *pass[128]; /* the options a batch passes on to every record */
     int npass = 0;
     double fs = NAN, rpm = NAN, tol_pct = NAN, band_lo = NAN, band_hi = NAN, floor_db = NAN;
@@ -143,6 +305,16 @@ int cmd_analyze(int argc, char **argv)
             batch = v;
         else if (cli_is(a, "--channel"))
             channel = v;
+        else if (cli_is(a, "--tach"))
+            tach = v;
+        else if (cli_is(a, "--speed-profile"))
+            speed_profile = v;
+        else if (cli_is(a, "--ppr")) {
+            if ((st = cli_parse_double("--ppr", v, 1.0, 100000.0, "pulses per revolution", &ppr_d)))
+                return cli_fail("analyze", st);
+            if (ppr_d != floor(ppr_d))
+                return cli_usage_error("analyze", "--ppr %s: a whole number of pulses per revolution, 1 .. 100000", v);
+        }
         else if (cli_is(a, "--out") || cli_is(a, "-o"))
             out = v;
         else
@@ -157,6 +329,16 @@ int cmd_analyze(int argc, char **argv)
         return brc;
     }
     if (!input) return cli_usage_error("analyze", "give the INPUT file (CSV, WAV, .mat) or a spall result folder");
+    if (tach && isnan(ppr_d))
+        return cli_usage_error("analyze", "--tach %s needs --ppr N, the tachometer's pulses per revolution "
+                                          "(a whole number, 1 .. 100000)", tach);
+    if (!tach && !isnan(ppr_d))
+        return cli_usage_error("analyze", "--ppr gives the pulses per revolution of --tach CHANNEL: give --tach too");
+    if (tach && speed_profile)
+        return cli_usage_error("analyze", "--tach and --speed-profile both give the shaft speed: give one");
+    if (rpm_estimate && (tach || speed_profile))
+        return cli_usage_error("analyze", "--rpm estimate searches the spectrum for a constant speed; with %s the "
+                                          "speed comes from it: leave --rpm estimate out", tach ? "--tach" : "--speed-profile");
     char fold_bearing[64] = "";
     double fold_shaft = NAN;
     struct stat sb;
@@ -176,7 +358,14 @@ int cmd_analyze(int argc, char **argv)
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
-    spall_record *rec = NULL;
+    spall_record *rec = NULL, *trec = NULL;
+    double *kt = NULL, *kr = NULL; /* the shaft angle: kr[k] rev at kt[k] s (order tracking) */
+    size_t nk = 0, npulses = 0, profile_rows = 0;
+    double tach_lo = NAN, tach_hi = NAN, track_rpm = NAN;
+    spall_order_result orr;
+    memset(&orr, 0, sizeof orr);
+    spall_analysis *oa = NULL;
+    double *ordx = NULL;
     if ((st = spall_record_read(input, channel, &rec))) return cli_fail("analyze", st);
     int rc = 0;
     spall_outdir *d = NULL;
@@ -197,9 +386,81 @@ int cmd_analyze(int argc, char **argv)
         rc = cli_usage_error("analyze", "%s does not give its sample rate: add --fs HZ", input);
         goto done;
     }
+    if (tach) {
+        if ((st = spall_record_read(input, tach, &trec))) {
+            char msg[1024];
+            snprintf(msg, sizeof msg, "%s", spall_last_error());
+            rc = cli_fail("analyze", SPALL_ERROR(st, "--tach %s: %s", tach, msg));
+            goto done;
+        }
+        if (trec->n != rec->n) {
+            rc = cli_usage_error("analyze", "--tach %s: %zu samples, the channel %s %zu: the tachometer must be a "
+                                 "channel of the same record", trec->channel, trec->n, rec->channel, rec->n);
+            goto done;
+        }
+        size_t cap = rec->n / 2 + 1;
+        kt = malloc(cap * sizeof *kt);
+        kr = malloc(cap * sizeof *kr);
+        if (!kt || !kr) {
+            rc = cli_fail("analyze", SPALL_ERROR(SPALL_ENOMEM, "out of memory"));
+            goto done;
+        }
+        if ((st = spall_tach_pulses(trec->x, trec->n, fs, rec->t0, kt, cap, &npulses, &tach_lo, &tach_hi))) {
+            rc = cli_fail("analyze", st);
+            goto done;
+        }
+        if (npulses < 2) {
+            rc = cli_usage_error("analyze", "--tach %s: %zu pulse%s in %s (a pulse: a rise from below %g to above "
+                                 "%g, the middle of the channel's range -+ %g %% of it); order tracking needs at "
+                                 "least 2 (valid: --tach names a pulse-train channel, --ppr its pulses per revolution)",
+                                 trec->channel, npulses, npulses == 1 ? "" : "s", input, tach_lo, tach_hi,
+                                 100 * SPALL_TACH_HYSTERESIS);
+            goto done;
+        }
+        for (size_t k = 0; k < npulses; k++) kr[k] = (double)k / ppr_d;
+        nk = npulses;
+    } else if (speed_profile) {
+        double *pt = NULL, *prpm = NULL;
+        if ((st = read_speed_profile(speed_profile, &pt, &prpm, &profile_rows))) {
+            rc = cli_fail("analyze", st);
+            goto done;
+        }
+        kt = malloc(rec->n * sizeof *kt);
+        kr = malloc(rec->n * sizeof *kr);
+        if (!kt || !kr) {
+            free(pt);
+            free(prpm);
+            rc = cli_fail("analyze", SPALL_ERROR(SPALL_ENOMEM, "out of memory"));
+            goto done;
+        }
+        profile_angles(pt, prpm, profile_rows, rec->t0, fs, rec->n, kt, kr, &nk);
+        double p0 = pt[0], p1 = pt[profile_rows - 1];
+        free(pt);
+        free(prpm);
+        if (nk < 2) {
+            rc = cli_usage_error("analyze", "--speed-profile %s covers %g .. %g s and the record %g .. %g s: %zu "
+                                 "samples in both (at least 2 needed; the profile's times are those of the record)",
+                                 speed_profile, p0, p1, rec->t0, rec->t0 + (double)(rec->n - 1) / fs, nk);
+            goto done;
+        }
+    }
+    if (nk >= 2) track_rpm = 60.0 * (kr[nk - 1] - kr[0]) / (kt[nk - 1] - kt[0]);
     double file_rpm = rec->rpm > 0 ? rec->rpm : (fold_shaft > 0 ? fold_shaft * 60.0 : NAN);
     const char *rpm_source = "--rpm";
-    if (!isnan(rpm) && !isnan(file_rpm) && fabs(rpm - file_rpm) > RPM_AGREE * file_rpm)
+    if (!isnan(track_rpm)) {
+        /* the measured speed beats a stored nominal one: the time-domain analysis runs at its mean */
+        const char *what = tach ? "the tachometer's" : "the speed profile's";
+        double other = !isnan(rpm) ? rpm : file_rpm;
+        if (!isnan(other) && fabs(track_rpm - other) > RPM_AGREE * other && !quiet)
+            fprintf(stderr, "spall analyze: note: %s mean speed %.2f rpm differs from %s %g rpm by %+.2f %%; the "
+                    "time-domain analysis uses %s\n", what, track_rpm, !isnan(rpm) ? "the --rpm" : "the stored",
+                    other, 100.0 * (track_rpm - other) / other, !isnan(rpm) ? "--rpm" : "the mean speed");
+        if (isnan(rpm)) {
+            rpm = track_rpm;
+            rpm_source = tach ? "tach mean" : "speed profile mean";
+        }
+    }
+    if (!isnan(rpm) && !isnan(file_rpm) && strcmp(rpm_source, "--rpm") == 0 && fabs(rpm - file_rpm) > RPM_AGREE * file_rpm)
         fprintf(stderr,
                 "spall analyze: warning: --rpm %g differs from the speed stored in %s (%g rpm) by %+.2f %%; "
                 "using --rpm as given\n",
@@ -375,6 +636,96 @@ int cmd_analyze(int argc, char **argv)
     if (!st && F.fatal) st = SPALL_ERROR(F.fatal, "%s", F.fatal_msg);
     if (!st) st = check_stop();
     if (st) goto fail;
+    if (nk >= 2) {
+        /* computed order tracking, then the same analysis with the orders as frequencies */
+        spall_order_options oopt;
+        spall_order_options_init(&oopt);
+        st = spall_order_resample(rec->x, rec->n, fs, rec->t0, kt, kr, nk, &oopt, &orr);
+        spall_freqs fo;
+        if (!st) {
+            if (use_orders)
+                spall_orders_freqs(&ord, 1.0, &fo);
+            else
+                st = spall_kinematics(&b, 1.0, 0.0, b.alpha, &fo);
+        }
+        spall_diag_options dor = dopt;
+        if (dor.band == SPALL_BAND_FIXED) dor.band = SPALL_BAND_KURTOGRAM; /* --band is in Hz */
+        if (!st) st = spall_analysis_run(orr.x, orr.n, (double)orr.samples_per_rev, &fo, &dor, &oa);
+        if (st && spall_status_is_input_error(st)) {
+            char msg[1024];
+            snprintf(msg, sizeof msg, "%s", spall_last_error());
+            st = SPALL_ERROR(st, "%s, channel %s, order tracking (%s): %s", input, rec->channel,
+                             tach ? "--tach" : "--speed-profile", msg);
+        }
+        if (!st && !(ordx = malloc(oa->nbins * sizeof *ordx))) st = SPALL_ERROR(SPALL_ENOMEM, "out of memory");
+        if (st) goto fail;
+        for (size_t i = 0; i < oa->nbins; i++) ordx[i] = (double)i * oa->df;
+        char u2[40];
+        snprintf(u2, sizeof u2, "(%s)^2", unit);
+        spall_column ocols[2] = {{"order", ""}, {"ses", u2}};
+        const double *odata[2] = {ordx, oa->ses};
+        if ((st = spall_table_write(d, "order_envelope_spectrum", SPALL_OUT_CSV, 2, ocols, oa->nbins, odata)))
+            goto fail;
+        if (!no_plots)
+            cli_order_figure(&F, rec->channel, unit, &fo, ordx, oa->ses, oa->nbins, orr.samples_per_rev, oa->band_lo,
+                             oa->band_hi);
+        if (F.fatal) st = SPALL_ERROR(F.fatal, "%s", F.fatal_msg);
+        if (!st) st = check_stop();
+        if (st) goto fail;
+        cJSON *ot = cJSON_AddObjectToObject(aj, "order_tracking");
+        cJSON_AddStringToObject(ot, "speed_from", tach ? "tach" : "speed_profile");
+        if (tach) {
+            cJSON_AddStringToObject(ot, "tach_channel", trec->channel);
+            cJSON_AddNumberToObject(ot, "ppr", ppr_d);
+            cJSON_AddNumberToObject(ot, "pulses", (double)npulses);
+            cli_json_num(ot, "tach_level_low", tach_lo);
+            cli_json_num(ot, "tach_level_high", tach_hi);
+        } else {
+            cJSON_AddStringToObject(ot, "speed_profile", speed_profile);
+            cJSON_AddNumberToObject(ot, "profile_rows", (double)profile_rows);
+        }
+        cli_json_num(ot, "speed_min_rpm", 60.0 * orr.f_min);
+        cli_json_num(ot, "speed_max_rpm", 60.0 * orr.f_max);
+        cli_json_num(ot, "speed_mean_rpm", 60.0 * orr.f_mean);
+        cJSON_AddNumberToObject(ot, "samples_per_rev", orr.samples_per_rev);
+        cJSON_AddNumberToObject(ot, "samples", (double)orr.n);
+        cli_json_num(ot, "revolutions", orr.revolutions);
+        cli_json_num(ot, "first_rev", orr.rev0);
+        cJSON *aa = cJSON_AddObjectToObject(ot, "antialias");
+        cJSON_AddBoolToObject(aa, "applied", orr.filter_order > 0);
+        cJSON_AddStringToObject(aa, "filter", "zero-phase Butterworth low-pass applied in the FFT domain before "
+                                              "resampling, |H(f)|^2 = 1 / (1 + (f / fc)^(2 N))");
+        cJSON_AddNumberToObject(aa, "order", oopt.filter_order);
+        cli_json_num(aa, "cutoff_hz", orr.cutoff_hz);
+        cli_json_num(aa, "cutoff_order_at_min_speed", orr.cutoff_order);
+        cJSON_AddStringToObject(aa, "rule", "fc = 0.8 S f_min / 2: 80 % of the Nyquist frequency of the angular "
+                                            "sampling (S samples per revolution) at the lowest shaft speed f_min; "
+                                            "S = the smallest even number >= fs / f_min");
+        cJSON_AddStringToObject(ot, "angle_interpolation", "monotone cubic (Fritsch-Carlson, as pchip) of time "
+                                                           "against shaft angle through the angle points");
+        cJSON_AddStringToObject(ot, "signal_interpolation", "cubic convolution (Keys 1981, a = -1/2) of the "
+                                                            "low-passed record");
+        cJSON *foj = cJSON_AddObjectToObject(ot, "fault_orders");
+        cli_json_num(foj, "ftf", fo.ftf);
+        cli_json_num(foj, "bpfo", fo.bpfo);
+        cli_json_num(foj, "bpfi", fo.bpfi);
+        cli_json_num(foj, "bsf", fo.bsf);
+        cli_json_num(foj, "bsf2", fo.bsf2);
+        cJSON *ob = cJSON_AddObjectToObject(ot, "demodulation_band");
+        cJSON_AddStringToObject(ob, "chosen_by", oa->band_mode == SPALL_BAND_KURTOGRAM ? "kurtogram" : "full");
+        cli_json_num(ob, "low_order", oa->band_lo);
+        cli_json_num(ob, "high_order", oa->band_hi);
+        cli_json_num(ot, "highpass_order", oa->highpass);
+        cJSON_AddStringToObject(ot, "primary_method", spall_method_name(oa->primary));
+        order_words(oa->diag.evidence, sizeof oa->diag.evidence);
+        cJSON *dj = cli_diagnosis_json(&oa->diag, 1), *dj2 = dj ? json_hz_to_order(dj) : NULL;
+        cJSON_Delete(dj);
+        if (!dj2) {
+            st = SPALL_ERROR(SPALL_ENOMEM, "out of memory");
+            goto fail;
+        }
+        cJSON_AddItemToObject(ot, "diagnosis", dj2);
+    }
     root = cJSON_CreateObject();
     cJSON_AddStringToObject(root, "spall_result", "analyze");
     cJSON_AddStringToObject(root, "spall_version", SPALL_VERSION_STRING);
@@ -434,6 +785,9 @@ int cmd_analyze(int argc, char **argv)
         printf("spall analyze: %s, channel %s, %zu samples at %g Hz, %g rpm, bearing %s -> %s\n", input,
                rec->channel, rec->n, fs, rpm, b.name, out);
         printf("  verdict: %s\n", dg.evidence);
+        if (oa)
+            printf("  verdict (order domain, %.0f-%.0f rpm, %d samples per revolution): %s\n", 60.0 * orr.f_min,
+                   60.0 * orr.f_max, orr.samples_per_rev, oa->diag.evidence);
     }
     goto done;
 fail:
@@ -443,5 +797,11 @@ fail:
 done:
     cJSON_Delete(root);
     spall_record_free(rec);
+    spall_record_free(trec);
+    spall_order_result_free(&orr);
+    spall_analysis_free(oa);
+    free(ordx);
+    free(kt);
+    free(kr);
     return rc;
 }

@@ -193,6 +193,25 @@ static void analysis_figures(cli_figs *F, const char *dir, const cJSON *s)
     spall_record_free(ea);
     spall_record_free(kl);
     spall_record_free(kk);
+    const cJSON *ot = cJSON_GetObjectItemCaseSensitive(an, "order_tracking");
+    if (ot) {
+        const cJSON *fo = cJSON_GetObjectItemCaseSensitive(ot, "fault_orders");
+        const cJSON *ob = cJSON_GetObjectItemCaseSensitive(ot, "demodulation_band");
+        spall_freqs o;
+        memset(&o, 0, sizeof o);
+        o.shaft = 1.0;
+        o.ftf = num(fo, "ftf");
+        o.bpfo = num(fo, "bpfo");
+        o.bpfi = num(fo, "bpfi");
+        o.bsf = num(fo, "bsf");
+        o.bsf2 = num(fo, "bsf2");
+        spall_record *oo = column(dir, "order_envelope_spectrum", "order"), *os = column(dir, "order_envelope_spectrum", "ses");
+        if (oo && os && oo->n == os->n)
+            cli_order_figure(F, ch ? ch : "?", unit ? unit : "1", &o, oo->x, os->x, oo->n,
+                             (int)num(ot, "samples_per_rev"), num(ob, "low_order"), num(ob, "high_order"));
+        spall_record_free(oo);
+        spall_record_free(os);
+    }
 }
 
 int cmd_plot(int argc, char **argv)

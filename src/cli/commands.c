@@ -99,7 +99,8 @@ const cli_command cli_commands[] = {
      cmd_simulate},
     {"analyze", "envelope analysis and fault diagnosis of a record",
      "usage: spall analyze INPUT --bearing NAME [--catalogue FILE] [--rpm N|estimate] [--fs HZ]\n"
-     "                     [--channel VAR] [--out DIR] [--band LO:HI] [--tolerance PCT]\n"
+     "                     [--channel VAR] [--tach CHANNEL --ppr N | --speed-profile FILE]\n"
+     "                     [--out DIR] [--band LO:HI] [--tolerance PCT]\n"
      "                     [--no-prewhiten] [--force]\n"
      "                     [--method kurtogram,cpw,benchmark|all] [--floor DB]\n"
      "                     [--no-plots] [--no-js] [--json] [--quiet]\n"
@@ -120,7 +121,9 @@ const cli_command cli_commands[] = {
      "speed (CWRU X<nnn>RPM) when it has one; --fs to the file's rate; either given against\n"
      "the file's own (--rpm > 1 % off, --fs off a WAV/CSV/.mat rate) warns on stderr. The\n"
      "shaft speed estimated from the spectrum (harmonic sum within +-3 %) is in summary.json\n"
-     "(analysis.shaft_speed_estimate_rpm); --rpm estimate uses it.\n\n"
+     "(analysis.shaft_speed_estimate_rpm); --rpm estimate uses it.\n"
+     "--tach CHANNEL --ppr N (pulses per revolution) or --speed-profile FILE (time_s,rpm\n"
+     "rows): computed order tracking, order-domain envelope spectrum and diagnosis too.\n\n"
      "Procedure: the three methods of Smith & Randall's CWRU benchmark (MSSP 64-65, 2015),\n"
      "each a squared-envelope spectrum above a high-pass at 5 x the largest fault frequency:\n"
      "'kurtogram' (band of Antoni's fast kurtogram, or --band), 'cpw' (cepstral pre-whitening,\n"
@@ -143,7 +146,7 @@ const cli_command cli_commands[] = {
      "modulation_depth, clear_in, weak_in, periodic, ...}]}}) into DIR (default spall-analysis).\n"
      "report.html's spectra and kurtogram are interactive; --no-js writes it with the static\n"
      "figures only (no script).\n",
-     "--batch= --bearing= --geometry= --orders= --catalogue= --rpm= --fs= --channel= --out|-o= --band= --tolerance= --method= --floor= --no-prewhiten --force --no-plots --no-js --json --quiet|-q",
+     "--batch= --bearing= --geometry= --orders= --catalogue= --rpm= --fs= --channel= --tach= --ppr= --speed-profile= --out|-o= --band= --tolerance= --method= --floor= --no-prewhiten --force --no-plots --no-js --json --quiet|-q",
      cmd_analyze},
     {"plot", "re-render the figures and report.html of a result folder",
      "usage: spall plot DIR [--formats png,svg,pdf|all] [--no-js]\n\n"

@@ -493,6 +493,29 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
     }
 }
 
+void cli_order_figure(cli_figs *F, const char *channel, const char *unit, const spall_freqs *orders,
+                      const double *ord, const double *ses, size_t nses, int samples_per_rev, double band_lo,
+                      double band_hi)
+{
+    if (!ord || !ses || nses < 2) return;
+    spall_figure fig;
+    spall_plot_mark marks[256];
+    size_t nm = 0;
+    double omax = fmin(0.5 * samples_per_rev, 4.0 * fmax(orders->bpfi, fmax(orders->bpfo, orders->bsf2)));
+    char yl[96], title[200];
+    static const char *xl = "order (multiples of the shaft speed)";
+    snprintf(yl, sizeof yl, "squared envelope (%s)^2", unit);
+    snprintf(title, sizeof title, "Order-domain SES of %s, band %.0f-%.0f orders", channel, band_lo, band_hi);
+    cli_fig_begin(F, &fig, "order_envelope_spectrum", title, xl, yl);
+    fig.xmin = 0;
+    fig.xmax = omax;
+    spall_plot_marks_bearing(orders, SPALL_MARK_ALL, 3, omax, marks, 256, &nm);
+    cli_fig_end(F, "order_envelope_spectrum", spall_plot_spectrum(&fig, ord, ses, nses, marks, nm),
+                "Squared-envelope spectrum of the record resampled to constant angle steps (computed order "
+                "tracking), against order, with the fault orders marked");
+    spectrum_plot(F, "order_envelope_spectrum", xl, yl, ord, ses, nses, orders, omax);
+}
+
 void cli_run_figures(cli_figs *F, const cli_run_data *d)
 {
     spall_figure fig;
@@ -747,6 +770,17 @@ spall_status cli_report_from_summary(const char *dir, const cJSON *s, cli_figs *
         spall_report_kvf(r, "demodulation band", "%.6g - %.6g Hz (%s)", jnum(band, "low_hz"), jnum(band, "high_hz"),
                          jstro(band, "chosen_by", "?"));
         report_diagnosis_json(r, jget(an, "diagnosis"), jget(an, "methods"));
+        const cJSON *ot = jget(an, "order_tracking");
+        if (ot) {
+            const cJSON *aa = jget(ot, "antialias");
+            spall_report_kvf(r, "order tracking", "from %s: %.6g - %.6g rpm, %.0f samples per revolution over %.6g "
+                             "revolutions; anti-alias low-pass at %.6g Hz (Butterworth order %.0f, zero phase)",
+                             jstro(ot, "speed_from", "?"), jnum(ot, "speed_min_rpm"), jnum(ot, "speed_max_rpm"),
+                             jnum(ot, "samples_per_rev"), jnum(ot, "revolutions"), jnum(aa, "cutoff_hz"),
+                             jnum(aa, "order"));
+            spall_report_note(r, SPALL_NOTE_VERDICT,
+                              jstro(jget(ot, "diagnosis"), "evidence", "?"));
+        }
     } else {
         spall_report_paragraph(r, jstr(an, "error") ? jstr(an, "error")
                                                     : "No envelope analysis (too few steady-state samples).");

@@ -73,6 +73,12 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
                           double band_hi, const double *const *rows, const size_t *nbands,
                           const double *levels, size_t nrows, const spall_plot_band *used);
 
+/* The order-domain squared-envelope spectrum ses[0..nses-1] at orders ord[] (figure
+ * order_envelope_spectrum), the fault orders (frequencies at a shaft rate of 1) marked. */
+void cli_order_figure(cli_figs *F, const char *channel, const char *unit, const spall_freqs *orders,
+                      const double *ord, const double *ses, size_t nses, int samples_per_rev, double band_lo,
+                      double band_hi);
+
 /* Write DIR/report.html from a result's summary JSON (case, bearing frequencies, diagnosis,
  * motion, counters, input) and the figures drawn; releases the figures' plot data. */
 spall_status cli_report_from_summary(const char *dir, const cJSON *summary, cli_figs *F);

@@ -46,6 +46,8 @@ enum {
     O_FY,
     O_NL,
     O_FSH,
+    O_ANG,
+    O_TACH,
     O_N
 };
 
@@ -351,6 +353,11 @@ static int outputs(spall_model *mm, double t, const double *y, double *out)
     double r1, r2;
     tau_rates(m, t, &r1, &r2);
     out[O_FSH] = m->p.omega_i * r1 / (2.0 * M_PI);
+    /* the shaft angle omega_i tau(t), in revolutions, and a once-per-revolution tachometer:
+     * 1 over the first quarter of each revolution (chosen duty), else 0 */
+    double rev = m->p.omega_i * tau / (2.0 * M_PI);
+    out[O_ANG] = rev;
+    out[O_TACH] = rev - floor(rev) < SPALL_HOUSING_TACH_DUTY ? 1.0 : 0.0;
     if (m->p.element_forces)
         for (int j = 0; j < m->p.z; j++)
             out[O_N + j] = m->Q[j];
@@ -637,6 +644,9 @@ spall_status spall_housing_create(const spall_housing_params *p, const spall_bea
     spall_model_set_output(&m->out[O_FY], "Fy", "N", "total bearing contact force on the shaft, y");
     spall_model_set_output(&m->out[O_NL], "n_loaded", "1", "number of loaded elements");
     spall_model_set_output(&m->out[O_FSH], "f_shaft", "Hz", "instantaneous shaft speed");
+    spall_model_set_output(&m->out[O_ANG], "shaft_angle", "rev", "shaft angle omega_i tau(t) / (2 pi)");
+    spall_model_set_output(&m->out[O_TACH], "tach", "1",
+                           "once-per-revolution tachometer: 1 over the first quarter of each revolution");
     for (int j = 0; p->element_forces && j < p->z; j++) {
         char nm[16];
         snprintf(nm, sizeof nm, "Q%d", j + 1);
