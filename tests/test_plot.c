@@ -536,6 +536,94 @@ static void test_mark_labels(void)
     free(svg);
 }
 
+/* Fault bands (spall_plot_fault_bands): seed S0's frequencies, 3 harmonics, tol 2 %, below
+ * 2500 Hz. Expected, counted by hand from the rule: FTF 79.745 x 1..3 (3 bands), BPFO
+ * 717.702 x 1..3 (3), BPFI 1082.298 x 1..2 with -+200 Hz sidebands (2 x 3 = 6), BSF 473.44 x
+ * 1..3 with -+FTF sidebands on 2xBSF (1 + 3 + 1 = 5): 17. Edges k F (1 -+ tol) and
+ * c -+ tol s. The drawn SVG holds one translucent polygon per band in the window, each as
+ * wide as its band (pixel widths in the ratio of the Hz widths, centres on a line). */
+static void test_fault_bands(void)
+{
+    spall_freqs fr = s0_freqs();
+    spall_plot_fault_band b[64];
+    size_t nb = 0;
+    const double tol = 0.02;
+    CHECK_INT("fault bands: status", SPALL_OK, spall_plot_fault_bands(&fr, SPALL_MARK_ALL, 3, tol, 2500.0, b, 64, &nb));
+    CHECK_INT("fault bands: 3 FTF + 3 BPFO + 6 BPFI (with -+shaft) + 5 BSF (-+FTF on 2xBSF) below 2500 Hz", 17,
+              (long)nb);
+    int sorted = 1, found_bpfo2 = 0, found_sb = 0, found_bsf2sb = 0, shaft = 0;
+    for (size_t i = 0; i < nb; i++) {
+        if (i && b[i].centre < b[i - 1].centre) sorted = 0;
+        if (b[i].family == 0) shaft = 1;
+        if (b[i].family == 2 && b[i].harmonic == 2) {
+            found_bpfo2 = 1;
+            CHECK_CLOSE("2xBPFO band low edge = 2 BPFO (1 - tol)", 2 * 717.702 * (1 - tol), b[i].lo, 1e-12);
+            CHECK_CLOSE("2xBPFO band high edge = 2 BPFO (1 + tol)", 2 * 717.702 * (1 + tol), b[i].hi, 1e-12);
+        }
+        if (b[i].family == 3 && b[i].harmonic == 1 && b[i].sideband == 1) {
+            found_sb = 1;
+            CHECK_CLOSE("BPFI + shaft sideband: centre", 1082.298 + 200.0, b[i].centre, 1e-12);
+            CHECK_CLOSE("BPFI + shaft sideband: low edge c - tol f_shaft", 1282.298 - 4.0, b[i].lo, 1e-12);
+            CHECK_CLOSE("BPFI + shaft sideband: high edge c + tol f_shaft", 1282.298 + 4.0, b[i].hi, 1e-12);
+        }
+        if (b[i].family == 4 && b[i].harmonic == 2 && b[i].sideband == -1) {
+            found_bsf2sb = 1;
+            CHECK_CLOSE("2xBSF - FTF sideband: low edge", 946.88 - 79.745 - tol * 79.745, b[i].lo, 1e-12);
+        }
+    }
+    CHECK_TRUE("fault bands sorted by centre", sorted, NULL);
+    CHECK_TRUE("the 2xBPFO, BPFI+shaft and 2xBSF-FTF bands are there", found_bpfo2 && found_sb && found_bsf2sb, NULL);
+    CHECK_TRUE("no band for the shaft family", !shaft, NULL);
+    size_t nsmall = 99;
+    CHECK_INT("fault bands: cap too small refused", SPALL_ERANGE,
+              spall_plot_fault_bands(&fr, SPALL_MARK_ALL, 3, tol, 2500.0, b, 4, &nsmall));
+    CHECK_INT("fault bands: tolerance 0 refused", SPALL_ERANGE,
+              spall_plot_fault_bands(&fr, SPALL_MARK_ALL, 3, 0.0, 2500.0, b, 64, &nsmall));
+
+    enum { N = 2501 };
+    static double f[N], a[N];
+    for (int i = 0; i < N; i++) {
+        f[i] = (double)i;
+        a[i] = 1.0 + 0.2 * sin(0.11 * i);
+    }
+    spall_plot_mark m[64];
+    size_t nm = 0;
+    spall_plot_marks_bearing(&fr, SPALL_MARK_ALL, 3, 2500.0, m, 64, &nm);
+    spall_figure fig;
+    base_fig(&fig, "spectrum_fault_bands", 1000, 650);
+    fig.title = "Fault bands, seed S0";
+    fig.xlabel = "frequency f (Hz)";
+    fig.xmin = 0.0;
+    fig.xmax = 2500.0;
+    char *svg = check_all(&fig, spall_plot_spectrum_bands(&fig, f, a, N, m, nm, b, nb), "fault bands figure: status");
+    if (!svg) return;
+    /* the translucent polygons, in drawing order (= the bands' order) */
+    double x0[64], x1[64];
+    size_t np = 0;
+    for (const char *q = svg; (q = strstr(q, "fill-opacity=\"0.18")) && np < 64; q++) {
+        const char *pts = strstr(q, "points=\"");
+        double xa, ya, xb, yb;
+        if (pts && sscanf(pts, "points=\"%lf,%lf %lf,%lf", &xa, &ya, &xb, &yb) == 4) {
+            x0[np] = xa;
+            x1[np] = xb;
+            np++;
+        }
+    }
+    CHECK_INT("SVG: one translucent polygon per fault band", (long)nb, (long)np);
+    if (np == nb && nb >= 2) {
+        /* pixels per Hz from the first and last band centres; every band's pixel width is
+         * its Hz width times that (2 decimals in the SVG: 0.02 px) */
+        double s = (0.5 * (x0[nb - 1] + x1[nb - 1]) - 0.5 * (x0[0] + x1[0])) / (b[nb - 1].centre - b[0].centre);
+        double worst = 0;
+        for (size_t i = 0; i < nb; i++) {
+            double e = fabs((x1[i] - x0[i]) - s * (b[i].hi - b[i].lo));
+            if (e > worst) worst = e;
+        }
+        CHECK_CLOSE_ABS("SVG: band widths = (hi - lo) x pixels per Hz, largest error (px)", 0.0, worst, 0.03);
+    }
+    free(svg);
+}
+
 /* The amplitude axis of a spectrum follows the plotted window: a peak of 0.27 outside it
  * (the CWRU 130 case: the axis ran to 0.27 for a visible maximum of 0.020) does not count. */
 static void test_visible_max(void)
@@ -571,6 +659,7 @@ int main(void)
     if (!freopen(errpath, "w", stderr)) printf("note: stderr not captured\n");
     test_marks();
     test_mark_labels();
+    test_fault_bands();
     test_spectrum(0);
     test_spectrum(1);
     test_lines();

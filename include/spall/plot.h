@@ -60,6 +60,26 @@ typedef struct spall_plot_mark {
 #define SPALL_MARK_BSF 0x10u /* BSF harmonics; its 2nd harmonic is labelled "2xBSF" */
 #define SPALL_MARK_ALL 0x1Fu
 
+/* A shaded fault band of a spectrum (as MATLAB's faultBands draws them): the tolerance
+ * window of a fault frequency's harmonic, or of one of its sidebands, in which the diagnosis
+ * searches its line. */
+typedef struct spall_plot_fault_band {
+    double lo, hi;  /* band edges, Hz                                              */
+    double centre;  /* k F, or k F -+ s for the lower / upper sideband, Hz          */
+    int family;     /* SPALL_MARK_* bit number of F (the colour)                   */
+    int harmonic;   /* k                                                          */
+    int sideband;   /* 0: the harmonic; -1, +1: its lower, upper sideband          */
+} spall_plot_fault_band;
+
+/* Fault bands for the families FTF, BPFO, BPFI and BSF among `families` (the shaft has
+ * none), harmonics k = 1..nharm whose centre lies in (0, fmax]: [k F (1 - tol), k F (1 + tol)]
+ * (the diagnosis's window of the harmonic, spall_diag_options.tol), and the sidebands the
+ * diagnosis searches, k BPFI -+ f_shaft and, for even k, k BSF -+ FTF (k BSF = (k/2) x 2xBSF),
+ * each [c - tol s, c + tol s] for spacing s. Sorted by centre; at most cap, *n_out the count. */
+SPALL_API spall_status spall_plot_fault_bands(const spall_freqs *fr, unsigned families, int nharm,
+                                              double tol, double fmax, spall_plot_fault_band *out,
+                                              size_t cap, size_t *n_out);
+
 /* Set every field of a figure to its default (path_base NULL: the caller must set it). */
 SPALL_API void spall_figure_init(spall_figure *fig);
 
@@ -96,6 +116,14 @@ SPALL_API spall_status spall_plot_orbit(const spall_figure *fig, const double *x
 SPALL_API spall_status spall_plot_spectrum(const spall_figure *fig, const double *freq,
                                            const double *amp, size_t n,
                                            const spall_plot_mark *marks, size_t nmarks);
+
+/* spall_plot_spectrum with the fault bands (bands may be NULL when nbands = 0) shaded under
+ * the spectrum in their family's colour, translucent, clipped to the x range. */
+SPALL_API spall_status spall_plot_spectrum_bands(const spall_figure *fig, const double *freq,
+                                                 const double *amp, size_t n,
+                                                 const spall_plot_mark *marks, size_t nmarks,
+                                                 const spall_plot_fault_band *bands,
+                                                 size_t nbands);
 
 /* Poincare map: n points (x[i], y[i]) as a scatter of small dots. */
 SPALL_API spall_status spall_plot_poincare(const spall_figure *fig, const double *x,

@@ -668,7 +668,7 @@ int cmd_analyze(int argc, char **argv)
             goto fail;
         if (!no_plots)
             cli_order_figure(&F, rec->channel, unit, &fo, ordx, oa->ses, oa->nbins, orr.samples_per_rev, oa->band_lo,
-                             oa->band_hi);
+                             oa->band_hi, dor.tol);
         if (F.fatal) st = SPALL_ERROR(F.fatal, "%s", F.fatal_msg);
         if (!st) st = check_stop();
         if (st) goto fail;

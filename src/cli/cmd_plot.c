@@ -182,11 +182,13 @@ static void analysis_figures(cli_figs *F, const char *dir, const cJSON *s)
             }
         }
     if (!(used.hp > 0.0)) used.hp = 0.0;
+    double tol = num(an, "tolerance");
+    if (!(tol > 0.0 && tol < 0.2)) tol = 0.02; /* the diagnosis default */
     cli_analysis_figures(F, ch ? ch : "?", unit ? unit : "1", &f, num(an, "sample_rate_hz"),
                          okspec ? sf->x : NULL, okspec ? sa->x : NULL, okspec ? sf->n : 0,
                          okenv ? ef->x : NULL, okenv ? ea->x : NULL, okenv ? ef->n : 0,
                          num(band, "low_hz"), num(band, "high_hz"), nr ? rows : NULL, nb, lev, nr,
-                         &used);
+                         &used, tol);
     spall_record_free(sf);
     spall_record_free(sa);
     spall_record_free(ef);
@@ -208,7 +210,7 @@ static void analysis_figures(cli_figs *F, const char *dir, const cJSON *s)
         spall_record *oo = column(dir, "order_envelope_spectrum", "order"), *os = column(dir, "order_envelope_spectrum", "ses");
         if (oo && os && oo->n == os->n)
             cli_order_figure(F, ch ? ch : "?", unit ? unit : "1", &o, oo->x, os->x, oo->n,
-                             (int)num(ot, "samples_per_rev"), num(ob, "low_order"), num(ob, "high_order"));
+                             (int)num(ot, "samples_per_rev"), num(ob, "low_order"), num(ob, "high_order"), tol);
         spall_record_free(oo);
         spall_record_free(os);
     }

@@ -356,6 +356,7 @@ spall_status cli_analysis(const double *x, size_t n, double fs, const char *chan
     cli_json_num(band, "bandwidth_hz", a->band_bw);
     cli_json_num(band, "kurtogram_level", a->band_level);
     cli_json_num(band, "kurtosis", a->band_kurtosis);
+    cli_json_num(o, "tolerance", dopt->tol);
     cJSON_AddBoolToObject(o, "prewhitened", a->prewhitened);
     cli_json_num(o, "highpass_hz", a->highpass);
     cli_json_num(o, "instrument_floor_rms", a->floor_rms);
@@ -396,7 +397,7 @@ spall_status cli_analysis(const double *x, size_t n, double fs, const char *chan
         }
         cli_analysis_figures(F, channel, unit, f, fs, freq, amp, nb, sesf, a->ses, a->nbins,
                              a->band_lo, a->band_hi, rows, km->nbands, km->level,
-                             rows ? (size_t)km->nrows : 0, &used);
+                             rows ? (size_t)km->nrows : 0, &used, dopt->tol);
         free((void *)rows);
     }
     *json_out = o;
@@ -416,10 +417,8 @@ done:
  * (spall_diag_options.tol); opens on 0..fshow like the static figure. */
 static void spectrum_plot(cli_figs *F, const char *name, const char *xl, const char *yl,
                           const double *freq, const double *amp, size_t nb, const spall_freqs *f,
-                          double fshow)
+                          double fshow, double tol)
 {
-    spall_diag_options dopt;
-    spall_diag_options_init(&dopt);
     spall_report_plot p;
     memset(&p, 0, sizeof p);
     p.kind = SPALL_REPORT_LINES;
@@ -432,7 +431,7 @@ static void spectrum_plot(cli_figs *F, const char *name, const char *xl, const c
     p.y = ys;
     p.logy = 1;
     p.freqs = f;
-    p.tol = dopt.tol;
+    p.tol = tol;
     p.view_x0 = 0.0;
     p.view_x1 = fshow;
     cli_fig_plot(F, name, &p);
@@ -442,11 +441,12 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
                           double fs, const double *freq, const double *amp, size_t nb,
                           const double *sesf, const double *ses, size_t nses, double band_lo,
                           double band_hi, const double *const *rows, const size_t *nbands,
-                          const double *levels, size_t nrows, const spall_plot_band *used)
+                          const double *levels, size_t nrows, const spall_plot_band *used, double tol)
 {
     spall_figure fig;
     spall_plot_mark marks[256];
-    size_t nm = 0;
+    spall_plot_fault_band bands[256];
+    size_t nm = 0, nbd = 0;
     double fmx = fmin(fs / 2, 6.0 * fmax(f->bpfi, fmax(f->bpfo, f->bsf2)));
     char yl[96], title[200];
     if (freq && amp && nb > 1) {
@@ -458,7 +458,7 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
         spall_plot_marks_bearing(f, SPALL_MARK_ALL, 3, fmx, marks, 256, &nm);
         cli_fig_end(F, "spectrum", spall_plot_spectrum(&fig, freq, amp, nb, marks, nm),
                     "Amplitude spectrum of the record, with the bearing's characteristic frequencies and harmonics");
-        spectrum_plot(F, "spectrum", "frequency f (Hz)", yl, freq, amp, nb, f, fmx);
+        spectrum_plot(F, "spectrum", "frequency f (Hz)", yl, freq, amp, nb, f, fmx, tol);
     }
     if (sesf && ses && nses > 1) {
         double emax = fmin(fs / 2, 4.0 * fmax(f->bpfi, fmax(f->bpfo, f->bsf2)));
@@ -470,9 +470,13 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
         fig.xmax = emax;
         nm = 0;
         spall_plot_marks_bearing(f, SPALL_MARK_ALL, 3, emax, marks, 256, &nm);
-        cli_fig_end(F, "envelope_spectrum", spall_plot_spectrum(&fig, sesf, ses, nses, marks, nm),
-                    "Squared-envelope spectrum in the demodulation band, with the fault frequencies marked");
-        spectrum_plot(F, "envelope_spectrum", "frequency f (Hz)", yl, sesf, ses, nses, f, emax);
+        if (spall_plot_fault_bands(f, SPALL_MARK_ALL, 3, tol, emax, bands, 256, &nbd)) nbd = 0;
+        char cap[200];
+        snprintf(cap, sizeof cap, "Squared-envelope spectrum in the demodulation band, with the fault frequencies "
+                 "marked and their +-%g %% search bands (harmonics, sidebands) shaded", 100 * tol);
+        cli_fig_end(F, "envelope_spectrum",
+                    spall_plot_spectrum_bands(&fig, sesf, ses, nses, marks, nm, bands, nbd), cap);
+        spectrum_plot(F, "envelope_spectrum", "frequency f (Hz)", yl, sesf, ses, nses, f, emax, tol);
     }
     if (rows && nrows > 0) {
         cli_fig_begin(F, &fig, "kurtogram", "Fast kurtogram (Antoni 2007)", "frequency f (Hz)", "level k");
@@ -495,12 +499,13 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
 
 void cli_order_figure(cli_figs *F, const char *channel, const char *unit, const spall_freqs *orders,
                       const double *ord, const double *ses, size_t nses, int samples_per_rev, double band_lo,
-                      double band_hi)
+                      double band_hi, double tol)
 {
     if (!ord || !ses || nses < 2) return;
     spall_figure fig;
     spall_plot_mark marks[256];
-    size_t nm = 0;
+    spall_plot_fault_band bands[256];
+    size_t nm = 0, nbd = 0;
     double omax = fmin(0.5 * samples_per_rev, 4.0 * fmax(orders->bpfi, fmax(orders->bpfo, orders->bsf2)));
     char yl[96], title[200];
     static const char *xl = "order (multiples of the shaft speed)";
@@ -510,10 +515,13 @@ void cli_order_figure(cli_figs *F, const char *channel, const char *unit, const 
     fig.xmin = 0;
     fig.xmax = omax;
     spall_plot_marks_bearing(orders, SPALL_MARK_ALL, 3, omax, marks, 256, &nm);
-    cli_fig_end(F, "order_envelope_spectrum", spall_plot_spectrum(&fig, ord, ses, nses, marks, nm),
-                "Squared-envelope spectrum of the record resampled to constant angle steps (computed order "
-                "tracking), against order, with the fault orders marked");
-    spectrum_plot(F, "order_envelope_spectrum", xl, yl, ord, ses, nses, orders, omax);
+    if (spall_plot_fault_bands(orders, SPALL_MARK_ALL, 3, tol, omax, bands, 256, &nbd)) nbd = 0;
+    char cap[200];
+    snprintf(cap, sizeof cap, "Squared-envelope spectrum of the record resampled to constant angle steps (computed "
+             "order tracking), with the fault orders and their +-%g %% bands", 100 * tol);
+    cli_fig_end(F, "order_envelope_spectrum",
+                spall_plot_spectrum_bands(&fig, ord, ses, nses, marks, nm, bands, nbd), cap);
+    spectrum_plot(F, "order_envelope_spectrum", xl, yl, ord, ses, nses, orders, omax, tol);
 }
 
 void cli_run_figures(cli_figs *F, const cli_run_data *d)

@@ -66,18 +66,19 @@ struct spall_case;
 void cli_load_figure(cli_figs *F, const struct spall_case *c, const spall_bearing *b);
 
 /* Figures of an analysis: amplitude spectrum, squared-envelope spectrum (both with the
- * bearing frequencies marked) and the kurtogram (rows[r][0..nbands[r]-1] at levels[r]). */
+ * bearing frequencies marked; the envelope spectrum with the fault bands of relative
+ * tolerance tol shaded) and the kurtogram (rows[r][0..nbands[r]-1] at levels[r]). */
 void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, const spall_freqs *f,
                           double fs, const double *freq, const double *amp, size_t nb,
                           const double *sesf, const double *ses, size_t nses, double band_lo,
                           double band_hi, const double *const *rows, const size_t *nbands,
-                          const double *levels, size_t nrows, const spall_plot_band *used);
+                          const double *levels, size_t nrows, const spall_plot_band *used, double tol);
 
 /* The order-domain squared-envelope spectrum ses[0..nses-1] at orders ord[] (figure
  * order_envelope_spectrum), the fault orders (frequencies at a shaft rate of 1) marked. */
 void cli_order_figure(cli_figs *F, const char *channel, const char *unit, const spall_freqs *orders,
                       const double *ord, const double *ses, size_t nses, int samples_per_rev, double band_lo,
-                      double band_hi);
+                      double band_hi, double tol);
 
 /* Write DIR/report.html from a result's summary JSON (case, bearing frequencies, diagnosis,
  * motion, counters, input) and the figures drawn; releases the figures' plot data. */

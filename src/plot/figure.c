@@ -65,6 +65,7 @@ static const unsigned char palette[SPALL_PLOT_NCOL0][3] = {
     {214, 39, 40},   /* 17 marks: BPFO */
     {44, 160, 44},   /* 18 marks: BPFI */
     {230, 110, 0},   /* 19 marks: BSF */
+    {230, 230, 230}, /* 20 fault bands: reset per band to the family's colour (plscol0a) */
 };
 
 int spall_plot_series_color(size_t s)

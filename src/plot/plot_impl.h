@@ -24,7 +24,7 @@
 #define SPALL_PLOT_CELL_PX 2
 
 /* Colour map 0 indices (palette in figure.c). */
-#define SPALL_PLOT_NCOL0 20
+#define SPALL_PLOT_NCOL0 21
 /* Tiers of marker labels in a spectrum (chosen: three fit above the tallest line). */
 #define SPALL_PLOT_MARK_TIERS 3
 #define SPALL_PLOT_COL_BG 0
@@ -34,6 +34,10 @@
 #define SPALL_PLOT_COL_SERIES 4
 #define SPALL_PLOT_COL_CLOUD 14
 #define SPALL_PLOT_COL_MARK 15 /* + family bit number */
+#define SPALL_PLOT_COL_BAND 20 /* fault bands: set to the family's colour, translucent */
+/* Opacity of a shaded fault band (chosen: the spectrum and the marker lines stay readable
+ * through it; two overlapping bands read darker). */
+#define SPALL_PLOT_BAND_ALPHA 0.18
 
 /* What a draw function knows about the page being drawn. */
 typedef struct spall_plot_page {

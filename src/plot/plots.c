@@ -88,6 +88,63 @@ spall_status spall_plot_marks_bearing(const spall_freqs *fr, unsigned families, 
     return SPALL_OK;
 }
 
+static int band_cmp(const void *a, const void *b)
+{
+    const spall_plot_fault_band *x = a, *y = b;
+    if (x->centre < y->centre) return -1;
+    if (x->centre > y->centre) return 1;
+    return x->family - y->family;
+}
+
+/* Steps: for FTF, BPFO, BPFI, BSF (bit numbers 1..4) and k = 1..nharm, the band of k F and,
+ * for BPFI and the even BSF harmonics, the two sidebands at the diagnosis's spacing (shaft,
+ * FTF); centres outside (0, fmax] are left out; sorted by centre. */
+spall_status spall_plot_fault_bands(const spall_freqs *fr, unsigned families, int nharm,
+                                    double tol, double fmax, spall_plot_fault_band *out,
+                                    size_t cap, size_t *n_out)
+{
+    if (!fr || !n_out || (!out && cap))
+        return SPALL_ERROR(SPALL_EINVAL, "fault bands: NULL argument");
+    *n_out = 0;
+    if (nharm < 1 || nharm > 100)
+        return SPALL_ERROR(SPALL_ERANGE, "fault bands: nharm = %d: must be in [1, 100]", nharm);
+    if (!(tol > 0.0 && tol < 0.5))
+        return SPALL_ERROR(SPALL_ERANGE, "fault bands: tolerance %g: must be in (0, 0.5)", tol);
+    if (!(fmax > 0.0) || !isfinite(fmax))
+        return SPALL_ERROR(SPALL_ERANGE, "fault bands: fmax = %g Hz: must be > 0", fmax);
+    const double base[5] = {fr->shaft, fr->ftf, fr->bpfo, fr->bpfi, fr->bsf};
+    size_t n = 0;
+    for (int fam = 1; fam < 5; fam++) {
+        if (!(families & (1u << fam))) continue;
+        if (!(base[fam] > 0.0) || !isfinite(base[fam])) continue;
+        for (int k = 1; k <= nharm; k++) {
+            double c = k * base[fam];
+            if (c > fmax) break;
+            double s = fam == 3 ? fr->shaft : (fam == 4 && k % 2 == 0) ? fr->ftf : 0.0;
+            int nsb = s > 0.0 && isfinite(s) ? 1 : 0;
+            for (int m = -nsb; m <= nsb; m++) {
+                double cm = c + m * s, hw = m ? tol * s : tol * c;
+                if (!(cm > 0.0) || cm > fmax) continue;
+                if (n >= cap) {
+                    *n_out = n;
+                    return SPALL_ERROR(SPALL_ERANGE, "fault bands: more than cap = %zu bands below %g Hz",
+                                       cap, fmax);
+                }
+                out[n].centre = cm;
+                out[n].lo = cm - hw;
+                out[n].hi = cm + hw;
+                out[n].family = fam;
+                out[n].harmonic = k;
+                out[n].sideband = m;
+                n++;
+            }
+        }
+    }
+    if (n) qsort(out, n, sizeof *out, band_cmp);
+    *n_out = n;
+    return SPALL_OK;
+}
+
 /* ---- shared checks ---- */
 
 static spall_status check_arrays(const spall_figure *fig, const char *what, size_t n, size_t nmin)
@@ -298,6 +355,8 @@ typedef struct spectrum_data {
     const spall_plot_mark *marks;
     size_t nmarks;
     double *work; /* n values: log10 amplitudes when log_y */
+    const spall_plot_fault_band *bands;
+    size_t nbands;
 } spectrum_data;
 
 /* Steps: x range from the frequencies, y from the amplitudes with head room for the marker
@@ -343,6 +402,19 @@ static spall_status draw_spectrum(const spall_figure *fig, const spall_plot_page
         limits_y(fig, &ylo, &yhi);
     }
     spall_plot_frame(fig, pg, xlo, xhi, ylo, yhi, fig->log_y, 0, SPALL_PLOT_VP_X1);
+    /* the fault bands first, under everything: full height, the family's colour at
+     * SPALL_PLOT_BAND_ALPHA, clipped to the x range */
+    for (size_t b = 0; b < d->nbands; b++) {
+        double lo = fmax(d->bands[b].lo, xlo), hi = fmin(d->bands[b].hi, xhi);
+        if (!(hi > lo)) continue;
+        int fam = d->bands[b].family;
+        PLINT r, g, bl;
+        plgcol0(fam >= 0 && fam < 5 ? SPALL_PLOT_COL_MARK + fam : SPALL_PLOT_COL_GREY, &r, &g, &bl);
+        plscol0a(SPALL_PLOT_COL_BAND, r, g, bl, SPALL_PLOT_BAND_ALPHA);
+        plcol0(SPALL_PLOT_COL_BAND);
+        PLFLT bx[4] = {lo, hi, hi, lo}, by[4] = {ylo, ylo, yhi, yhi};
+        plfill(4, bx, by);
+    }
     pllsty(2);
     plwidth(1.0);
     for (size_t m = 0; m < d->nmarks; m++) {
@@ -399,12 +471,20 @@ static spall_status draw_spectrum(const spall_figure *fig, const spall_plot_page
 spall_status spall_plot_spectrum(const spall_figure *fig, const double *freq, const double *amp,
                                  size_t n, const spall_plot_mark *marks, size_t nmarks)
 {
+    return spall_plot_spectrum_bands(fig, freq, amp, n, marks, nmarks, NULL, 0);
+}
+
+spall_status spall_plot_spectrum_bands(const spall_figure *fig, const double *freq, const double *amp,
+                                       size_t n, const spall_plot_mark *marks, size_t nmarks,
+                                       const spall_plot_fault_band *bands, size_t nbands)
+{
     spall_status st = check_arrays(fig, "spectrum", n, 2);
     if (st != SPALL_OK) return st;
     CHECK_PTR(fig, "spectrum", freq);
     CHECK_PTR(fig, "spectrum", amp);
     if (nmarks) CHECK_PTR(fig, "spectrum", marks);
-    spectrum_data d = {freq, amp, n, marks, nmarks, NULL};
+    if (nbands) CHECK_PTR(fig, "spectrum", bands);
+    spectrum_data d = {freq, amp, n, marks, nmarks, NULL, bands, nbands};
     if (fig->log_y) {
         d.work = malloc(n * sizeof *d.work);
         if (!d.work)

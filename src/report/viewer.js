@@ -526,6 +526,14 @@
           for (var m = -2; m <= 2; m++) {
             if (!m) continue;
             var ps = u.valToPos(c + m * F[fam.sb], 'x', true);
+            if (P.showTol && tol > 0 && (m === -1 || m === 1)) {
+              // the diagnosis searches the first sidebands within +-tol of the spacing
+              var sa = u.valToPos(c + m * F[fam.sb] * (1 + (m < 0 ? 1 : -1) * tol), 'x', true);
+              var sb = u.valToPos(c + m * F[fam.sb] * (1 + (m < 0 ? -1 : 1) * tol), 'x', true);
+              ctx.globalAlpha = 0.12; ctx.fillStyle = fam.col;
+              ctx.fillRect(Math.min(sa, sb), bb.top, Math.max(1, Math.abs(sb - sa)), bb.height);
+              ctx.globalAlpha = 1;
+            }
             ctx.beginPath(); ctx.moveTo(ps, bb.top + 0.3 * bb.height); ctx.lineTo(ps, bb.top + bb.height); ctx.stroke();
           }
           ctx.setLineDash([]);
@@ -629,8 +637,8 @@
       numbox(row, 'harmonics', 5, 1, function (v) { P.nharm = Math.max(1, Math.min(50, Math.round(v))); P.u.redraw(false); });
       P.showSb = false;
       checkbox(row, 'sidebands (BPFI +-shaft, 2xBSF +-FTF)', false, function (on) { P.showSb = on; P.u.redraw(false); });
-      P.showTol = false;
-      if (s.tol > 0) checkbox(row, 'tolerance band +-' + fmt(100 * s.tol) + ' %', false, function (on) { P.showTol = on; P.u.redraw(false); });
+      P.showTol = s.tol > 0;
+      if (s.tol > 0) checkbox(row, 'fault bands +-' + fmt(100 * s.tol) + ' % (shaded)', true, function (on) { P.showTol = on; P.u.redraw(false); });
       P.host.insertBefore(row, P.box);
       var hrow = el('div', 'iplot-layers');
       var f0 = P.freqs.bpfo > 0 ? P.freqs.bpfo : (P.freqs.shaft > 0 ? P.freqs.shaft : 0.1 * P.full.x[1]);
