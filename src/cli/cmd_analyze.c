@@ -409,6 +409,12 @@ int cmd_analyze(int argc, char **argv)
             rc = cli_fail("analyze", st);
             goto done;
         }
+        if (npulses < 2 && !(tach_hi > tach_lo)) {
+            rc = cli_usage_error("analyze", "--tach %s: the channel is constant (%g) in %s: no pulses; order tracking "
+                                 "needs at least 2 (valid: --tach names a pulse-train channel, --ppr its pulses per "
+                                 "revolution)", trec->channel, trec->x[0], input);
+            goto done;
+        }
         if (npulses < 2) {
             rc = cli_usage_error("analyze", "--tach %s: %zu pulse%s in %s (a pulse: a rise from below %g to above "
                                  "%g, the middle of the channel's range -+ %g %% of it); order tracking needs at "

@@ -109,6 +109,10 @@ import math
 print('t,x,tach')
 for i in range(8192): print(f'{i/10000},{math.sin(i*0.7)},{1 if 4000 <= i < 4100 else 0}')" > "$tmp/onepulse.csv"
 refuse "a tach channel with 1 pulse" "pulse" "$tmp/onepulse.csv" --channel x --tach tach --ppr 1 --rpm 600 --bearing 6205
+python3 -c "
+print('t,x,tach')
+for i in range(8192): print(f'{i/10000},{(i % 7) / 7},0.5')" > "$tmp/flat.csv"
+refuse "a constant tach channel" "constant" "$tmp/flat.csv" --channel x --tach tach --ppr 1 --rpm 600 --bearing 6205
 printf 'time_s,rpm\n0,3000\n0.5,abc\n' > "$tmp/badprof.csv"
 refuse "--speed-profile with a malformed row" "badprof.csv:3" "$tmp/sim" --channel a_sensor --speed-profile "$tmp/badprof.csv"
 printf 'time_s,rpm\n0,3000\n1,-5\n' > "$tmp/negprof.csv"
