@@ -48,7 +48,7 @@ spall_status spall_rotor2dof_create_from_case(const struct spall_case *cc, const
 {
     const spall_case *c = cc;
     spall_rotor2dof_params p;
-    double w = c->operating.speed;
+    double w = spall_case_shaft_speed(c); /* train_speed / wheel_radius when given */
     double wi = c->operating.rotating_ring == SPALL_RING_OUTER ? 0.0 : w;
     double wo = c->operating.rotating_ring == SPALL_RING_OUTER ? w : 0.0;
     spall_status st = spall_rotor2dof_params_from_bearing(b, wi, wo, c->bearing.contact_stiffness, &p);
