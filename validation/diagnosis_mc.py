@@ -277,6 +277,15 @@ def write_doc(rows, errors, quick):
                   "method removes with the discrete components (docs/models.md, \"What it cannot tell apart\")."
                   % (len(rd), right)]
     faulty = [r for r in faulty if r["source"] == "faulty housing"]
+    why = {"healthy rotor2dof": "the rotor rattles chaotically in its clearance, and its contacts "
+                                "impact at the ball-pass rate at irregular times",
+           "healthy crb": "its rollers impact as they enter the load zone"}
+    alarmed = sorted(src for src in by if sum(r["clear"] for r in by[src]))
+    left = ""
+    if alarmed:
+        left = (" The false alarms left are %s (docs/models.md, \"What it cannot tell apart\")."
+                % "; ".join("the %s records: %s" % (src, why.get(src, "see validation/diagnosis_mc.csv"))
+                            for src in alarmed))
     # ROC of p_family: healthy records by their smallest family p, faulty by the true family's p
     try:
         import matplotlib
@@ -327,10 +336,7 @@ def write_doc(rows, errors, quick):
                   "the instrument floor — and thresholds its p at t in place of pfa_clear; a faulty "
                   "record counts when its true family is the one of smallest p (ranking by p alone: the "
                   "verdict also ranks by the number of methods, so this is close to, not exactly, the "
-                  "tables). Its point at t = 1e-4 is the verdict's operating point. The false alarms "
-                  "left at any t are healthy rotor2dof and crb runs whose contacts impact at the "
-                  "ball-pass rate (chaotic clearance rattle, roller entry into the load zone): "
-                  "docs/models.md, \"What it cannot tell apart\"."]
+                  "tables). Its point at t = 1e-4 is the verdict's operating point." + left]
     except ImportError:
         lines += ["", "(ROC figure not drawn: python3-matplotlib is not installed)"]
     lines += ["", "<!-- diagnosis-mc:end -->"]
