@@ -3,12 +3,14 @@
  * (the samples written), exact round trips (%.17g and binary doubles are lossless), and
  * the folder contents the atomicity contract in include/spall/io.h promises. */
 #include "check.h"
+#include "io/io_impl.h"
 #include "io_test_util.h"
 #include "spall/io.h"
 #include "spall/json.h"
 #include "spall/record.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <sys/resource.h>
 
 #define FS 50000.0 /* Hz, the lead's simulate rate */
@@ -426,6 +428,63 @@ static void test_bounded_memory(void)
     spall_outdir_close(d);
 }
 
+/* CSV numbers: the shortest of %.15g, %.16g, %.17g that reads back (spall_fmt_double)
+ * equals printf's text byte for byte, on chosen values and 10^6 random doubles (random
+ * bit patterns and log-uniform magnitudes), and every text reads back exactly. */
+static void test_number_text(void)
+{
+    static const struct {
+        double v;
+        const char *text;
+    } known[] = {{0.1, "0.1"},
+                 {1.0 / 3.0, "0.3333333333333333"},
+                 {0.3, "0.3"},
+                 {1e-5, "1e-05"},
+                 {-0.0, "-0"},
+                 {0.0, "0"},
+                 {100.0, "100"},
+                 {1e16, "1e+16"},
+                 {123456789012345.0, "123456789012345"},
+                 {1234567890123456.0, "1234567890123456"},
+                 {0.1 + 0.2, "0.30000000000000004"},
+                 {12000.0 / 120960.0, "0.0992063492063492"},
+                 {5e-324, "4.94065645841247e-324"},
+                 {1.7976931348623157e308, "1.7976931348623157e+308"}};
+    char buf[SPALL_FMT_DOUBLE_MAX];
+    for (size_t i = 0; i < sizeof known / sizeof known[0]; i++) {
+        spall_fmt_double(buf, known[i].v);
+        char what[96];
+        snprintf(what, sizeof what, "text of %.17g is \"%s\"", known[i].v, known[i].text);
+        CHECK_TRUE(what, strcmp(buf, known[i].text) == 0, buf);
+    }
+    uint64_t s = 0x9e3779b97f4a7c15ull;
+    long differ = 0, unread = 0, n = 0;
+    char ref[SPALL_FMT_DOUBLE_MAX], first[160] = "";
+    for (int i = 0; i < 1000000; i++) {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        double v;
+        if (i % 2) {
+            memcpy(&v, &s, sizeof v);
+            if (!isfinite(v)) continue;
+        } else { /* magnitudes 1e-30 .. 1e50, 53 random bits */
+            double u = (double)(s >> 11) / 9007199254740992.0;
+            v = pow(10.0, -30.0 + 80.0 * u) * (1.0 + (double)((s * 2654435761u) >> 12) / 4503599627370496.0);
+            if (s & 1) v = -v;
+        }
+        n++;
+        spall_fmt_double(buf, v);
+        spall_fmt_double_printf(ref, v);
+        if (strcmp(buf, ref) != 0 && differ++ == 0)
+            snprintf(first, sizeof first, "first: %.17g as \"%s\", printf \"%s\"", v, buf, ref);
+        if (strtod(buf, NULL) != v) unread++;
+    }
+    printf("   %ld random doubles\n", n);
+    CHECK_TRUE("random doubles: text equals printf's shortest round-trip text", differ == 0, first);
+    CHECK_INT("random doubles: texts that do not read back", 0, unread);
+}
+
 int main(void)
 {
     io_scratch("out");
@@ -435,6 +494,7 @@ int main(void)
     test_table();
     test_long_mat73();
     test_bounded_memory();
+    test_number_text();
     io_rm_rf(io_scratch_);
     return check_summary();
 }

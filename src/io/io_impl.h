@@ -47,4 +47,11 @@ const char *spall_outdir_temp_path(const spall_outdir *d, size_t slot);
  * compressed elements inflated) before matio reads it; see src/io/mat5_check.c. */
 spall_status spall_mat5_check(const char *path, long long fsize, int swap);
 
+/* The shortest round-trip text of v (src/io/numfmt.c): what printf("%.*g", p, v) writes for
+ * the smallest p of 15, 16, 17 that reads back as v; buf holds SPALL_FMT_DOUBLE_MAX bytes.
+ * Returns the length. _printf is the same by printf and strtod (the reference). */
+#define SPALL_FMT_DOUBLE_MAX 32
+int spall_fmt_double(char *buf, double v);
+int spall_fmt_double_printf(char *buf, double v);
+
 #endif

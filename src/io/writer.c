@@ -18,7 +18,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define SPALL_CSV_DIGITS 17        /* %.17g round-trips every IEEE double exactly */
 #define SPALL_CSV_BUF (1u << 20)   /* chosen: stdio buffer of the CSV stream */
 #define SPALL_SPOOL_BUF (1u << 16) /* chosen: stdio buffer of each spool */
 #define SPALL_MAT5_MAX_ROWS                                                                        \
@@ -275,11 +274,20 @@ spall_status spall_table_writer_row(spall_table_writer *w, const double *row)
                            "%s: t = %.17g s at sample %zu is not after the previous t = %.17g s",
                            w->base, row[0], w->rows + 1, w->last_key);
     if (w->csv) {
+        /* the shortest text that reads back as the value (15 to 17 digits), a row at a time
+         * into the stream's 1 MiB buffer */
         FILE *fp = spall_afile_fp(w->csv);
+        char line[256], *lp = line;
         for (size_t j = 0; j < w->ncols; j++) {
-            if (fprintf(fp, j ? ",%.*g" : "%.*g", SPALL_CSV_DIGITS, row[j]) < 0) goto ioerr;
+            if ((size_t)(lp - line) + SPALL_FMT_DOUBLE_MAX + 2 > sizeof line) {
+                if (fwrite(line, 1, (size_t)(lp - line), fp) != (size_t)(lp - line)) goto ioerr;
+                lp = line;
+            }
+            if (j) *lp++ = ',';
+            lp += spall_fmt_double(lp, row[j]);
         }
-        if (fputc('\n', fp) == EOF) goto ioerr;
+        *lp++ = '\n';
+        if (fwrite(line, 1, (size_t)(lp - line), fp) != (size_t)(lp - line)) goto ioerr;
     }
     if (w->spool) {
         for (size_t j = 0; j < w->ncols; j++)
