@@ -32,11 +32,21 @@ typedef struct kcplx {
     double re, im;
 } kcplx;
 
+/* A bank filter f[j] = C r[j] e^(i w j), j < nf: real taps r, a modulation w = 2 pi q / P
+ * (P = 8 or 12) and a constant factor C. tab[t] = e^(i w t), t < P. */
+#define KG_PMAX 12
+typedef struct kfilter {
+    int nf, P;
+    double r[KG_N3];
+    kcplx C, tab[KG_PMAX];
+} kfilter;
+
 struct spall_kurtogram {
     size_t n;
     int nlevel;
     kcplx h[KG_NH], g[KG_NG], h3[3][KG_N3];
-    kcplx *cur, *nxt, *scratch; /* [n], [n], [n/3 + 1] */
+    kfilter fh, fg, f3[3];
+    kcplx *cur, *nxt, *scratch, *demod; /* [n], [n], [n/3 + 1], [n] */
     size_t *len_cur, *len_nxt;  /* [2^L] lengths of the nodes of a level */
     spall_kurtogram_map map;
 };
@@ -56,10 +66,28 @@ static void fir1_lowpass(int order, double wn, double *b)
         b[i] /= s;
 }
 
+static void kfilter_set(kfilter *f, const double *r, int nf, int q, int P, double cphase)
+{
+    f->nf = nf;
+    f->P = P;
+    memcpy(f->r, r, (size_t)nf * sizeof *r);
+    f->C.re = cos(cphase);
+    f->C.im = sin(cphase);
+    for (int t = 0; t < P; t++) {
+        double ph = 2.0 * SPALL_PI * (double)(q * t % P) / (double)P;
+        f->tab[t].re = cos(ph);
+        f->tab[t].im = sin(ph);
+    }
+}
+
 static void make_filters(spall_kurtogram *k)
 {
-    double lp[KG_N3];
+    double lp[KG_N3], rg[KG_NG];
     fir1_lowpass(KG_NH - 1, 0.4, lp);
+    /* h = lp e^(i pi j / 4); g(j) = (-1)^(j+1) h(15 - j) = e^(i 19 pi / 4) lp(15 - j) e^(i 3 pi j / 4) */
+    kfilter_set(&k->fh, lp, KG_NH, 1, 8, 0.0);
+    for (int i = 0; i < KG_NG; i++) rg[i] = lp[KG_NG - 1 - i];
+    kfilter_set(&k->fg, rg, KG_NG, 3, 8, 19.0 * SPALL_PI / 4.0);
     for (int i = 0; i < KG_NH; i++) {
         double ph = SPALL_PI * (double)i * 0.25;
         k->h[i].re = lp[i] * cos(ph);
@@ -71,6 +99,8 @@ static void make_filters(spall_kurtogram *k)
         k->g[i].im = sg * k->h[KG_NG - 1 - i].im;
     }
     fir1_lowpass(KG_N3 - 1, 0.4 * 2.0 / 3.0, lp);
+    /* h_b = lp e^(i 2 pi j (1 + 2 b) / 12) */
+    for (int b = 0; b < 3; b++) kfilter_set(&k->f3[b], lp, KG_N3, 1 + 2 * b, 12, 0.0);
     for (int i = 0; i < KG_N3; i++) {
         for (int b = 0; b < 3; b++) {
             /* h1: shift 1/12 cycle/sample; h2 adds 1/6, h3 adds 1/3 */
@@ -98,6 +128,7 @@ void spall_kurtogram_free(spall_kurtogram *k)
     free(k->cur);
     free(k->nxt);
     free(k->scratch);
+    free(k->demod);
     free(k->len_cur);
     free(k->len_nxt);
     spall_kurtogram_map_clear(&k->map);
@@ -139,6 +170,18 @@ static spall_status map_alloc(spall_kurtogram_map *m, int L)
     return m->kurt ? SPALL_OK : SPALL_ENOMEM;
 }
 
+/* Largest |C r[j] e^(i w j) - f[j]| of a factored filter against its complex taps. */
+static double kfilter_dev(const kfilter *f, const kcplx *taps)
+{
+    double dev = 0.0;
+    for (int j = 0; j < f->nf; j++) {
+        kcplx e = f->tab[j % f->P];
+        double re = f->r[j] * (f->C.re * e.re - f->C.im * e.im), im = f->r[j] * (f->C.re * e.im + f->C.im * e.re);
+        dev = fmax(dev, hypot(re - taps[j].re, im - taps[j].im));
+    }
+    return dev;
+}
+
 spall_status spall_kurtogram_create(size_t n, int nlevel, spall_kurtogram **out)
 {
     if (!out) return SPALL_ERROR(SPALL_EINVAL, "out is NULL");
@@ -157,14 +200,21 @@ spall_status spall_kurtogram_create(size_t n, int nlevel, spall_kurtogram **out)
     k->cur = malloc(n * sizeof *k->cur);
     k->nxt = malloc(n * sizeof *k->nxt);
     k->scratch = malloc((n / 3 + 1) * sizeof *k->scratch);
+    k->demod = malloc(n * sizeof *k->demod);
     k->len_cur = calloc(nodes, sizeof *k->len_cur);
     k->len_nxt = calloc(nodes, sizeof *k->len_nxt);
-    if (!k->cur || !k->nxt || !k->scratch || !k->len_cur || !k->len_nxt ||
+    if (!k->cur || !k->nxt || !k->scratch || !k->demod || !k->len_cur || !k->len_nxt ||
         map_alloc(&k->map, nlevel) != SPALL_OK) {
         spall_kurtogram_free(k);
         return SPALL_ERROR(SPALL_ENOMEM, "kurtogram workspace of n = %zu", n);
     }
     make_filters(k);
+    double dev = fmax(kfilter_dev(&k->fh, k->h), kfilter_dev(&k->fg, k->g));
+    for (int b = 0; b < 3; b++) dev = fmax(dev, kfilter_dev(&k->f3[b], k->h3[b]));
+    if (!(dev < 1e-14)) { /* the factored taps are the bank's taps, to round-off (taps <= 0.4) */
+        spall_kurtogram_free(k);
+        return SPALL_ERROR(SPALL_EINTERNAL, "kurtogram filters: factored taps differ by %g", dev);
+    }
     *out = k;
     return SPALL_OK;
 }
@@ -198,23 +248,53 @@ static double kurt_complex(const kcplx *y, size_t n, size_t skip, double excess)
     return e4 / (e2 * e2) - excess;
 }
 
-/* y[m] = sum_j f[j] x[D m + D - 1 - j], m = 0 .. nout-1 (MATLAB filter + keep D:D:N). */
-static void fir_decimate(const kcplx *x, size_t nx, const kcplx *f, int nf, int D, kcplx *y,
-                         size_t nout)
+/* y[m] = sum_j f[j] x[D m + D - 1 - j], m = 0 .. nout-1 (MATLAB filter + keep D:D:N), only
+ * the kept outputs computed. With f[j] = C r[j] e^(i w j) and c = D m + D - 1:
+ * y[m] = C e^(i w c) sum_j r[j] u[c - j], u[t] = e^(-i w t) x[t] (u in the scratch u[N]):
+ * real taps on the demodulated record, 2 multiply-adds a tap instead of 4. */
+static void fir_decimate(const kcplx *x, size_t N, const kfilter *f, int D, kcplx *y, size_t nout,
+                         kcplx *u)
 {
-    (void)nx;
-#pragma omp parallel for schedule(static) if (nout > 32768)
-    for (size_t m = 0; m < nout; m++) {
-        long c = (long)(D * m + (size_t)D - 1);
+    const int P = f->P, nf = f->nf;
+    size_t nu = (size_t)D * nout < N ? (size_t)D * nout : N; /* c <= D nout - 1 */
+    for (size_t t = 0, ph = 0; t < nu; t++) {
+        kcplx e = f->tab[ph];
+        u[t].re = x[t].re * e.re + x[t].im * e.im;
+        u[t].im = x[t].im * e.re - x[t].re * e.im;
+        if (++ph == (size_t)P) ph = 0;
+    }
+    const double *r = f->r;
+    size_t m = 0;
+    for (; m < nout; m++) { /* the start: fewer than nf samples before c */
+        size_t c = D * m + (size_t)D - 1;
+        if (c + 1 >= (size_t)nf) break;
         double re = 0.0, im = 0.0;
-        int jmax = (c + 1 < nf) ? (int)(c + 1) : nf;
-        for (int j = 0; j < jmax; j++) {
-            const kcplx *xv = &x[c - j];
-            re += f[j].re * xv->re - f[j].im * xv->im;
-            im += f[j].re * xv->im + f[j].im * xv->re;
+        for (size_t j = 0; j <= c; j++) {
+            re += r[j] * u[c - j].re;
+            im += r[j] * u[c - j].im;
         }
         y[m].re = re;
         y[m].im = im;
+    }
+    for (; m < nout; m++) {
+        const kcplx *uc = u + (D * m + (size_t)D - 1);
+        double re = 0.0, im = 0.0;
+        for (int j = 0; j < nf; j++) {
+            re += r[j] * uc[-j].re;
+            im += r[j] * uc[-j].im;
+        }
+        y[m].re = re;
+        y[m].im = im;
+    }
+    /* y[m] *= C e^(i w c) */
+    for (m = 0; m < nout; m++) {
+        size_t c = D * m + (size_t)D - 1;
+        kcplx e = f->tab[c % (size_t)P], g;
+        g.re = f->C.re * e.re - f->C.im * e.im;
+        g.im = f->C.re * e.im + f->C.im * e.re;
+        double re = y[m].re, im = y[m].im;
+        y[m].re = re * g.re - im * g.im;
+        y[m].im = re * g.im + im * g.re;
     }
 }
 
@@ -247,15 +327,15 @@ spall_status spall_kurtogram_compute(spall_kurtogram *k, const double *x, double
             if (depth <= L - 2) {
                 size_t n3 = N / 3;
                 for (int b = 0; b < 3; b++) {
-                    fir_decimate(xn, N, k->h3[b], KG_N3, 3, k->scratch, n3);
+                    fir_decimate(xn, N, &k->f3[b], 3, k->scratch, n3, k->demod);
                     m->kurt[m->offset[row_q] + 3 * j + (size_t)b] =
                         kurt_complex(k->scratch, n3, KG_SKIP, 2.0);
                 }
             }
             size_t n2 = N / 2;
             kcplx *a = k->nxt + offn, *d = a + n2;
-            fir_decimate(xn, N, k->h, KG_NH, 2, a, n2);
-            fir_decimate(xn, N, k->g, KG_NG, 2, d, n2);
+            fir_decimate(xn, N, &k->fh, 2, a, n2, k->demod);
+            fir_decimate(xn, N, &k->fg, 2, d, n2, k->demod);
             for (size_t i = 0; i < n2; i += 2) { /* (-1)^(i+1): negate even i */
                 d[i].re = -d[i].re;
                 d[i].im = -d[i].im;
