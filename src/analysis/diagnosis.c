@@ -19,6 +19,7 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
+#include "signal/signal_impl.h"
 #include "spall/diagnosis.h"
 
 void spall_diag_options_init(spall_diag_options *o)
@@ -78,12 +79,6 @@ const char *spall_fault_name(spall_fault_kind k)
     return (k >= 0 && k < SPALL_FAULT_COUNT) ? fault_names[k] : "none";
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
 typedef struct diag_ctx {
     const double *ses;
     size_t nbins;
@@ -103,8 +98,12 @@ static double local_median(const diag_ctx *c, double f, double w)
     if (k1 < k0) return 0.0;
     size_t m = (size_t)(k1 - k0 + 1);
     memcpy(c->scratch, c->ses + k0, m * sizeof *c->scratch);
-    qsort(c->scratch, m, sizeof *c->scratch, cmp_double);
-    return (m % 2) ? c->scratch[m / 2] : 0.5 * (c->scratch[m / 2 - 1] + c->scratch[m / 2]);
+    double hi = spall_select_kth(c->scratch, m, m / 2);
+    if (m % 2) return hi;
+    double lo = c->scratch[0]; /* the largest of the m/2 below */
+    for (size_t i = 1; i < m / 2; i++)
+        if (c->scratch[i] > lo) lo = c->scratch[i];
+    return 0.5 * (lo + hi);
 }
 
 /* Search [centre - hw, centre + hw]: largest bin, parabolic frequency interpolation, SNR over

@@ -344,12 +344,6 @@ spall_status spall_whiten(spall_whitener *w, const double *x, double *y)
 
 /* ------------------------------------------------------------------ discrete components */
 
-static int cmp_dbl(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
 spall_status spall_discrete_remove(spall_whitener *w, const double *x, double thr_db, double *y,
                                    double *removed)
 {
@@ -389,8 +383,7 @@ spall_status spall_discrete_remove(spall_whitener *w, const double *x, double th
             lo = nb > win ? nb - win : 0;
         }
         memcpy(tmp, mag + lo, (hi - lo) * sizeof *tmp);
-        qsort(tmp, hi - lo, sizeof *tmp, cmp_dbl);
-        grid[g] = tmp[(hi - lo) / 2];
+        grid[g] = spall_select_kth(tmp, hi - lo, (hi - lo) / 2);
     }
     double r = pow(10.0, thr_db / 20.0), e_all = 0.0, e_cut = 0.0;
     for (size_t k = 1; k < nb; k++) {

@@ -24,6 +24,10 @@ fftw_plan spall_plan_make_locked(spall_plan_kind kind, size_t n, void *in, void 
 /* Destroy a plan under the planner lock (NULL is a no-op). */
 void spall_plan_destroy_locked(fftw_plan p);
 
+/* The k-th smallest of v[0..n-1] (k < n, 0-based; Hoare's selection, expected O(n)); v is
+ * reordered: v[0..k-1] <= v[k] <= v[k+1..n-1]. The same value a sort would put at v[k]. */
+double spall_select_kth(double *v, size_t n, size_t k);
+
 /* Coherent sum of a window: sum w[i]. */
 double spall_window_sum_impl(const double *w, size_t n);
 

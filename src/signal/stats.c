@@ -1,6 +1,7 @@
 /* spall: waveform statistics (moments about the mean, population (1/n) normalisation). */
 #include <math.h>
 
+#include "signal/signal_impl.h"
 #include "spall/signal.h"
 
 /* Two passes: the mean, then central moments m2, m3, m4, min, max and sum x^2. */
@@ -39,4 +40,32 @@ spall_status spall_stats_compute(const double *x, size_t n, spall_stats *out)
     out->kurtosis = m2 > 0.0 ? m4 / (m2 * m2) : 0.0;
     out->skewness = m2 > 0.0 ? m3 / pow(m2, 1.5) : 0.0;
     return SPALL_OK;
+}
+
+double spall_select_kth(double *v, size_t n, size_t k)
+{
+    long lo = 0, hi = (long)n - 1, kk = (long)k;
+    while (lo < hi) {
+        /* median of three as the pivot, then Hoare's partition */
+        double a = v[lo], b = v[lo + (hi - lo) / 2], c = v[hi];
+        double piv = a < b ? (b < c ? b : (a < c ? c : a)) : (a < c ? a : (b < c ? c : b));
+        long i = lo, j = hi;
+        while (i <= j) {
+            while (v[i] < piv) i++;
+            while (v[j] > piv) j--;
+            if (i <= j) {
+                double t = v[i];
+                v[i++] = v[j];
+                v[j--] = t;
+            }
+        }
+        /* v[lo..j] <= piv <= v[i..hi]; v[j+1..i-1] == piv */
+        if (kk <= j)
+            hi = j;
+        else if (kk >= i)
+            lo = i;
+        else
+            return v[kk];
+    }
+    return v[kk];
 }
