@@ -23,7 +23,9 @@
  * about 1e-16 theta m^2 / 2, 3e-7 rad for m = 1e6 at theta = 0.01). */
 static void chirp(double theta, double m, double s, double *re, double *im)
 {
-    double a = fmod(0.5 * theta / SPALL_PI * m * m, 2.0) * SPALL_PI * s;
+    /* t mod 2 as t - 2 floor(t / 2): exact for 0 <= t < 2^53, the value fmod gives */
+    double t = 0.5 * theta / SPALL_PI * m * m;
+    double a = (t < 9007199254740992.0 ? t - 2.0 * floor(0.5 * t) : fmod(t, 2.0)) * SPALL_PI * s;
     *re = cos(a);
     *im = sin(a);
 }
