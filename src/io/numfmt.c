@@ -5,10 +5,11 @@
  * decimal of 15 digits survives a trip through a double, so a value that is such a decimal
  * prints as it, trailing zeros dropped), 17 where needed (17 digits identify every IEEE
  * double). printf itself is slow at this (glibc converts exactly, in multi-precision
- * arithmetic), so the digits come from one x87 extended-precision (64-bit mantissa) product
- * |v| 10^k in [1e16, 1e17) with 10^k exact (|k| <= 27): its error is at most 2^-8 of a unit
- * in the 17th digit, so rounding it gives the correctly rounded digits unless the product
- * lies within 2^-6 units of a rounding tie, where (and outside the exponent range, and
+ * arithmetic), so the digits come from the x87 extended-precision (64-bit mantissa) product
+ * |v| 10^k in [1e16, 1e17) with 10^k exact (|k| <= 27; k <= 54 in two factors): its error is
+ * at most 2^-8 of a unit in the 17th digit (2^-7.5 + 2^-8 with two factors), so rounding it
+ * gives the correctly rounded digits unless the product lies within 2^-6 units of a rounding
+ * tie, where (and outside the exponent range, 1e-38 <= |v| < 1e43, and
  * where long double is not the x87 format) printf decides. Whether p digits read back
  * is decided exactly: by Clinger's fast path (a digit string below 2^53 times an exact
  * power of ten, 10^|e| <= 10^22, is one correctly rounded IEEE operation; Clinger, "How to
@@ -22,7 +23,7 @@
 
 #include "io/io_impl.h"
 
-#define TIE_MARGIN (1.0L / 64.0L) /* chosen: 4x the product's error bound (2^-8 units) */
+#define TIE_MARGIN (1.0L / 64.0L) /* chosen: above the product's error bound (2^-7.5 + 2^-8 units) */
 
 /* The reference: printf with 15, 16, then 17 digits, the first that reads back. */
 int spall_fmt_double_printf(char *buf, double v)
@@ -126,15 +127,16 @@ int spall_fmt_double(char *buf, double v)
         return (int)(memcpy(buf, "0", 2), 1);
     }
     double a = fabs(v);
-    if (!(a >= 1e-11 && a < 1e43)) return spall_fmt_double_printf(buf, v);
+    if (!(a >= 1e-38 && a < 1e43)) return spall_fmt_double_printf(buf, v);
     int e2;
     frexp(a, &e2);
     int x = (int)floor((double)(e2 - 1) * 0.30102999566398120); /* log10 2: within 1 of the exponent */
     long double R = 0.0L;
     for (int tries = 0; tries < 3; tries++) {
         int k = 16 - x;
-        if (k > 27 || k < -27) return spall_fmt_double_printf(buf, v);
-        R = k >= 0 ? (long double)a * P10L[k] : (long double)a / P10L[-k];
+        if (k > 54 || k < -27) return spall_fmt_double_printf(buf, v);
+        R = k > 27 ? (long double)a * P10L[27] * P10L[k - 27]
+                   : k >= 0 ? (long double)a * P10L[k] : (long double)a / P10L[-k];
         if (R >= 1e17L)
             x++;
         else if (R < 1e16L)
