@@ -51,8 +51,15 @@ int cli_print_json(cJSON *root);
 spall_status cli_bearing(const char *name, spall_bearing *b);
 
 /* spall analyze --batch MANIFEST --out DIR (src/cli/cmd_analyze_batch.c); pass[npass]: the
- * command line's other options ("--opt", "value" pairs and switches), given to every record. */
-int cli_analyze_batch(const char *manifest, const char *out, int force, int quiet, char **pass, int npass);
+ * command line's options for every record; threads (0: OMP_NUM_THREADS or all cores) run
+ * records in parallel; resume continues a stopped or killed batch in DIR. */
+int cli_analyze_batch(const char *manifest, const char *out, int force, int quiet, int threads, int resume,
+                      char **pass, int npass);
+/* The stop request of spall analyze (SIGINT/SIGTERM, src/cli/cmd_analyze.c): install the
+ * handlers, ask, and set it (a batch's test hook). */
+void cli_analyze_stop_install(void);
+int cli_analyze_stop_requested(void);
+void cli_analyze_stop_request(void);
 
 /* The bearing options shared by freq and analyze: when a is --bearing, --geometry,
  * --orders or --catalogue, store v in the matching pointer and return 1; else 0. */

@@ -1,6 +1,7 @@
 /* spall analyze: envelope analysis and fault diagnosis of a measured or simulated record
  * (CSV, WAV, MATLAB .mat or a spall result folder). */
 #include <math.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,6 +28,29 @@ static void on_signal(int sig)
     (void)sig;
     stop_flag = 1;
 }
+
+void cli_analyze_stop_install(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+int cli_analyze_stop_requested(void)
+{
+    return stop_flag != 0;
+}
+
+void cli_analyze_stop_request(void)
+{
+    stop_flag = 1;
+}
+
+/* matio (and HDF5 under it, for MAT 7.3) are not thread-safe: the records of a batch are
+ * read one at a time */
+static pthread_mutex_t read_lock = PTHREAD_MUTEX_INITIALIZER;
 
 static spall_status check_stop(void)
 {
@@ -77,17 +101,20 @@ int cmd_analyze(int argc, char **argv)
     int npass = 0;
     double fs = NAN, rpm = NAN, tol_pct = NAN, band_lo = NAN, band_hi = NAN, floor_db = NAN;
     int force = 0, no_plots = 0, no_js = 0, json = 0, quiet = 0, no_prewhiten = 0, rpm_estimate = 0;
+    int threads = 0, resume = 0, threads_given = 0;
     unsigned methods = 0;
     spall_status st;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (a[0] == '-' && !cli_is(a, "--batch") && !cli_is(a, "--out") && !cli_is(a, "-o") && !cli_is(a, "--force") &&
-            !cli_is(a, "--json") && !cli_is(a, "--quiet") && !cli_is(a, "-q") && npass + 2 <= 128) {
+            !cli_is(a, "--json") && !cli_is(a, "--quiet") && !cli_is(a, "-q") && !cli_is(a, "--threads") &&
+            !cli_is(a, "--resume") && npass + 2 <= 128) {
             pass[npass++] = argv[i];
             if (v && !cli_is(a, "--no-plots") && !cli_is(a, "--no-js") && !cli_is(a, "--no-prewhiten"))
                 pass[npass++] = argv[i + 1];
         }
         if (cli_is(a, "--force")) { force = 1; continue; }
+        if (cli_is(a, "--resume")) { resume = 1; continue; }
         if (cli_is(a, "--no-plots")) { no_plots = 1; continue; }
         if (cli_is(a, "--no-js")) { no_js = 1; continue; }
         if (cli_is(a, "--json")) { json = 1; continue; }
@@ -106,6 +133,12 @@ int cmd_analyze(int argc, char **argv)
                 rpm_estimate = 1;
             else if ((st = cli_parse_double("--rpm", v, 1e-3, 1e6, "rpm", &rpm)))
                 return cli_fail("analyze", st);
+        } else if (cli_is(a, "--threads")) {
+            double t;
+            if ((st = cli_parse_double("--threads", v, 1, 1024, "threads", &t))) return cli_fail("analyze", st);
+            if (t != floor(t)) return cli_usage_error("analyze", "--threads '%s': give a whole number 1..1024", v);
+            threads = (int)t;
+            threads_given = 1;
         } else if (cli_is(a, "--floor")) {
             if ((st = cli_parse_double("--floor", v, 0.0, 300.0, "dB", &floor_db))) return cli_fail("analyze", st);
         } else if (cli_is(a, "--method")) {
@@ -113,7 +146,8 @@ int cmd_analyze(int argc, char **argv)
             char buf[128];
             snprintf(buf, sizeof buf, "%s", v);
             methods = 0;
-            for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+            char *save = NULL; /* strtok_r: records of a batch are analysed in threads */
+            for (char *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
                 int k = -1;
                 if (strcmp(tok, "all") == 0) {
                     methods = (1u << SPALL_METHOD_COUNT) - 1u;
@@ -152,10 +186,16 @@ int cmd_analyze(int argc, char **argv)
     if (batch) {
         int brc = input ? cli_usage_error("analyze", "--batch MANIFEST takes the records from the manifest: give no "
                                                      "INPUT ('%s')", input)
-                        : json ? cli_usage_error("analyze", "--batch writes batch.json into --out; --json is for one record")
-                               : cli_analyze_batch(batch, out, force, quiet, pass, npass);
+                  : json ? cli_usage_error("analyze", "--batch writes batch.json into --out; --json is for one record")
+                  : (resume && force)
+                      ? cli_usage_error("analyze", "--resume and --force contradict each other: --resume keeps the "
+                                                   "records already analysed in %s, --force starts over", out)
+                      : cli_analyze_batch(batch, out, force, quiet, threads, resume, pass, npass);
         return brc;
     }
+    if (threads_given || resume)
+        return cli_usage_error("analyze", "%s is for --batch MANIFEST (one record runs in one thread and is "
+                               "not resumed)", resume ? "--resume" : "--threads");
     if (!input) return cli_usage_error("analyze", "give the INPUT file (CSV, WAV, .mat) or a spall result folder");
     char fold_bearing[64] = "";
     double fold_shaft = NAN;
@@ -171,13 +211,12 @@ int cmd_analyze(int argc, char **argv)
                                      &use_orders);
         if (rc0) return rc0;
     }
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    cli_analyze_stop_install();
     spall_record *rec = NULL;
-    if ((st = spall_record_read(input, channel, &rec))) return cli_fail("analyze", st);
+    pthread_mutex_lock(&read_lock);
+    st = spall_record_read(input, channel, &rec);
+    pthread_mutex_unlock(&read_lock);
+    if (st) return cli_fail("analyze", st);
     int rc = 0;
     spall_outdir *d = NULL;
     cJSON *root = NULL;

@@ -1,20 +1,34 @@
-/* spall analyze --batch MANIFEST.csv --out DIR: a whole data set, one record after another.
+/* spall analyze --batch MANIFEST.csv --out DIR: a whole data set, records in parallel.
  *
  * Steps: read and check the whole manifest first (nothing is written for a bad one; an
- * error names MANIFEST:line); make DIR (refused when not empty unless --force); run the
- * single-record analysis of each row into DIR/NNN-NAME exactly as `spall analyze` would
- * (the same function, the row's columns as its options, the command line's other options
- * passed on); read each record's summary.json back into one table, batch.csv and
- * batch.json, with a confusion matrix (label x fault found) when labels are given. A
- * record that fails is a row with its error; the batch then exits 1. */
+ * error names MANIFEST:line); make DIR (refused when not empty unless --force) and write
+ * DIR/manifest.json (the manifest's path and FNV-1a hash, the options passed on to the
+ * records); run the single-record analysis of each row into DIR/NNN-NAME exactly as
+ * `spall analyze` would (the same function, the row's columns as its options, the command
+ * line's other options passed on), --threads records at a time (OpenMP, dynamic schedule;
+ * the analysis is thread-safe: FFTW planning, record reading and PLplot figures each under
+ * one lock); read each record's summary.json back into one table in manifest order,
+ * batch.csv and batch.json, with a confusion matrix (label x fault found) when labels are
+ * given. A record that fails is a row with its error; the batch then exits 1.
+ * SIGINT/SIGTERM start no new record; the records in flight stop (their folders removed),
+ * no table is written, exit 1. --resume: DIR/manifest.json must match (same manifest bytes,
+ * same options); a record whose folder holds summary.json is done, the others run again
+ * (their folder's leftover files removed first), then the table is written as an
+ * uninterrupted run writes it. */
 #include <ctype.h>
+#include <dirent.h>
 #include <errno.h>
+#include <omp.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli/cli.h"
 #include "spall/io.h"
+#include "spall/json.h"
 
 #define BATCH_MAX_ROWS 100000 /* chosen bound on a manifest */
 #define BATCH_LINE 8192
@@ -294,40 +308,154 @@ static void csv_field(FILE *f, const char *s, int last)
     fputc(last ? '\n' : ',', f);
 }
 
-int cli_analyze_batch(const char *manifest, const char *out, int force, int quiet, char **pass,
-                      int npass)
+/* FNV-1a 64 of a file's bytes; 0 when unreadable. */
+static uint64_t file_hash(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return 0;
+    uint64_t h = 1469598103934665603ull;
+    unsigned char buf[65536];
+    size_t k;
+    while ((k = fread(buf, 1, sizeof buf, f)) > 0)
+        for (size_t i = 0; i < k; i++) h = (h ^ buf[i]) * 1099511628211ull;
+    fclose(f);
+    return h;
+}
+
+/* DIR/manifest.json: what determines the batch's results. */
+static cJSON *batch_manifest_json(const char *manifest, uint64_t hash, int nrec, char **pass, int npass)
+{
+    cJSON *j = cJSON_CreateObject();
+    char hx[24];
+    snprintf(hx, sizeof hx, "%016llx", (unsigned long long)hash);
+    cJSON_AddStringToObject(j, "spall_batch_manifest", "1");
+    cJSON_AddStringToObject(j, "manifest", manifest);
+    cJSON_AddStringToObject(j, "manifest_fnv1a64", hx);
+    cJSON_AddNumberToObject(j, "records", nrec);
+    cJSON *o = cJSON_AddArrayToObject(j, "options");
+    for (int i = 0; i < npass; i++) cJSON_AddItemToArray(o, cJSON_CreateString(pass[i]));
+    return j;
+}
+
+/* --resume: DIR/manifest.json against this batch; 0 when they match, else the exit code
+ * (the message names what differs). */
+static int resume_check(const char *out, const cJSON *now)
+{
+    char path[4400];
+    snprintf(path, sizeof path, "%s/manifest.json", out);
+    cJSON *old = NULL;
+    if (access(path, F_OK) != 0)
+        return cli_usage_error("analyze", "--resume: %s has no manifest.json: nothing to resume (start the "
+                               "batch without --resume)", out);
+    spall_status st = spall_json_read(path, &old);
+    if (st) return cli_fail("analyze", st);
+    const cJSON *kind = cJSON_GetObjectItemCaseSensitive(old, "spall_batch_manifest");
+    int rc = 0;
+    if (!cJSON_IsString(kind)) {
+        rc = cli_usage_error("analyze", "--resume: %s is not a batch's manifest.json (a sweep's?)", path);
+    } else {
+        const char *oh = jget_str(old, "manifest_fnv1a64"), *nh = jget_str(now, "manifest_fnv1a64");
+        char *oo = cJSON_PrintUnformatted(cJSON_GetObjectItemCaseSensitive(old, "options"));
+        char *no = cJSON_PrintUnformatted(cJSON_GetObjectItemCaseSensitive(now, "options"));
+        if (strcmp(oh, nh) != 0)
+            rc = cli_usage_error("analyze", "--resume: the manifest differs from the one %s was started with "
+                                 "(%s: FNV-1a %s, then %s %s): resume with the same manifest, or use another "
+                                 "--out", out, jget_str(now, "manifest"), nh, jget_str(old, "manifest"), oh);
+        else if (!oo || !no || strcmp(oo, no) != 0)
+            rc = cli_usage_error("analyze", "--resume: the options differ from those %s was started with (%s "
+                                 "then, %s now): resume with the same options, or use another --out", out,
+                                 oo ? oo : "?", no ? no : "?");
+        free(oo);
+        free(no);
+    }
+    cJSON_Delete(old);
+    return rc;
+}
+
+/* A record's folder is done when its summary.json reads as a complete analysis. */
+static int record_done(const char *sub)
+{
+    cJSON *j = read_summary(sub);
+    if (!j) return 0;
+    const cJSON *p = cJSON_GetObjectItemCaseSensitive(j, "partial");
+    int ok = cJSON_IsFalse(p) && cJSON_GetObjectItemCaseSensitive(j, "analysis") != NULL;
+    cJSON_Delete(j);
+    return ok;
+}
+
+/* The regular files a killed run left in a record's folder (its hidden temporaries, the
+ * files published before summary.json). */
+static void clear_record_dir(const char *sub)
+{
+    DIR *dp = opendir(sub);
+    if (!dp) return;
+    struct dirent *e;
+    while ((e = readdir(dp))) {
+        char f[4600];
+        struct stat st;
+        snprintf(f, sizeof f, "%s/%s", sub, e->d_name);
+        if (lstat(f, &st) == 0 && S_ISREG(st.st_mode)) unlink(f);
+    }
+    closedir(dp);
+}
+
+typedef struct batch_job {
+    char name[96], sub[4300];
+    char *av[100];
+    int ac;
+    int rc;   /* the record's exit code */
+    int done; /* already analysed (--resume) */
+    int ran;  /* analysed in this run (not left out by a stop) */
+} batch_job;
+
+int cli_analyze_batch(const char *manifest, const char *out, int force, int quiet, int threads, int resume,
+                      char **pass, int npass)
 {
     batch_row *rows = NULL;
     int n = 0, has_label = 0;
+    cli_analyze_stop_install();
     int rc = read_manifest(manifest, &rows, &n, &has_label);
     if (rc) return rc;
+    cJSON *mj = batch_manifest_json(manifest, file_hash(manifest), n, pass, npass);
+    if (resume && (rc = resume_check(out, mj))) {
+        cJSON_Delete(mj);
+        rows_free(rows, n);
+        return rc;
+    }
     spall_outdir *d = NULL;
-    spall_status st = spall_outdir_create(out, force, &d);
+    spall_status st = spall_outdir_create(out, force || resume, &d);
+    char *mtext = st ? NULL : cJSON_Print(mj);
+    cJSON_Delete(mj);
+    if (!st) st = mtext ? spall_outdir_write_file(d, "manifest.json", mtext, strlen(mtext))
+                        : SPALL_ERROR(SPALL_ENOMEM, "manifest.json: out of memory");
+    free(mtext);
+    batch_job *jobs = st ? NULL : calloc((size_t)n, sizeof *jobs);
+    if (!st && !jobs) st = SPALL_ERROR(SPALL_ENOMEM, "batch of %d records: out of memory", n);
     if (st) {
+        free(jobs);
+        if (d) spall_outdir_abort(d);
         rows_free(rows, n);
         return cli_fail("analyze", st);
     }
-    cJSON *table = cJSON_CreateArray();
-    int failed = 0;
     for (int i = 0; i < n; i++) {
         batch_row *r = &rows[i];
+        batch_job *J = &jobs[i];
         /* the record's folder: NNN-basename (without extension, unsafe characters as '_') */
         const char *base = strrchr(r->v[COL_FILE], '/');
         base = base ? base + 1 : r->v[COL_FILE];
-        char name[96], sub[4300];
-        int k = snprintf(name, sizeof name, "%03d-", i + 1);
-        for (const char *c = base; *c && *c != '.' && k < (int)sizeof name - 1; c++)
-            name[k++] = (isalnum((unsigned char)*c) || *c == '-' || *c == '_') ? *c : '_';
-        name[k] = '\0';
-        snprintf(sub, sizeof sub, "%s/%s", out, name);
+        int k = snprintf(J->name, sizeof J->name, "%03d-", i + 1);
+        for (const char *c = base; *c && *c != '.' && k < (int)sizeof J->name - 1; c++)
+            J->name[k++] = (isalnum((unsigned char)*c) || *c == '-' || *c == '_') ? *c : '_';
+        J->name[k] = '\0';
+        snprintf(J->sub, sizeof J->sub, "%s/%s", out, J->name);
         /* argv of the single run: the row's columns, then the command line's other options
          * (those the row does not set) */
-        char *av[96];
+        char **av = J->av;
         int ac = 0;
         av[ac++] = "analyze";
         av[ac++] = r->v[COL_FILE];
         av[ac++] = "--out";
-        av[ac++] = sub;
+        av[ac++] = J->sub;
         av[ac++] = "--quiet";
         static const char *const flag[NCOL] = {NULL,        "--channel",  "--fs",     "--rpm",
                                                "--bearing", "--geometry", "--orders", NULL};
@@ -356,15 +484,58 @@ int cli_analyze_batch(const char *manifest, const char *out, int force, int quie
             j += 1 + takes;
         }
         av[ac] = NULL;
-        if (!quiet) fprintf(stdout, "[%d/%d] %s\n", i + 1, n, r->v[COL_FILE]);
-        fflush(stdout);
-        int src = cmd_analyze(ac, av);
+        J->ac = ac;
+        if (resume) {
+            J->done = record_done(J->sub);
+            if (!J->done) clear_record_dir(J->sub);
+        }
+    }
+    /* test hook (chosen name): stop as SIGTERM would once this many records are analysed */
+    const char *hook = getenv("SPALL_TEST_BATCH_STOP_AFTER");
+    int stop_after = hook ? atoi(hook) : 0, finished = 0;
+    int nt = threads > 0 ? threads : omp_get_max_threads();
+    if (nt > n) nt = n;
+    omp_lock_t lock;
+    omp_init_lock(&lock);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
+    for (int i = 0; i < n; i++) {
+        batch_job *J = &jobs[i];
+        if (J->done || cli_analyze_stop_requested()) continue;
+        if (!quiet) {
+            fprintf(stdout, "[%d/%d] %s\n", i + 1, n, rows[i].v[COL_FILE]);
+            fflush(stdout);
+        }
+        J->rc = cmd_analyze(J->ac, J->av);
+        omp_set_lock(&lock);
+        J->ran = !cli_analyze_stop_requested() || J->rc == 0;
+        if (J->ran && ++finished == stop_after) cli_analyze_stop_request();
+        omp_unset_lock(&lock);
+    }
+    omp_destroy_lock(&lock);
+    int left = 0;
+    for (int i = 0; i < n; i++) left += !jobs[i].done && !jobs[i].ran;
+    if (left) {
+        st = spall_outdir_close(d);
+        free(jobs);
+        rows_free(rows, n);
+        if (st) return cli_fail("analyze", st);
+        fprintf(stderr, "spall analyze --batch: stopped by a signal with %d of %d records analysed (no "
+                "table written); continue with the same command and --resume\n", n - left, n);
+        return 1;
+    }
+    cJSON *table = cJSON_CreateArray();
+    int failed = 0;
+    for (int i = 0; i < n; i++) {
+        batch_row *r = &rows[i];
+        batch_job *J = &jobs[i];
+        const char *name = J->name;
+        int src = J->done ? 0 : J->rc;
         cJSON *row = cJSON_CreateObject();
         cJSON_AddNumberToObject(row, "index", i + 1);
         cJSON_AddStringToObject(row, "file", r->v[COL_FILE]);
         cJSON_AddStringToObject(row, "folder", name);
         cJSON_AddStringToObject(row, "label", r->v[COL_LABEL]);
-        cJSON *sj = src == 0 ? read_summary(sub) : NULL;
+        cJSON *sj = src == 0 ? read_summary(J->sub) : NULL;
         if (!sj) {
             failed++;
             cJSON_AddStringToObject(row, "status", "error");
@@ -499,6 +670,7 @@ int cli_analyze_batch(const char *manifest, const char *out, int force, int quie
     else
         spall_outdir_abort(d);
     rows_free(rows, n);
+    free(jobs);
     if (st) return cli_fail("analyze", st);
     if (!quiet)
         printf("spall analyze --batch: %d records, %d failed -> %s (batch.csv, batch.json%s)\n", n,

@@ -105,14 +105,19 @@ const cli_command cli_commands[] = {
      "                     [--no-plots] [--no-js] [--json] [--quiet]\n"
      "       spall analyze INPUT --geometry z=Z,d=LEN,D=LEN[,angle=ANG] | --orders bpfo=X,bpfi=X,bsf=X,ftf=X\n"
      "                     [the options above]\n"
-     "       spall analyze --batch MANIFEST.csv --out DIR [--force] [the options above]\n\n"
+     "       spall analyze --batch MANIFEST.csv --out DIR [--threads N] [--resume] [--force]\n"
+     "                     [the options above]\n\n"
      "The bearing: --bearing NAME (the built-in catalogue, `spall bearings`, or first the user\n"
      "catalogue --catalogue FILE), --geometry (elements z, element diameter d, pitch diameter D,\n"
      "contact angle, units as in case files) or --orders (fault frequencies as multiples of the\n"
      "shaft speed, as makers publish them; 2xBSF = 2 bsf); one of the three.\n"
      "--batch: the records of a CSV manifest (columns file, channel, fs, rpm, bearing,\n"
      "geometry, orders, label), each run as above into DIR/NNN-NAME; one table batch.csv,\n"
-     "batch.json and, with labels, confusion.csv (docs/architecture.md, io part).\n"
+     "batch.json and, with labels, confusion.csv (docs/architecture.md, io part). Records run\n"
+     "in --threads N threads (default: OMP_NUM_THREADS or all cores); the table is in manifest\n"
+     "order. DIR/manifest.json records the manifest's hash and the options; a batch stopped by\n"
+     "SIGINT/SIGTERM (exit 1) or killed is continued by --resume: records whose folder holds\n"
+     "summary.json are kept, the others run; a changed manifest or options is refused.\n"
      "\nINPUT is CSV (column by name or number; a t/time column gives fs), WAV or any libsndfile\n"
      "format (channel number), a MATLAB .mat (variable such as X105_DE_time, or a struct field\n"
      "bearing.gs with the rate in bearing.sr), or a spall result folder (timeseries.csv; the\n"
@@ -143,7 +148,7 @@ const cli_command cli_commands[] = {
      "modulation_depth, clear_in, weak_in, periodic, ...}]}}) into DIR (default spall-analysis).\n"
      "report.html's spectra and kurtogram are interactive; --no-js writes it with the static\n"
      "figures only (no script).\n",
-     "--batch= --bearing= --geometry= --orders= --catalogue= --rpm= --fs= --channel= --out|-o= --band= --tolerance= --method= --floor= --no-prewhiten --force --no-plots --no-js --json --quiet|-q",
+     "--batch= --threads= --resume --bearing= --geometry= --orders= --catalogue= --rpm= --fs= --channel= --out|-o= --band= --tolerance= --method= --floor= --no-prewhiten --force --no-plots --no-js --json --quiet|-q",
      cmd_analyze},
     {"plot", "re-render the figures and report.html of a result folder",
      "usage: spall plot DIR [--formats png,svg,pdf|all] [--no-js]\n\n"

@@ -65,8 +65,10 @@ void cli_fig_end(cli_figs *F, const char *name, spall_status st, const char *cap
 }
 
 /* Every encoded plot is also listed here until the report releases it, so that a run
- * that fails between its figures and its report exits with the memory still reachable. */
-static char *plots_pending[64];
+ * that fails between its figures and its report exits with the memory still reachable.
+ * Per thread: a run's figures and report are made in one thread (a batch runs records in
+ * several). */
+static _Thread_local char *plots_pending[64];
 
 void cli_fig_plot(cli_figs *F, const char *name, const spall_report_plot *p)
 {

@@ -11,18 +11,21 @@
  *   4. ends the stream with plend1, which frees it and returns to stream 0.
  * PLplot's abort messages go to a handler that records them (no stderr output); its exit
  * handler, a last resort that valid input never reaches, longjmps back here so that the
- * library never exits. PLplot is not thread-safe: figures are drawn from one thread. */
+ * library never exits. PLplot is not thread-safe: one figure is drawn at a time, under one
+ * process-wide mutex (threads of a batch analysis draw their figures in turn). */
 #include "plot/plot_impl.h"
 
 #include <errno.h>
 #include <float.h>
 #include <math.h>
 #include <plplot.h>
+#include <pthread.h>
 #include <setjmp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+static pthread_mutex_t plot_lock = PTHREAD_MUTEX_INITIALIZER;
 static jmp_buf plot_jmp;
 static volatile int plot_armed = 0;
 static char plot_msg[512];
@@ -214,7 +217,9 @@ spall_status spall_plot_render(const spall_figure *fig, spall_plot_draw_fn draw,
                                path, strerror(e));
         }
         fclose(probe);
+        pthread_mutex_lock(&plot_lock);
         spall_status st = render_one(fig, fmt, path, draw, data);
+        pthread_mutex_unlock(&plot_lock);
         if (st != SPALL_OK) return st;
     }
     return SPALL_OK;
