@@ -430,7 +430,8 @@ static void test_bounded_memory(void)
 
 /* CSV numbers: the shortest of %.15g, %.16g, %.17g that reads back (spall_fmt_double)
  * equals printf's text byte for byte, on chosen values and 10^6 random doubles (random
- * bit patterns and log-uniform magnitudes), and every text reads back exactly. */
+ * bit patterns and log-uniform magnitudes, so that some 10^4 of them take the exact
+ * near-tie rounding), and every text reads back exactly. */
 static void test_number_text(void)
 {
     static const struct {
@@ -446,6 +447,8 @@ static void test_number_text(void)
                  {1e16, "1e+16"},
                  {123456789012345.0, "123456789012345"},
                  {1234567890123456.0, "1234567890123456"},
+                 {1234567890123455.0, "1234567890123455"}, /* a decimal tie at 15 digits */
+                 {9.31322574615478515625e-10, "9.313225746154785e-10"}, /* 2^-30 */
                  {0.1 + 0.2, "0.30000000000000004"},
                  {12000.0 / 120960.0, "0.0992063492063492"},
                  {5e-324, "4.94065645841247e-324"},

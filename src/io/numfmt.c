@@ -9,11 +9,14 @@
  * |v| 10^k in [1e16, 1e17) with 10^k exact (|k| <= 27; k <= 54 in two factors): its error is
  * at most 2^-8 of a unit in the 17th digit (2^-7.5 + 2^-8 with two factors), so rounding it
  * gives the correctly rounded digits unless the product lies within 2^-6 units of a rounding
- * tie, where (and outside the exponent range, 1e-38 <= |v| < 1e43, and
+ * tie, where an exact rounding in 128-bit integers decides (a = m 2^E times 5^K, K <= 27),
+ * and where that does not fit (and outside the exponent range, 1e-38 <= |v| < 1e43, and
  * where long double is not the x87 format) printf decides. Whether p digits read back
  * is decided exactly: by Clinger's fast path (a digit string below 2^53 times an exact
  * power of ten, 10^|e| <= 10^22, is one correctly rounded IEEE operation; Clinger, "How to
- * read floating point numbers accurately", PLDI 1990), else by strtod. */
+ * read floating point numbers accurately", PLDI 1990), else by the extended-precision value
+ * of the digits against the interval of reals that round to v where it is far from both
+ * ends, else by strtod. */
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
@@ -107,15 +110,108 @@ static int emit(char *buf, int neg, uint64_t c, int p, int x)
     return (int)(s - buf);
 }
 
-/* Does c 10^e read back as a (> 0)? Exact: Clinger's fast path, else strtod of the text. */
+/* Does c 10^e read back as a (> 0, normal)? Exact: Clinger's fast path; else c 10^e in
+ * extended precision (at most two roundings, relative error < 2^-62) against the interval
+ * of reals that round to a, decided when it lies farther than 2^-61 of itself from both
+ * ends; else strtod of the text. */
 static int reads_back(double a, uint64_t c, int e, char *tmp, int p, int x)
 {
     if (c < ((uint64_t)1 << 53) && e >= -22 && e <= 22) {
         double d = e >= 0 ? (double)c * P10D[e] : (double)c / P10D[-e];
         return d == a;
     }
+    if (e >= -54 && e <= 54) {
+        long double L = (long double)c;
+        if (e > 27)
+            L = L * P10L[27] * P10L[e - 27];
+        else if (e >= 0)
+            L *= P10L[e];
+        else if (e >= -27)
+            L /= P10L[-e];
+        else
+            L = L / P10L[27] / P10L[-e - 27];
+        int e2;
+        double f = frexp(a, &e2);
+        long double u = ldexpl(1.0L, e2 - 53), lo = (long double)a - (f == 0.5 ? 0.25L : 0.5L) * u,
+                    hi = (long double)a + 0.5L * u, mg = L * 0x1p-61L;
+        if (L > lo + mg && L < hi - mg) return 1;
+        if (L < lo - mg || L > hi + mg) return 0;
+    }
     emit(tmp, 0, c, p, x);
     return strtod(tmp, NULL) == a;
+}
+
+__extension__ typedef unsigned __int128 u128;
+
+static const uint64_t P5U[28] = {1ull,
+                                 5ull,
+                                 25ull,
+                                 125ull,
+                                 625ull,
+                                 3125ull,
+                                 15625ull,
+                                 78125ull,
+                                 390625ull,
+                                 1953125ull,
+                                 9765625ull,
+                                 48828125ull,
+                                 244140625ull,
+                                 1220703125ull,
+                                 6103515625ull,
+                                 30517578125ull,
+                                 152587890625ull,
+                                 762939453125ull,
+                                 3814697265625ull,
+                                 19073486328125ull,
+                                 95367431640625ull,
+                                 476837158203125ull,
+                                 2384185791015625ull,
+                                 11920928955078125ull,
+                                 59604644775390625ull,
+                                 298023223876953125ull,
+                                 1490116119384765625ull,
+                                 7450580596923828125ull};
+
+/* a 10^K rounded to an integer exactly (to nearest, ties to even, as printf rounds), in
+ * 128-bit integers: a = m 2^E with m < 2^53, |K| <= 27. 0 where the operands do not fit. */
+static int round_exact(double a, int K, uint64_t *c)
+{
+    if (K > 27 || K < -27) return 0;
+    int e2;
+    double f = frexp(a, &e2);
+    uint64_t m = (uint64_t)ldexp(f, 53);
+    int E = e2 - 53;
+    u128 q, rem, den;
+    if (K >= 0) { /* m 5^K 2^(E+K) */
+        u128 N = (u128)m * P5U[K];
+        int sh = -(E + K);
+        if (sh <= 0) {
+            if (-sh > 10) return 0;
+            *c = (uint64_t)(N << -sh);
+            return 1;
+        }
+        if (sh > 120) return 0;
+        q = N >> sh;
+        rem = N & ((((u128)1) << sh) - 1);
+        den = ((u128)1) << sh;
+    } else { /* m 2^(E-|K|) / 5^|K| */
+        int t = E + K;
+        u128 num = m;
+        den = P5U[-K];
+        if (t >= 0) {
+            if (t > 74) return 0;
+            num <<= t;
+        } else {
+            if (-t > 64) return 0;
+            den <<= -t;
+        }
+        q = num / den;
+        rem = num % den;
+    }
+    u128 twice = rem << 1;
+    if (twice > den || (twice == den && (q & 1))) q++;
+    *c = (uint64_t)q;
+    return 1;
 }
 #endif
 
@@ -132,8 +228,9 @@ int spall_fmt_double(char *buf, double v)
     frexp(a, &e2);
     int x = (int)floor((double)(e2 - 1) * 0.30102999566398120); /* log10 2: within 1 of the exponent */
     long double R = 0.0L;
+    int k = 0;
     for (int tries = 0; tries < 3; tries++) {
-        int k = 16 - x;
+        k = 16 - x;
         if (k > 54 || k < -27) return spall_fmt_double_printf(buf, v);
         R = k > 27 ? (long double)a * P10L[27] * P10L[k - 27]
                    : k >= 0 ? (long double)a * P10L[k] : (long double)a / P10L[-k];
@@ -149,8 +246,10 @@ int spall_fmt_double(char *buf, double v)
     for (int p = 15; p <= 17; p++) {
         long double q = R / (long double)P10U[17 - p]; /* p digits before the point */
         long double fl = floorl(q), fr = q - fl;
-        if (fabsl(fr - 0.5L) < TIE_MARGIN) return spall_fmt_double_printf(buf, v);
         uint64_t c = (uint64_t)fl + (fr > 0.5L);
+        /* near a tie the product cannot decide: the exact integer rounding does */
+        if (fabsl(fr - 0.5L) < TIE_MARGIN && !round_exact(a, k - (17 - p), &c))
+            return spall_fmt_double_printf(buf, v);
         int xp = x;
         if (c == P10U[p]) { /* rounded up to the next power of ten */
             c = P10U[p - 1];

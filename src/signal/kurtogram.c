@@ -286,10 +286,12 @@ static void fir_decimate(const kcplx *x, size_t N, const kfilter *f, int D, kcpl
         y[m].re = re;
         y[m].im = im;
     }
-    /* y[m] *= C e^(i w c) */
+    /* y[m] *= C e^(i w c), c = D m + D - 1 (its residue mod P stepped, not divided) */
+    size_t ph = (size_t)(D - 1) % (size_t)P; /* D <= P: one subtraction wraps it */
     for (m = 0; m < nout; m++) {
-        size_t c = D * m + (size_t)D - 1;
-        kcplx e = f->tab[c % (size_t)P], g;
+        kcplx e = f->tab[ph], g;
+        ph += (size_t)D;
+        if (ph >= (size_t)P) ph -= (size_t)P;
         g.re = f->C.re * e.re - f->C.im * e.im;
         g.im = f->C.re * e.im + f->C.im * e.re;
         double re = y[m].re, im = y[m].im;
