@@ -46,7 +46,7 @@ struct spall_kurtogram {
     int nlevel;
     kcplx h[KG_NH], g[KG_NG], h3[3][KG_N3];
     kfilter fh, fg, f3[3];
-    kcplx *cur, *nxt, *scratch, *demod; /* [n], [n], [n/3 + 1], [n] */
+    kcplx *cur, *nxt, *scratch, *demod; /* [n], [n], [3 (n/3 + 1)], [n] */
     size_t *len_cur, *len_nxt;  /* [2^L] lengths of the nodes of a level */
     spall_kurtogram_map map;
 };
@@ -199,7 +199,7 @@ spall_status spall_kurtogram_create(size_t n, int nlevel, spall_kurtogram **out)
     size_t nodes = (size_t)1 << nlevel;
     k->cur = malloc(n * sizeof *k->cur);
     k->nxt = malloc(n * sizeof *k->nxt);
-    k->scratch = malloc((n / 3 + 1) * sizeof *k->scratch);
+    k->scratch = malloc(3 * (n / 3 + 1) * sizeof *k->scratch);
     k->demod = malloc(n * sizeof *k->demod);
     k->len_cur = calloc(nodes, sizeof *k->len_cur);
     k->len_nxt = calloc(nodes, sizeof *k->len_nxt);
@@ -300,6 +300,68 @@ static void fir_decimate(const kcplx *x, size_t N, const kfilter *f, int D, kcpl
     }
 }
 
+/* TBFB, the three bands at once: y_b[m] = sum_j h_b[j] x[c - j], c = 3 m + 2, with
+ * h_b[j] = lp[j] e^(i w0 j) e^(i pi b j / 3), w0 = pi / 6. Splitting j = 6 q + s (the band
+ * modulation e^(i pi b s / 3) depends on s only):
+ * y_b[m] = e^(i w0 c) sum_s W^(b s) A_s, W = e^(i pi / 3), A_s = sum_q lp[6q+s] u[c-6q-s],
+ * u[t] = e^(-i w0 t) x[t]: the 25 taps once for the three bands (six partial sums), then a
+ * six-term sum per band (W^3 = -1). */
+static void tbfb(const kcplx *x, size_t N, const kfilter *f, kcplx *y0, kcplx *y1, kcplx *y2,
+                 size_t nout, kcplx *u)
+{
+    const int nf = f->nf;
+    size_t nu = 3 * nout < N ? 3 * nout : N;
+    for (size_t t = 0, ph = 0; t < nu; t++) {
+        kcplx e = f->tab[ph];
+        u[t].re = x[t].re * e.re + x[t].im * e.im;
+        u[t].im = x[t].im * e.re - x[t].re * e.im;
+        if (++ph == (size_t)f->P) ph = 0;
+    }
+    const double *r = f->r, h = 0.86602540378443864676; /* sqrt(3) / 2 */
+    size_t ph = 2;                                      /* c mod 12 */
+    for (size_t m = 0; m < nout; m++) {
+        size_t c = 3 * m + 2;
+        double ar[6] = {0.0}, ai[6] = {0.0};
+        if (c + 1 >= (size_t)nf) {
+            const kcplx *uc = u + c;
+            int j = 0;
+            for (; j + 5 < nf; j += 6)
+                for (int q = 0; q < 6; q++) {
+                    ar[q] += r[j + q] * uc[-j - q].re;
+                    ai[q] += r[j + q] * uc[-j - q].im;
+                }
+            for (int q = 0; j + q < nf; q++) {
+                ar[q] += r[j + q] * uc[-j - q].re;
+                ai[q] += r[j + q] * uc[-j - q].im;
+            }
+        } else {
+            for (size_t j = 0; j <= c; j++) {
+                ar[j % 6] += r[j] * u[c - j].re;
+                ai[j % 6] += r[j] * u[c - j].im;
+            }
+        }
+        /* b = 0: sum A_s; b = 1: (A0 - A3) + W (A1 - A4) + W^2 (A2 - A5);
+         * b = 2: (A0 + A3) + W^2 (A1 + A4) + W^4 (A2 + A5); W = 1/2 + i h, W^2 = -1/2 + i h,
+         * W^4 = -1/2 - i h */
+        double d1r = ar[1] - ar[4], d1i = ai[1] - ai[4], d2r = ar[2] - ar[5], d2i = ai[2] - ai[5];
+        double s1r = ar[1] + ar[4], s1i = ai[1] + ai[4], s2r = ar[2] + ar[5], s2i = ai[2] + ai[5];
+        double b0r = ar[0] + ar[3] + s1r + s2r, b0i = ai[0] + ai[3] + s1i + s2i;
+        double b1r = (ar[0] - ar[3]) + (0.5 * d1r - h * d1i) + (-0.5 * d2r - h * d2i);
+        double b1i = (ai[0] - ai[3]) + (0.5 * d1i + h * d1r) + (-0.5 * d2i + h * d2r);
+        double b2r = (ar[0] + ar[3]) + (-0.5 * s1r - h * s1i) + (-0.5 * s2r + h * s2i);
+        double b2i = (ai[0] + ai[3]) + (-0.5 * s1i + h * s1r) + (-0.5 * s2i - h * s2r);
+        kcplx e = f->tab[ph];
+        ph += 3;
+        if (ph >= 12) ph -= 12;
+        y0[m].re = b0r * e.re - b0i * e.im;
+        y0[m].im = b0r * e.im + b0i * e.re;
+        y1[m].re = b1r * e.re - b1i * e.im;
+        y1[m].im = b1r * e.im + b1i * e.re;
+        y2[m].re = b2r * e.re - b2i * e.im;
+        y2[m].im = b2r * e.im + b2i * e.re;
+    }
+}
+
 /* Steps: copy x into the complex buffer (level 0, kurtosis - 3); for depth 0..L-1 and every
  * node of the depth: TBFB (depth <= L-2) into the quasi row, DBFB into the next depth's
  * nodes and their row; swap buffers. Then pick the maximum over admissible bands. */
@@ -328,11 +390,11 @@ spall_status spall_kurtogram_compute(spall_kurtogram *k, const double *x, double
             size_t N = k->len_cur[j];
             if (depth <= L - 2) {
                 size_t n3 = N / 3;
-                for (int b = 0; b < 3; b++) {
-                    fir_decimate(xn, N, &k->f3[b], 3, k->scratch, n3, k->demod);
+                kcplx *y3 = k->scratch;
+                tbfb(xn, N, &k->f3[0], y3, y3 + n3, y3 + 2 * n3, n3, k->demod);
+                for (int b = 0; b < 3; b++)
                     m->kurt[m->offset[row_q] + 3 * j + (size_t)b] =
-                        kurt_complex(k->scratch, n3, KG_SKIP, 2.0);
-                }
+                        kurt_complex(y3 + (size_t)b * n3, n3, KG_SKIP, 2.0);
             }
             size_t n2 = N / 2;
             kcplx *a = k->nxt + offn, *d = a + n2;

@@ -56,7 +56,27 @@ static void convolve(fftw_plan fwd, fftw_plan bwd, fftw_complex *A, fftw_complex
     fftw_execute_dft(bwd, A, A);
 }
 
+static spall_status sync_remove(const double *x, size_t n, double fs, double f0, double *y,
+                                const double *hann);
+
+/* The periodic Hann window w_i = 0.5 - 0.5 cos(2 pi (i + 1/2) / n) of the estimates. */
+static double *hann_new(size_t n)
+{
+    double *w = malloc(n * sizeof *w);
+    if (w)
+        for (size_t i = 0; i < n; i++) w[i] = 0.5 - 0.5 * cos(2.0 * SPALL_PI * ((double)i + 0.5) / (double)n);
+    return w;
+}
+
 spall_status spall_synchronous_remove(const double *x, size_t n, double fs, double f0, double *y)
+{
+    return sync_remove(x, n, fs, f0, y, NULL);
+}
+
+/* hann: the window of length n when the caller has it (a periodic removal at several
+ * fundamentals), else NULL */
+static spall_status sync_remove(const double *x, size_t n, double fs, double f0, double *y,
+                                const double *hann)
 {
     if (!x || !y) return SPALL_ERROR(SPALL_EINVAL, "NULL argument (x %p, y %p)", (const void *)x, (void *)y);
     if (n < 16) return SPALL_ERROR(SPALL_EINVAL, "synchronous removal of %zu samples: need >= 16", n);
@@ -76,7 +96,8 @@ spall_status spall_synchronous_remove(const double *x, size_t n, double fs, doub
     fftw_complex *A = fftw_malloc(L * sizeof *A), *Ba = fftw_malloc(L * sizeof *Ba),
                  *Bs = fftw_malloc(L * sizeof *Bs);
     size_t nt = n > K + 1 ? n : K + 1; /* chirp table e^(j theta m^2 / 2), m < nt */
-    double *w = malloc(n * sizeof *w), *cr = malloc(nt * sizeof *cr), *ci = malloc(nt * sizeof *ci);
+    double *wown = hann ? NULL : hann_new(n), *cr = malloc(nt * sizeof *cr), *ci = malloc(nt * sizeof *ci);
+    const double *w = hann ? hann : wown;
     fftw_plan fwd = NULL, bwd = NULL;
     spall_status st = SPALL_OK;
     if (!A || !Ba || !Bs || !w || !cr || !ci) {
@@ -92,10 +113,7 @@ spall_status spall_synchronous_remove(const double *x, size_t n, double fs, doub
         goto done;
     }
     double wsum = 0.0;
-    for (size_t i = 0; i < n; i++) {
-        w[i] = 0.5 - 0.5 * cos(2.0 * SPALL_PI * ((double)i + 0.5) / (double)n);
-        wsum += w[i];
-    }
+    for (size_t i = 0; i < n; i++) wsum += w[i];
     /* kernels, placed circularly and transformed once: analysis b_m = e^(+j theta m^2/2) for
      * m = -(n-1) .. K; synthesis conj(b_m) for m = -K .. n-1 */
     for (size_t m = 0; m < nt; m++) chirp(theta, (double)m, 1.0, &cr[m], &ci[m]);
@@ -149,7 +167,7 @@ done:
     fftw_free(A);
     fftw_free(Ba);
     fftw_free(Bs);
-    free(w);
+    free(wown);
     free(cr);
     free(ci);
     return st;
@@ -228,7 +246,7 @@ spall_status spall_periodic_remove(const double *x, size_t n, double fs, const d
     double *buf = fftw_malloc(n * sizeof *buf), *P = malloc(nb * sizeof *P);
     fftw_complex *X = fftw_malloc(nb * sizeof *X);
     fftw_plan p = NULL;
-    double *t = NULL;
+    double *t = NULL, *hw = NULL; /* hw: the Hann window, shared by every removal below */
     spall_status st = SPALL_OK;
     if (!buf || !P || !X) {
         st = SPALL_ERROR(SPALL_ENOMEM, "periodic removal of %zu samples: out of memory", n);
@@ -238,8 +256,11 @@ spall_status spall_periodic_remove(const double *x, size_t n, double fs, const d
         st = SPALL_ERROR(SPALL_EINTERNAL, "FFTW could not plan a transform of length %zu", n);
         goto done;
     }
-    for (size_t i = 0; i < n; i++)
-        buf[i] = y[i] * (0.5 - 0.5 * cos(2.0 * SPALL_PI * ((double)i + 0.5) / (double)n));
+    if (!(hw = hann_new(n))) {
+        st = SPALL_ERROR(SPALL_ENOMEM, "periodic removal of %zu samples: out of memory", n);
+        goto done;
+    }
+    for (size_t i = 0; i < n; i++) buf[i] = y[i] * hw[i];
     fftw_execute(p);
     for (size_t k = 0; k < nb; k++) P[k] = X[k][0] * X[k][0] + X[k][1] * X[k][1];
     /* period-m parts of sub_f: an order m whose sub-harmonic lines the spectrum shows
@@ -259,10 +280,10 @@ spall_status spall_periodic_remove(const double *x, size_t n, double fs, const d
                 st = SPALL_ERROR(SPALL_ENOMEM, "periodic removal of %zu samples: out of memory", n);
                 goto done;
             }
-            if ((st = spall_synchronous_remove(y, n, fs, sub_f, t))) goto done;
+            if ((st = sync_remove(y, n, fs, sub_f, t, hw))) goto done;
         }
         double *t1 = t + n;
-        if ((st = spall_synchronous_remove(t, n, fs, fm, t1))) goto done;
+        if ((st = sync_remove(t, n, fs, fm, t1, hw))) goto done;
         double e1 = energy(t, n), e2 = energy(t1, n);
         if (!(e1 > 0.0 && (e1 - e2) / e1 > SPALL_SUBHARMONIC_GAIN * 1.5 / periods)) continue;
         memcpy(t, t1, n * sizeof *t);
@@ -296,7 +317,7 @@ spall_status spall_periodic_remove(const double *x, size_t n, double fs, const d
     for (int i = 0; i < nl; i++) {
         double fq = fl[order[i]];
         if (fq * (double)n / fs < 2.0) continue; /* fewer than two periods: nothing to average */
-        if ((st = spall_synchronous_remove(y, n, fs, fq, y))) goto done;
+        if ((st = sync_remove(y, n, fs, fq, y, hw))) goto done;
     }
     if (removed) {
         double e1 = 0.0;
@@ -305,6 +326,7 @@ spall_status spall_periodic_remove(const double *x, size_t n, double fs, const d
     }
 done:
     free(t);
+    free(hw);
     spall_plan_destroy_locked(p);
     fftw_free(buf);
     fftw_free(X);
