@@ -19,7 +19,12 @@
  *       (Poincare per period, periods 450-499 kept), 1 and 2 threads (OpenMP loop over
  *       spall_sim_run; results compared bit for bit between thread counts).
  *   MEM peak RSS of `spall simulate` for 6 s and 60 s at 50 kHz (child's getrusage).
- *   PLOT 200 x 100 bifurcation diagram (PNG + SVG). */
+ *   PLOT 200 x 100 bifurcation diagram (PNG + SVG).
+ *   ANALYZE the whole `spall analyze` process on the CWRU 105 record (121 265 samples at
+ *       12 kHz) with --no-plots and with its figures, and `spall analyze --batch` of 50
+ *       records (the three 12 kHz CWRU records repeated) on 2 threads: wall and CPU (the
+ *       child's getrusage); skipped without the measured data (SPALL_SHARED_DIR or
+ *       ../shared beside the source). */
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -941,6 +946,82 @@ static void mem(void)
     add_row("MEM peak RSS, 60 s record", r60, "MB", "target < 50 MB; wall %.1f s", w60);
 }
 
+/* ---------------------------------------------------------------- ANALYZE */
+
+/* Runs argv (g_spall first) as a child with stdout to /dev/null; wall s, *cpu = the
+ * child's user + system s; NAN when it fails. */
+static double child_run(char *const *argv, double *cpu)
+{
+    double t0 = now_s();
+    pid_t pid = fork();
+    if (pid < 0) return NAN;
+    if (pid == 0) {
+        int fd = open("/dev/null", O_WRONLY);
+        if (fd >= 0) dup2(fd, 1);
+        execv(g_spall, argv);
+        _exit(127);
+    }
+    int status = 0;
+    struct rusage ru;
+    if (wait4(pid, &status, 0, &ru) != pid) return NAN;
+    double w = now_s() - t0;
+    *cpu = (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec + (double)ru.ru_stime.tv_sec +
+           1e-6 * (double)ru.ru_stime.tv_usec;
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        fprintf(stderr, "spall_bench: %s %s exited with status %d\n", g_spall, argv[1],
+                WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+        return NAN;
+    }
+    return w;
+}
+
+static void analyze(void)
+{
+    char data[800], rec[900], dir[700], man[700];
+    const char *shared = getenv("SPALL_SHARED_DIR");
+    snprintf(data, sizeof data, "%s/data/cwru", shared ? shared : SPALL_SOURCE_DIR "/../shared");
+    snprintf(rec, sizeof rec, "%s/CWRU_105_IR007_0HP.mat", data);
+    if (access(rec, R_OK) != 0) {
+        printf("ANALYZE: skipped (no measured data at %s)\n", data);
+        return;
+    }
+    printf("ANALYZE: spall analyze CWRU 105 (121 265 samples at 12 kHz), without and with figures; "
+           "--batch of 50 records on 2 threads\n");
+    snprintf(dir, sizeof dir, "%s/analyze", g_out);
+    char *a1[] = {(char *)g_spall, "analyze", rec, "--bearing", "6205", "--fs", "12000", "--rpm", "1797",
+                  "--out", dir, "--force", "--no-plots", "--quiet", NULL};
+    char *a2[] = {(char *)g_spall, "analyze", rec, "--bearing", "6205", "--fs", "12000", "--rpm", "1797",
+                  "--out", dir, "--force", "--quiet", NULL};
+    double w1[64], c1[64], w2[64], c2[64];
+    for (int r = 0; r < g_reps; r++) {
+        w1[r] = child_run(a1, &c1[r]);
+        w2[r] = child_run(a2, &c2[r]);
+    }
+    double mc1 = median(c1, g_reps), mc2 = median(c2, g_reps);
+    add_row("ANALYZE no plots, wall", median(w1, g_reps), "s", "target <= 0.05 s (whole process)");
+    add_row("ANALYZE no plots, CPU", mc1, "s", "user + system of the process");
+    add_row("ANALYZE with figures, wall", median(w2, g_reps), "s", "4 figures x PNG + SVG, report.html");
+    add_row("ANALYZE with figures, CPU", mc2, "s", "figures and report: %.3f s", mc2 - mc1);
+    /* the batch: 50 rows over the three 12 kHz records */
+    snprintf(man, sizeof man, "%s/analyze_batch50.csv", g_out);
+    FILE *f = fopen(man, "w");
+    if (!f) return;
+    static const char *const recs[3] = {"CWRU_105_IR007_0HP.mat", "CWRU_118_B007_0HP.mat",
+                                        "CWRU_130_OR007at6_0HP.mat"};
+    fprintf(f, "file,fs,bearing\n");
+    for (int i = 0; i < 50; i++) fprintf(f, "%s/%s,12000,6205\n", data, recs[i % 3]);
+    fclose(f);
+    snprintf(dir, sizeof dir, "%s/analyze_batch50", g_out);
+    char *a3[] = {(char *)g_spall, "analyze", "--batch", man, "--out", dir, "--force", "--threads", "2",
+                  "--no-plots", "--quiet", NULL};
+    const int reps = g_reps < 3 ? g_reps : 3;
+    double w3[64], c3[64];
+    for (int r = 0; r < reps; r++) w3[r] = child_run(a3, &c3[r]);
+    add_row("ANALYZE batch of 50, 2 threads, wall", median(w3, reps), "s", "target < 3 s on 2 cores");
+    add_row("ANALYZE batch of 50, CPU", median(c3, reps), "s", "%.3f s a record",
+            median(c3, reps) / 50.0);
+}
+
 /* ---------------------------------------------------------------- main */
 
 static int wanted(const char *only, const char *name)
@@ -967,7 +1048,7 @@ int main(int argc, char **argv)
             g_spall = argv[++i];
         } else {
             printf("usage: spall_bench [--reps N (5)] [--out DIR (bench-out)] [--only "
-                   "W1,W2,W3,W4,W5,W5CLI,MEM,PLOT]\n"
+                   "W1,W2,W3,W4,W5,W5CLI,MEM,PLOT,ANALYZE]\n"
                    "                   [--spall PATH-TO-spall]\n");
             return strcmp(argv[i], "--help") == 0 ? 0 : 2;
         }
@@ -988,6 +1069,7 @@ int main(int argc, char **argv)
     if (wanted(only, "W5")) w5();
     if (wanted(only, "W5CLI")) w5_cli();
     if (wanted(only, "MEM")) mem();
+    if (wanted(only, "ANALYZE")) analyze();
     printf("\n%-38s %12s %-6s %s\n", "workload", "median", "unit", "note");
     for (int i = 0; i < g_nrows; i++)
         printf("%-38s %12.4g %-6s %s\n", g_rows[i].name, g_rows[i].value, g_rows[i].unit,

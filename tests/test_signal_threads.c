@@ -2,7 +2,9 @@
  * plan creation with one mutex (src/signal/fft.c). Four threads create and destroy envelope
  * workspaces of different lengths at the same time and each must still get the closed-form
  * squared-envelope line of an AM carrier (2 m A^2 at fm, see test_signal.c). The kurtogram
- * (OpenMP inside) must be bit-for-bit the same with 1 and 2 threads. */
+ * must be bit-for-bit the same with 1 and 2 OpenMP threads set, and when two threads compute
+ * maps of the same record at once, each in its own workspace (as the records of
+ * `spall analyze --batch --threads 2` do). */
 #include <math.h>
 #include <omp.h>
 #include <pthread.h>
@@ -46,6 +48,26 @@ out:
     return NULL;
 }
 
+typedef struct kjob {
+    const double *x;
+    size_t n;
+    double *kurt; /* the map's kurtosis values, malloc'd; NULL on failure */
+} kjob;
+
+static void *kworker(void *arg)
+{
+    kjob *j = arg;
+    spall_kurtogram *k = NULL;
+    if (spall_kurtogram_create(j->n, 7, &k) != SPALL_OK) return NULL;
+    for (int rep = 0; rep < 3 && spall_kurtogram_compute(k, j->x, 1.0, 0.0, NULL) == SPALL_OK; rep++)
+        if (rep == 2) {
+            const spall_kurtogram_map *m = spall_kurtogram_get_map(k);
+            if ((j->kurt = malloc(m->nkurt * sizeof *j->kurt))) memcpy(j->kurt, m->kurt, m->nkurt * sizeof *j->kurt);
+        }
+    spall_kurtogram_free(k);
+    return NULL;
+}
+
 int main(void)
 {
     job jobs[4] = {{24000, 0, 0}, {36000, 0, 0}, {48000, 0, 0}, {60000, 0, 0}};
@@ -81,6 +103,23 @@ int main(void)
     for (size_t i = 0; i < m->nkurt; i++)
         diff += (k1[i] != m->kurt[i]);
     CHECK_INT("kurtogram bands differing between 1 and 2 threads", 0, diff);
+    kjob kj[2];
+    pthread_t kt[2];
+    for (int i = 0; i < 2; i++) {
+        kj[i].x = x;
+        kj[i].n = n;
+        kj[i].kurt = NULL;
+        pthread_create(&kt[i], NULL, kworker, &kj[i]);
+    }
+    for (int i = 0; i < 2; i++) pthread_join(kt[i], NULL);
+    for (int i = 0; i < 2; i++) {
+        long dk = kj[i].kurt ? 0 : -1;
+        for (size_t q = 0; kj[i].kurt && q < m->nkurt; q++) dk += (k1[q] != kj[i].kurt[q]);
+        char what[96];
+        snprintf(what, sizeof what, "kurtogram in thread %d of 2 at once: bands differing from the serial map", i);
+        CHECK_INT(what, 0, dk);
+        free(kj[i].kurt);
+    }
     spall_kurtogram_free(k);
     free(k1);
     free(x);
