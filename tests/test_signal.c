@@ -221,6 +221,7 @@ static void test_am_envelope(void)
     }
     spall_envelope *e = NULL;
     CHECK_INT("envelope_create", SPALL_OK, spall_envelope_create(n, "hann", &e));
+    CHECK_INT("envelope_last before any analytic signal refused", SPALL_EINVAL, spall_envelope_last(e, env));
     spall_envelope_compute(e, x, fs, 0.0, 0.0, 0, env);
     double err = 0.0;
     for (size_t i = 0; i < n; i++) {
@@ -249,6 +250,18 @@ static void test_am_envelope(void)
                 1e-9);
     CHECK_CLOSE("band-passed SES at 2 fm = A^2 m^2 G+ G- / 2", 0.5 * A * A * m * m * Gp * Gm,
                 spec[2 * kfm], 1e-9);
+    {
+        /* the envelope left by the SES call is the band's envelope, bit for bit */
+        double *env2 = malloc(n * sizeof *env2);
+        long differ = -1;
+        if (env2 && spall_envelope_last(e, env2) == SPALL_OK &&
+            spall_envelope_compute(e, x, fs, fl, fh, order, env) == SPALL_OK) {
+            differ = 0;
+            for (size_t i = 0; i < n; i++) differ += env[i] != env2[i];
+        }
+        CHECK_INT("envelope_last after the band-passed SES = envelope_compute (samples differing)", 0, differ);
+        free(env2);
+    }
     CHECK_INT("envelope band beyond fs/2 refused", SPALL_ERANGE,
               spall_envelope_spectrum(e, x, fs, 5000.0, 7000.0, 4, 1, spec));
     spall_envelope_free(e);

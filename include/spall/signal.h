@@ -140,6 +140,11 @@ SPALL_API spall_status spall_envelope_spectrum(spall_envelope *e, const double *
                                                double f_lo, double f_hi, int order, int squared,
                                                double *spec);
 
+/* The envelope |a(t)| of the analytic signal the last _analytic, _compute or _spectrum call
+ * of e computed, into env[0..n-1]: what _compute of the same record and band gives, without
+ * its two transforms. SPALL_EINVAL when e has computed none. */
+SPALL_API spall_status spall_envelope_last(const spall_envelope *e, double *env);
+
 /* ---------------------------------------------------------------- cepstral pre-whitening */
 
 /* Workspace for cepstral pre-whitening of n-sample records. */

@@ -727,7 +727,7 @@ static spall_status run_method(method_ws *ws, spall_analysis *a, spall_method_ki
     /* band kurtosis of the analytic band signal z: E|z|^4 / (E|z|^2)^2 - 2 (0 for complex
      * Gaussian noise, -1 for a tone, > 0 for impacts; Antoni 2006 MSSP 20:282-307); E|z|^2 is
      * the DC of the squared envelope, the reference of the modulation depth */
-    if ((st = spall_envelope_compute(ws->env, w, fs, lo, hi, opt->filter_order, ws->tmp))) return st;
+    if ((st = spall_envelope_last(ws->env, ws->tmp))) return st; /* the band's envelope, as computed for the SES */
     double m2 = 0.0, m4 = 0.0;
     for (size_t i = 0; i < nu; i++) {
         double p2 = ws->tmp[i] * ws->tmp[i];

@@ -133,6 +133,7 @@ struct spall_envelope {
     fftw_plan fwd, bwd;
     double *w;   /* [n] envelope-spectrum window */
     double wsum; /* sum w */
+    int have_z;  /* z holds the analytic signal of the last call */
 };
 
 void spall_envelope_free(spall_envelope *e)
@@ -214,6 +215,7 @@ static spall_status analytic_into(spall_envelope *e, const double *x, double fs,
         e->z[k][1] = c * e->X[k][1];
     }
     fftw_execute(e->bwd);
+    e->have_z = 1;
     return SPALL_OK;
 }
 
@@ -224,6 +226,17 @@ spall_status spall_envelope_analytic(spall_envelope *e, const double *x, double 
     spall_status st = analytic_into(e, x, fs, f_lo, f_hi, order);
     if (st) return st;
     memcpy(z, e->z, e->n * sizeof *e->z);
+    return SPALL_OK;
+}
+
+spall_status spall_envelope_last(const spall_envelope *e, double *env)
+{
+    if (!e || !env)
+        return SPALL_ERROR(SPALL_EINVAL, "NULL argument (e %p, env %p)", (const void *)e, (void *)env);
+    if (!e->have_z)
+        return SPALL_ERROR(SPALL_EINVAL, "envelope workspace of n = %zu: no analytic signal computed yet", e->n);
+    for (size_t i = 0; i < e->n; i++)
+        env[i] = hypot(e->z[i][0], e->z[i][1]);
     return SPALL_OK;
 }
 
