@@ -248,6 +248,53 @@ static double kurt_complex(const kcplx *y, size_t n, size_t skip, double excess)
     return e4 / (e2 * e2) - excess;
 }
 
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#define KG_AVX 1
+/* The tap sums of fir_decimate for outputs m0 .. m1-1 (all with c >= nf - 1), eight at a
+ * time: two outputs (re, im, re, im) per 256-bit register, each output's products and sums
+ * in the order of the scalar loop (no fused multiply-add), so the results are the same bits.
+ * Returns the first output not done. */
+__attribute__((target("avx"))) static size_t taps_avx(const kcplx *u, const double *r, int nf, int D,
+                                                        size_t m0, size_t m1, kcplx *y)
+{
+    size_t m = m0;
+    const ptrdiff_t step = 2 * D; /* doubles between consecutive outputs' windows */
+    for (; m + 8 <= m1; m += 8) {
+        const double *p = (const double *)(u + (D * m + (size_t)D - 1));
+        __m256d a0 = _mm256_setzero_pd(), a1 = _mm256_setzero_pd(), a2 = _mm256_setzero_pd(),
+                a3 = _mm256_setzero_pd();
+        for (int j = 0; j < nf; j++) {
+            const double *q = p - 2 * j;
+            __m256d rj = _mm256_broadcast_sd(r + j);
+            __m256d v0 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(q)), _mm_loadu_pd(q + step), 1);
+            __m256d v1 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(q + 2 * step)),
+                                              _mm_loadu_pd(q + 3 * step), 1);
+            __m256d v2 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(q + 4 * step)),
+                                              _mm_loadu_pd(q + 5 * step), 1);
+            __m256d v3 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(q + 6 * step)),
+                                              _mm_loadu_pd(q + 7 * step), 1);
+            a0 = _mm256_add_pd(a0, _mm256_mul_pd(rj, v0));
+            a1 = _mm256_add_pd(a1, _mm256_mul_pd(rj, v1));
+            a2 = _mm256_add_pd(a2, _mm256_mul_pd(rj, v2));
+            a3 = _mm256_add_pd(a3, _mm256_mul_pd(rj, v3));
+        }
+        _mm256_storeu_pd((double *)(y + m), a0);
+        _mm256_storeu_pd((double *)(y + m + 2), a1);
+        _mm256_storeu_pd((double *)(y + m + 4), a2);
+        _mm256_storeu_pd((double *)(y + m + 6), a3);
+    }
+    return m;
+}
+
+static int kg_have_avx(void)
+{
+    static int have = -1; /* benign race: every thread computes the same value */
+    if (have < 0) have = __builtin_cpu_supports("avx") ? 1 : 0;
+    return have;
+}
+#endif
+
 /* y[m] = sum_j f[j] x[D m + D - 1 - j], m = 0 .. nout-1 (MATLAB filter + keep D:D:N), only
  * the kept outputs computed. With f[j] = C r[j] e^(i w j) and c = D m + D - 1:
  * y[m] = C e^(i w c) sum_j r[j] u[c - j], u[t] = e^(-i w t) x[t] (u in the scratch u[N]):
@@ -276,6 +323,9 @@ static void fir_decimate(const kcplx *x, size_t N, const kfilter *f, int D, kcpl
         y[m].re = re;
         y[m].im = im;
     }
+#ifdef KG_AVX
+    if (kg_have_avx()) m = taps_avx(u, r, nf, D, m, nout, y);
+#endif
     for (; m < nout; m++) {
         const kcplx *uc = u + (D * m + (size_t)D - 1);
         double re = 0.0, im = 0.0;
