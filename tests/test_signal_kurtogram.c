@@ -5,6 +5,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "check.h"
 #include "spall/signal.h"
@@ -108,6 +109,19 @@ int main(void)
     CHECK_CLOSE("copy holds the same last value", m->kurt[m->nkurt - 1], cp.kurt[cp.nkurt - 1],
                 0.0);
     spall_kurtogram_map_clear(&cp);
+    {
+        /* the AVX tap loop (where the processor has it) and the scalar one: the same bits */
+        spall_kurtogram_compute(k, x, fs, 0.0, NULL);
+        double *k1 = malloc(m->nkurt * sizeof *k1);
+        memcpy(k1, m->kurt, m->nkurt * sizeof *k1);
+        setenv("SPALL_KURTOGRAM_SCALAR", "1", 1);
+        spall_kurtogram_compute(k, x, fs, 0.0, NULL);
+        unsetenv("SPALL_KURTOGRAM_SCALAR");
+        long differ = 0;
+        for (size_t i = 0; i < m->nkurt; i++) differ += k1[i] != m->kurt[i];
+        CHECK_INT("bands differing between the vector and the scalar tap loop", 0, differ);
+        free(k1);
+    }
     spall_kurtogram_free(k);
     CHECK_INT("too deep for n refused", SPALL_ERANGE, spall_kurtogram_create(4096, 7, &k));
     free(x);

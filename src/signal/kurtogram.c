@@ -287,11 +287,12 @@ __attribute__((target("avx"))) static size_t taps_avx(const kcplx *u, const doub
     return m;
 }
 
+/* SPALL_KURTOGRAM_SCALAR set: the scalar loop (tests compare the two paths) */
 static int kg_have_avx(void)
 {
     static int have = -1; /* benign race: every thread computes the same value */
     if (have < 0) have = __builtin_cpu_supports("avx") ? 1 : 0;
-    return have;
+    return have && !getenv("SPALL_KURTOGRAM_SCALAR");
 }
 #endif
 
