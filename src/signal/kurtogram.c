@@ -357,6 +357,66 @@ static void fir_decimate(const kcplx *x, size_t N, const kfilter *f, int D, kcpl
  * y_b[m] = e^(i w0 c) sum_s W^(b s) A_s, W = e^(i pi / 3), A_s = sum_q lp[6q+s] u[c-6q-s],
  * u[t] = e^(-i w0 t) x[t]: the 25 taps once for the three bands (six partial sums), then a
  * six-term sum per band (W^3 = -1). */
+/* The three bands of one output from its six partial sums, times e = e^(i w0 c):
+ * b = 0: sum A_s; b = 1: (A0 - A3) + W (A1 - A4) + W^2 (A2 - A5);
+ * b = 2: (A0 + A3) + W^2 (A1 + A4) + W^4 (A2 + A5); W = 1/2 + i h, W^2 = -1/2 + i h,
+ * W^4 = -1/2 - i h */
+static inline void tbfb_bands(const double *ar, const double *ai, kcplx e, kcplx *y0, kcplx *y1, kcplx *y2)
+{
+    const double h = 0.86602540378443864676; /* sqrt(3) / 2 */
+    double d1r = ar[1] - ar[4], d1i = ai[1] - ai[4], d2r = ar[2] - ar[5], d2i = ai[2] - ai[5];
+    double s1r = ar[1] + ar[4], s1i = ai[1] + ai[4], s2r = ar[2] + ar[5], s2i = ai[2] + ai[5];
+    double b0r = ar[0] + ar[3] + s1r + s2r, b0i = ai[0] + ai[3] + s1i + s2i;
+    double b1r = (ar[0] - ar[3]) + (0.5 * d1r - h * d1i) + (-0.5 * d2r - h * d2i);
+    double b1i = (ai[0] - ai[3]) + (0.5 * d1i + h * d1r) + (-0.5 * d2i + h * d2r);
+    double b2r = (ar[0] + ar[3]) + (-0.5 * s1r - h * s1i) + (-0.5 * s2r + h * s2i);
+    double b2i = (ai[0] + ai[3]) + (-0.5 * s1i + h * s1r) + (-0.5 * s2i - h * s2r);
+    y0->re = b0r * e.re - b0i * e.im;
+    y0->im = b0r * e.im + b0i * e.re;
+    y1->re = b1r * e.re - b1i * e.im;
+    y1->im = b1r * e.im + b1i * e.re;
+    y2->re = b2r * e.re - b2i * e.im;
+    y2->im = b2r * e.im + b2i * e.re;
+}
+
+#ifdef KG_AVX
+/* The six partial sums of the outputs at c and c + 3 (both with c >= nf - 1), the two to a
+ * 256-bit register, each in the scalar order (the same bits). */
+__attribute__((target("avx"))) static void tbfb_taps_avx(const kcplx *u, const double *r, int nf, size_t c,
+                                                           double ar[2][6], double ai[2][6])
+{
+    const double *p = (const double *)(u + c);
+#define KG_V(j) _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p - 2 * (j))), _mm_loadu_pd(p - 2 * (j) + 6), 1)
+#define KG_T(acc, j) acc = _mm256_add_pd(acc, _mm256_mul_pd(_mm256_broadcast_sd(r + (j)), KG_V(j)))
+    __m256d a0 = _mm256_setzero_pd(), a1 = a0, a2 = a0, a3 = a0, a4 = a0, a5 = a0;
+    int j = 0;
+    for (; j + 5 < nf; j += 6) {
+        KG_T(a0, j);
+        KG_T(a1, j + 1);
+        KG_T(a2, j + 2);
+        KG_T(a3, j + 3);
+        KG_T(a4, j + 4);
+        KG_T(a5, j + 5);
+    }
+    if (j < nf) KG_T(a0, j);
+    if (j + 1 < nf) KG_T(a1, j + 1);
+    if (j + 2 < nf) KG_T(a2, j + 2);
+    if (j + 3 < nf) KG_T(a3, j + 3);
+    if (j + 4 < nf) KG_T(a4, j + 4);
+#undef KG_T
+#undef KG_V
+    __m256d a[6] = {a0, a1, a2, a3, a4, a5};
+    for (int q = 0; q < 6; q++) {
+        double t[4];
+        _mm256_storeu_pd(t, a[q]);
+        ar[0][q] = t[0];
+        ai[0][q] = t[1];
+        ar[1][q] = t[2];
+        ai[1][q] = t[3];
+    }
+}
+#endif
+
 static void tbfb(const kcplx *x, size_t N, const kfilter *f, kcplx *y0, kcplx *y1, kcplx *y2,
                  size_t nout, kcplx *u)
 {
@@ -368,48 +428,45 @@ static void tbfb(const kcplx *x, size_t N, const kfilter *f, kcplx *y0, kcplx *y
         u[t].im = x[t].im * e.re - x[t].re * e.im;
         if (++ph == (size_t)f->P) ph = 0;
     }
-    const double *r = f->r, h = 0.86602540378443864676; /* sqrt(3) / 2 */
-    size_t ph = 2;                                      /* c mod 12 */
-    for (size_t m = 0; m < nout; m++) {
+    const double *r = f->r;
+    size_t ph = 2; /* c mod 12 */
+    size_t m = 0;
+#ifdef KG_AVX
+    int avx = kg_have_avx();
+#endif
+    while (m < nout) {
         size_t c = 3 * m + 2;
-        double ar[6] = {0.0}, ai[6] = {0.0};
+        double ar[2][6] = {{0.0}}, ai[2][6] = {{0.0}};
+        int nm = 1;
+#ifdef KG_AVX
+        if (avx && c + 1 >= (size_t)nf && m + 1 < nout) {
+            tbfb_taps_avx(u, r, nf, c, ar, ai);
+            nm = 2;
+        } else
+#endif
         if (c + 1 >= (size_t)nf) {
             const kcplx *uc = u + c;
             int j = 0;
             for (; j + 5 < nf; j += 6)
                 for (int q = 0; q < 6; q++) {
-                    ar[q] += r[j + q] * uc[-j - q].re;
-                    ai[q] += r[j + q] * uc[-j - q].im;
+                    ar[0][q] += r[j + q] * uc[-j - q].re;
+                    ai[0][q] += r[j + q] * uc[-j - q].im;
                 }
             for (int q = 0; j + q < nf; q++) {
-                ar[q] += r[j + q] * uc[-j - q].re;
-                ai[q] += r[j + q] * uc[-j - q].im;
+                ar[0][q] += r[j + q] * uc[-j - q].re;
+                ai[0][q] += r[j + q] * uc[-j - q].im;
             }
         } else {
             for (size_t j = 0; j <= c; j++) {
-                ar[j % 6] += r[j] * u[c - j].re;
-                ai[j % 6] += r[j] * u[c - j].im;
+                ar[0][j % 6] += r[j] * u[c - j].re;
+                ai[0][j % 6] += r[j] * u[c - j].im;
             }
         }
-        /* b = 0: sum A_s; b = 1: (A0 - A3) + W (A1 - A4) + W^2 (A2 - A5);
-         * b = 2: (A0 + A3) + W^2 (A1 + A4) + W^4 (A2 + A5); W = 1/2 + i h, W^2 = -1/2 + i h,
-         * W^4 = -1/2 - i h */
-        double d1r = ar[1] - ar[4], d1i = ai[1] - ai[4], d2r = ar[2] - ar[5], d2i = ai[2] - ai[5];
-        double s1r = ar[1] + ar[4], s1i = ai[1] + ai[4], s2r = ar[2] + ar[5], s2i = ai[2] + ai[5];
-        double b0r = ar[0] + ar[3] + s1r + s2r, b0i = ai[0] + ai[3] + s1i + s2i;
-        double b1r = (ar[0] - ar[3]) + (0.5 * d1r - h * d1i) + (-0.5 * d2r - h * d2i);
-        double b1i = (ai[0] - ai[3]) + (0.5 * d1i + h * d1r) + (-0.5 * d2i + h * d2r);
-        double b2r = (ar[0] + ar[3]) + (-0.5 * s1r - h * s1i) + (-0.5 * s2r + h * s2i);
-        double b2i = (ai[0] + ai[3]) + (-0.5 * s1i + h * s1r) + (-0.5 * s2i - h * s2r);
-        kcplx e = f->tab[ph];
-        ph += 3;
-        if (ph >= 12) ph -= 12;
-        y0[m].re = b0r * e.re - b0i * e.im;
-        y0[m].im = b0r * e.im + b0i * e.re;
-        y1[m].re = b1r * e.re - b1i * e.im;
-        y1[m].im = b1r * e.im + b1i * e.re;
-        y2[m].re = b2r * e.re - b2i * e.im;
-        y2[m].im = b2r * e.im + b2i * e.re;
+        for (int k = 0; k < nm; k++, m++) {
+            tbfb_bands(ar[k], ai[k], f->tab[ph], y0 + m, y1 + m, y2 + m);
+            ph += 3;
+            if (ph >= 12) ph -= 12;
+        }
     }
 }
 
