@@ -133,6 +133,7 @@ struct spall_envelope {
     fftw_plan fwd, bwd;
     double *w;   /* [n] envelope-spectrum window */
     double wsum; /* sum w */
+    int have_z;  /* z holds the analytic signal of the last call */
 };
 
 void spall_envelope_free(spall_envelope *e)
@@ -214,6 +215,7 @@ static spall_status analytic_into(spall_envelope *e, const double *x, double fs,
         e->z[k][1] = c * e->X[k][1];
     }
     fftw_execute(e->bwd);
+    e->have_z = 1;
     return SPALL_OK;
 }
 
@@ -224,6 +226,17 @@ spall_status spall_envelope_analytic(spall_envelope *e, const double *x, double 
     spall_status st = analytic_into(e, x, fs, f_lo, f_hi, order);
     if (st) return st;
     memcpy(z, e->z, e->n * sizeof *e->z);
+    return SPALL_OK;
+}
+
+spall_status spall_envelope_last(const spall_envelope *e, double *env)
+{
+    if (!e || !env)
+        return SPALL_ERROR(SPALL_EINVAL, "NULL argument (e %p, env %p)", (const void *)e, (void *)env);
+    if (!e->have_z)
+        return SPALL_ERROR(SPALL_EINVAL, "envelope workspace of n = %zu: no analytic signal computed yet", e->n);
+    for (size_t i = 0; i < e->n; i++)
+        env[i] = hypot(e->z[i][0], e->z[i][1]);
     return SPALL_OK;
 }
 
@@ -344,12 +357,6 @@ spall_status spall_whiten(spall_whitener *w, const double *x, double *y)
 
 /* ------------------------------------------------------------------ discrete components */
 
-static int cmp_dbl(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
 spall_status spall_discrete_remove(spall_whitener *w, const double *x, double thr_db, double *y,
                                    double *removed)
 {
@@ -389,8 +396,7 @@ spall_status spall_discrete_remove(spall_whitener *w, const double *x, double th
             lo = nb > win ? nb - win : 0;
         }
         memcpy(tmp, mag + lo, (hi - lo) * sizeof *tmp);
-        qsort(tmp, hi - lo, sizeof *tmp, cmp_dbl);
-        grid[g] = tmp[(hi - lo) / 2];
+        grid[g] = spall_select_kth(tmp, hi - lo, (hi - lo) / 2);
     }
     double r = pow(10.0, thr_db / 20.0), e_all = 0.0, e_cut = 0.0;
     for (size_t k = 1; k < nb; k++) {
