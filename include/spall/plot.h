@@ -83,6 +83,13 @@ SPALL_API spall_status spall_plot_marks_bearing(const spall_freqs *fr, unsigned 
 SPALL_API spall_status spall_plot_time_history(const spall_figure *fig, const double *t, size_t n,
                                                const double *const *y, size_t nseries);
 
+/* Time histories as above, with dashed vertical lines at marks[0..nmarks-1] (same axis as
+ * t), each labelled labels[k] (labels may be NULL): e.g. the entry and exit of a spall. */
+SPALL_API spall_status spall_plot_marked_lines(const spall_figure *fig, const double *t, size_t n,
+                                               const double *const *y, size_t nseries,
+                                               const double *marks, const char *const *labels,
+                                               size_t nmarks);
+
 /* Phase trajectory: displacement x against velocity v (n points, drawn as a line). */
 SPALL_API spall_status spall_plot_phase(const spall_figure *fig, const double *x, const double *v,
                                         size_t n);

@@ -145,6 +145,37 @@ const cli_command cli_commands[] = {
      "figures only (no script).\n",
      "--batch= --bearing= --geometry= --orders= --catalogue= --rpm= --fs= --channel= --out|-o= --band= --tolerance= --method= --floor= --no-prewhiten --force --no-plots --no-js --json --quiet|-q",
      cmd_analyze},
+    {"size", "defect (spall) width from a record: entry-exit separation of the averaged pass",
+     "usage: spall size INPUT --bearing NAME [--catalogue FILE] [--rpm N] [--fs HZ] [--channel VAR]\n"
+     "                  [--race outer|inner|auto] [--band LO:HI] [--out DIR] [--force]\n"
+     "                  [--no-plots] [--json] [--quiet]\n"
+     "       spall size INPUT --geometry z=Z,d=LEN,D=LEN[,angle=ANG] [the options above]\n\n"
+     "Estimates the width of an outer- or inner-race spall (Sawalhi & Randall 2011, MSSP 25:\n"
+     "846-870): the diagnosis of spall analyze names the fault family and its demodulation band\n"
+     "(or --band); the passes are averaged over the measured fault period, each re-aligned on\n"
+     "its exit (cross-correlation of the band's squared envelope within +-10 % of a period);\n"
+     "the exit is the peak of the averaged squared envelope, the entry the extremum of the\n"
+     "derivative of the averaged low band (fault frequency .. min(fs/20, band low edge / 2)) of\n"
+     "the sign opposite to the exit's, in the half period before it. The width is\n"
+     "W = v_rel dt, v_rel = 2 pi R f_fault / Z with R = (d_m + D)/2 (outer) or (d_m - D)/2\n"
+     "(inner): the arc length on the race, as the simulations define it. Uncertainty: the\n"
+     "standard error and interquartile range of dt over 8 blocks of passes. --race defaults to\n"
+     "the diagnosis' verdict. INPUT, --fs, --rpm, --channel and the bearing options are as in\n"
+     "spall analyze (--orders is refused: the width needs the geometry).\n\n"
+     "It refuses, with the reason, when the race's family is not clear (outcome 'fault not\n"
+     "clear'), when the entry is under 3 standard errors of the average ('no double event'),\n"
+     "when dt is under 2 samples or the entry sits at the edge of the search ('out of range'),\n"
+     "with fewer than 16 passes ('too few passes'), or for a rolling-element or cage verdict\n"
+     "('not supported'). A refusal is a result: exit 0, summary.json size.estimated = false.\n"
+     "Bad input: exit 2. Writes into DIR (default spall-size): summary.json (keys: input,\n"
+     "bearing, frequencies, diagnosis{verdict, evidence}, size{estimated, outcome, reason, race,\n"
+     "width_mm, width_se_mm, width_iqr_mm, dt_ms, dt_se_ms, dt_iqr_ms, t_entry_ms, t_exit_ms,\n"
+     "entry_snr, v_rel_m_per_s, race_radius_mm, f_kinematic_hz, f_ses_hz, f_fault_hz,\n"
+     "exit_scatter_rms_ms, passes, blocks, block_dt_ms[], bands{...}}), averaged_event.csv\n"
+     "(t, squared envelope, low band and its derivative of the averaged pass) and the figure\n"
+     "averaged_event.png/.svg with the entry and exit marked.\n",
+     "--bearing= --geometry= --orders= --catalogue= --rpm= --fs= --channel= --race= --band= --out|-o= --force --no-plots --json --quiet|-q",
+     cmd_size},
     {"plot", "re-render the figures and report.html of a result folder",
      "usage: spall plot DIR [--formats png,svg,pdf|all] [--no-js]\n\n"
      "Redraws every figure of a result folder written by spall simulate or spall analyze from\n"

@@ -133,6 +133,9 @@ typedef struct lines_data {
     int sorted;  /* x ascending: min/max decimation */
     int markers; /* draw a dot at each point */
     int equal;   /* equal scales (orbit) */
+    const double *vm;          /* vertical marker lines at these x, or NULL */
+    const char *const *vml;    /* their labels                              */
+    size_t nvm;
 } lines_data;
 
 static spall_status draw_lines(const spall_figure *fig, const spall_plot_page *pg, const void *vd)
@@ -187,6 +190,19 @@ static spall_status draw_lines(const spall_figure *fig, const spall_plot_page *p
         }
     }
     plwidth(1.0);
+    for (size_t k = 0; k < d->nvm; k++) {
+        /* dashed vertical marker, its label at the top */
+        if (!isfinite(d->vm[k]) || d->vm[k] < xlo || d->vm[k] > xhi) continue;
+        plcol0(1);
+        pllsty(2);
+        pljoin(d->vm[k], ylo, d->vm[k], yhi);
+        pllsty(1);
+        if (d->vml && d->vml[k]) {
+            plschr(0.0, 0.8 * pg->scale);
+            plptex(d->vm[k], ylo + 0.04 * (yhi - ylo), 0.0, 1.0, 1.1, d->vml[k]);
+            plschr(0.0, pg->scale);
+        }
+    }
     if (d->names) {
         /* legend in the top corner where the data stay lowest: compare the highest value in
          * the left and right thirds of the x range */
@@ -225,7 +241,20 @@ spall_status spall_plot_time_history(const spall_figure *fig, const double *t, s
 {
     spall_status st = lines_check(fig, "time-history", t, n, y, nseries);
     if (st != SPALL_OK) return st;
-    lines_data d = {t, n, y, nseries, fig->names, 1, 0, 0};
+    lines_data d = {t, n, y, nseries, fig->names, 1, 0, 0, NULL, NULL, 0};
+    return spall_plot_render(fig, draw_lines, &d);
+}
+
+spall_status spall_plot_marked_lines(const spall_figure *fig, const double *t, size_t n,
+                                     const double *const *y, size_t nseries, const double *marks,
+                                     const char *const *labels, size_t nmarks)
+{
+    spall_status st = lines_check(fig, "marked-lines", t, n, y, nseries);
+    if (st != SPALL_OK) return st;
+    if (nmarks > 0 && !marks)
+        return SPALL_ERROR(SPALL_EINVAL, "marked-lines plot %s: %zu marks and no positions",
+                           fig->path_base ? fig->path_base : "(no path)", nmarks);
+    lines_data d = {t, n, y, nseries, fig->names, 1, 0, 0, marks, labels, nmarks};
     return spall_plot_render(fig, draw_lines, &d);
 }
 
@@ -236,7 +265,7 @@ spall_status spall_plot_contact_forces(const spall_figure *fig, const double *t,
     if (st != SPALL_OK) return st;
     char(*buf)[32] = NULL;
     const char **names = NULL;
-    lines_data d = {t, n, force, nelem, fig->names, 1, 0, 0};
+    lines_data d = {t, n, force, nelem, fig->names, 1, 0, 0, NULL, NULL, 0};
     if (!fig->names) {
         buf = malloc(nelem * sizeof *buf);
         names = malloc(nelem * sizeof *names);
@@ -268,7 +297,7 @@ spall_status spall_plot_rms_speed(const spall_figure *fig, const double *speed, 
                 SPALL_EINVAL,
                 "rms-speed plot %s: speed[%zu] = %g <= speed[%zu] = %g: speeds must ascend",
                 fig->path_base ? fig->path_base : "(no path)", i, speed[i], i - 1, speed[i - 1]);
-    lines_data d = {speed, n, rms, nseries, fig->names, 1, 1, 0};
+    lines_data d = {speed, n, rms, nseries, fig->names, 1, 1, 0, NULL, NULL, 0};
     return spall_plot_render(fig, draw_lines, &d);
 }
 
@@ -277,7 +306,7 @@ spall_status spall_plot_phase(const spall_figure *fig, const double *x, const do
     const double *y[1] = {v};
     spall_status st = lines_check(fig, "phase", x, n, y, 1);
     if (st != SPALL_OK) return st;
-    lines_data d = {x, n, y, 1, fig->names, 0, 0, 0};
+    lines_data d = {x, n, y, 1, fig->names, 0, 0, 0, NULL, NULL, 0};
     return spall_plot_render(fig, draw_lines, &d);
 }
 
@@ -286,7 +315,7 @@ spall_status spall_plot_orbit(const spall_figure *fig, const double *x, const do
     const double *yy[1] = {y};
     spall_status st = lines_check(fig, "orbit", x, n, yy, 1);
     if (st != SPALL_OK) return st;
-    lines_data d = {x, n, yy, 1, fig->names, 0, 0, 1};
+    lines_data d = {x, n, yy, 1, fig->names, 0, 0, 1, NULL, NULL, 0};
     return spall_plot_render(fig, draw_lines, &d);
 }
 
