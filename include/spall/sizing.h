@@ -49,6 +49,8 @@ typedef struct spall_size_options {
     double entry_snr;      /* least |entry| / standard error of the average (3, chosen)        */
     int blocks;            /* blocks of passes for the spread                (8, chosen)        */
     int min_passes;        /* fewest passes averaged                         (16, chosen)       */
+    double max_rel_se;     /* largest standard error of dt over the blocks, fraction of dt
+                              (0.5, chosen): beyond it the blocks disagree: no double event   */
     const spall_diag_options *diag; /* diagnosis options (NULL: defaults)                      */
 } spall_size_options;
 

@@ -26,6 +26,7 @@ void spall_size_options_init(spall_size_options *o)
     o->entry_snr = 3.0;
     o->blocks = 8;
     o->min_passes = 16;
+    o->max_rel_se = 0.5;
 }
 
 const char *spall_size_outcome_name(spall_size_outcome o)
@@ -94,11 +95,12 @@ static double quantile(const double *v, size_t n, double q)
     return r;
 }
 
-/* The events in one averaged pass E (squared envelope), D (low-band derivative) of P samples,
- * sample h at the aligned exit: the exit at the largest E within +-guard_e of h, the exit's
- * sign at the largest |D| within +-qs of it, the entry at the largest D of the opposite sign
- * in [exit - P/2 + 1, exit - 2]. Fractional sample indices; 0 when found, -1 else. */
-static int locate(const double *E, const double *D, size_t P, size_t h, size_t guard_e, size_t qs,
+/* The events in one averaged pass of P samples, sample h at the aligned exit: E the squared
+ * envelope, Lw the low band, D its derivative. The exit at the largest E within +-guard_e
+ * of h; the sign s of the exit's low-band pulse at the largest |Lw| within +-qs of it; the
+ * entry (the unloading moves the low band the other way) at the largest -s D in
+ * [exit - P/2 + 1, exit - max(qs, 2)]. Fractional sample indices; 0 when found, -1 else. */
+static int locate(const double *E, const double *Lw, const double *D, size_t P, size_t h, size_t guard_e, size_t qs,
                   double *i_exit, double *i_entry, size_t *k_entry, int *at_edge)
 {
     size_t lo = h > guard_e ? h - guard_e : 0, hi = h + guard_e < P ? h + guard_e : P - 1;
@@ -108,8 +110,8 @@ static int locate(const double *E, const double *D, size_t P, size_t h, size_t g
     *i_exit = (double)ke + parabolic(E, P, ke);
     size_t a = ke > qs ? ke - qs : 0, b = ke + qs < P ? ke + qs : P - 1, kd = a;
     for (size_t k = a; k <= b; k++)
-        if (fabs(D[k]) > fabs(D[kd])) kd = k;
-    double sgn = D[kd] >= 0.0 ? 1.0 : -1.0;
+        if (fabs(Lw[k]) > fabs(Lw[kd])) kd = k;
+    double sgn = Lw[kd] >= 0.0 ? 1.0 : -1.0; /* the exit's low-band pulse */
     size_t g = qs > 2 ? qs : 2; /* the exit's own low-band response reaches this far back */
     if (ke < g + 2) return -1;
     size_t w0 = ke > P / 2 - 1 ? ke - (P / 2 - 1) : 1, w1 = ke - g;
@@ -272,8 +274,9 @@ static spall_status average_and_locate(spall_size_result *r, const spall_size_op
     if ((size_t)nb > np / 4) nb = (int)(np / 4);
     if (nb < 2) nb = 2;
     double *be = calloc((size_t)nb * P, sizeof *be), *bd = calloc((size_t)nb * P, sizeof *bd);
-    if (!r->avg_env || !r->avg_low || !r->avg_dlow || !d2 || !be || !bd) {
-        free(fold), free(cnt), free(tmpl), free(tk), free(ck), free(d2), free(be), free(bd);
+    double *bl = calloc((size_t)nb * P, sizeof *bl);
+    if (!r->avg_env || !r->avg_low || !r->avg_dlow || !d2 || !be || !bd || !bl) {
+        free(fold), free(cnt), free(tmpl), free(tk), free(ck), free(d2), free(be), free(bd), free(bl);
         return SPALL_ERROR(SPALL_ENOMEM, "size: out of memory");
     }
     for (size_t k = 0; k < np; k++) {
@@ -287,6 +290,7 @@ static spall_status average_and_locate(spall_size_result *r, const spall_size_op
             d2[m] += dl * dl;
             be[(size_t)blk * P + m] += e;
             bd[(size_t)blk * P + m] += dl;
+            bl[(size_t)blk * P + m] += lw;
         }
     }
     for (size_t m = 0; m < P; m++) {
@@ -301,7 +305,7 @@ static spall_status average_and_locate(spall_size_result *r, const spall_size_op
     double ie, ii;
     size_t ki;
     int edge = 0;
-    int found = locate(r->avg_env, r->avg_dlow, P, h, guard_e, qs, &ie, &ii, &ki, &edge);
+    int found = locate(r->avg_env, r->avg_low, r->avg_dlow, P, h, guard_e, qs, &ie, &ii, &ki, &edge);
     double se_med = NAN;
     if (found == 0) {
         size_t w0 = (size_t)ie > P / 2 - 1 ? (size_t)ie - (P / 2 - 1) : 1;
@@ -313,16 +317,16 @@ static spall_status average_and_locate(spall_size_result *r, const spall_size_op
     int nbd = 0;
     r->nblocks = nb;
     for (int b = 0; b < nb; b++) {
-        double *E = be + (size_t)b * P, *D = bd + (size_t)b * P, e2, i2;
+        double *E = be + (size_t)b * P, *Lb = bl + (size_t)b * P, *D = bd + (size_t)b * P, e2, i2;
         size_t k2;
         int ed2 = 0;
         r->block_dt[b] = NAN;
-        if (locate(E, D, P, h, guard_e, qs, &e2, &i2, &k2, &ed2) == 0 && !ed2) {
+        if (locate(E, Lb, D, P, h, guard_e, qs, &e2, &i2, &k2, &ed2) == 0 && !ed2) {
             r->block_dt[b] = (e2 - i2) * ds;
             bdt[nbd++] = r->block_dt[b];
         }
     }
-    free(be), free(bd), free(fold), free(cnt), free(tmpl), free(tk), free(ck);
+    free(be), free(bd), free(bl), free(fold), free(cnt), free(tmpl), free(tk), free(ck);
     if (found != 0)
         return refuse(r, SPALL_SIZE_NO_ENTRY,
                       "no entry event: the averaged low-band derivative has no extremum of the "
@@ -346,6 +350,11 @@ static spall_status average_and_locate(spall_size_result *r, const spall_size_op
                       "no double event: the entry candidate %.3f ms before the exit is %.2f times "
                       "the standard error of the average (%g needed)",
                       r->dt * 1e3, r->entry_snr, o->entry_snr);
+    if (isfinite(r->dt_se) && r->dt_se > o->max_rel_se * r->dt)
+        return refuse(r, SPALL_SIZE_NO_ENTRY,
+                      "no consistent double event: the blocks of passes put the entry %.3f ms "
+                      "before the exit with a standard error of %.3f ms, more than %g of it",
+                      r->dt * 1e3, r->dt_se * 1e3, o->max_rel_se);
     if (edge == 1 || r->dt > 0.5 * T * (1.0 - 1e-9))
         return refuse(r, SPALL_SIZE_OUT_OF_RANGE,
                       "the entry lies at the start of the search window (half a fault period, "
@@ -387,11 +396,11 @@ spall_status spall_size_estimate(const double *x, size_t n, double fs, const spa
         return SPALL_ERROR(SPALL_ERANGE, "size: race %d: valid outer (%d), inner (%d) or -1",
                            o.race, SPALL_FAULT_OUTER, SPALL_FAULT_INNER);
     if (!(o.align > 0 && o.align <= 0.25) || !(o.entry_snr >= 0) || o.blocks < 2 ||
-        o.min_passes < 4)
+        o.min_passes < 4 || !(o.max_rel_se > 0))
         return SPALL_ERROR(SPALL_ERANGE,
                            "size: options align %g (valid (0, 0.25]), entry_snr %g (>= 0), "
-                           "blocks %d (>= 2), min_passes %d (>= 4)",
-                           o.align, o.entry_snr, o.blocks, o.min_passes);
+                           "blocks %d (>= 2), min_passes %d (>= 4), max_rel_se %g (> 0)",
+                           o.align, o.entry_snr, o.blocks, o.min_passes, o.max_rel_se);
     if (o.band_hi > o.band_lo && (o.band_lo < 0 || o.band_hi > fs / 2))
         return SPALL_ERROR(SPALL_ERANGE, "size: band %g..%g Hz: must lie in [0, fs/2 = %g] Hz",
                            o.band_lo, o.band_hi, fs / 2);

@@ -231,6 +231,7 @@ int cmd_size(int argc, char **argv)
     cJSON_AddStringToObject(root, "spall_result", "size");
     cJSON_AddStringToObject(root, "spall_version", SPALL_VERSION_STRING);
     cJSON_AddNumberToObject(root, "schema", SPALL_SCHEMA_VERSION);
+    cJSON_AddBoolToObject(root, "partial", 0);
     cJSON *in = cJSON_AddObjectToObject(root, "input");
     cJSON_AddStringToObject(in, "path", input);
     cJSON_AddStringToObject(in, "kind", rec->kind);

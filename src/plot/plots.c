@@ -24,6 +24,7 @@ static const spall_plot_type plot_types[] = {
     {"kurtogram", "kurtogram: spectral kurtosis against level and frequency, colour map"},
     {"load", "load distribution: element loads around the bearing (polar)"},
     {"contact-forces", "contact force against time, one series per element"},
+    {"marked-lines", "time histories with labelled vertical markers (the entry and exit of a spall)"},
     {"rms-speed", "RMS against speed, one or several series"},
 };
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every result kind's summary.json (simulate, analyze, sweep) carries spall_version and
+# Every result kind's summary.json (simulate, analyze, size, sweep) carries spall_version and
 # schema and validates against its JSON Schema in docs/schema/ (python3-jsonschema); a
 # summary with a required key removed or mistyped is rejected (the check can fail).
 # Exit 77 (SKIP) when no python3 with jsonschema is installed.
@@ -19,6 +19,8 @@ SHORT=(--set solver.periods=60 --set solver.transient_periods=40 --no-plots --qu
   || { echo "FAIL simulate housing_outer"; exit 1; }
 "$SPALL" analyze "$tmp/sim/timeseries.csv" --channel x --bearing 6002 --rpm 12000 --no-plots --quiet --out "$tmp/ana" \
   || { echo "FAIL analyze"; exit 1; }
+"$SPALL" size "$tmp/housing/sensor.csv" --channel a_sensor --bearing 6205-2rs-jem --rpm 1797 --no-plots --quiet --out "$tmp/size" \
+  || { echo "FAIL size"; exit 1; }
 "$SPALL" sweep --param operating.speed=11000rpm:12000rpm:1000rpm "${SHORT[@]}" --threads 1 --out "$tmp/sw" \
   || { echo "FAIL sweep"; exit 1; }
 "$PY" - "$SRC/docs/schema" "$tmp" "$($SPALL --version)" <<'PY'
@@ -26,7 +28,7 @@ import copy, json, sys
 import jsonschema
 sdir, tmp, version = sys.argv[1], sys.argv[2], sys.argv[3].split()[-1]
 fail = 0
-cases = [("simulate", "sim"), ("simulate", "housing"), ("analyze", "ana"), ("sweep", "sw")]
+cases = [("simulate", "sim"), ("simulate", "housing"), ("analyze", "ana"), ("size", "size"), ("sweep", "sw")]
 for kind, folder in cases:
     schema = json.load(open(f"{sdir}/{kind}.schema.json"))
     jsonschema.Draft7Validator.check_schema(schema)
