@@ -207,7 +207,7 @@ if(SPALL_BUILD_TESTS)
   set(SPALL_SLOW_TESTS test_diagnosis_evidence cli_validate_fast cli_healthy_examples cli_report_browser test_crb_envelope test_crb test_railway_sim test_railway_flat test_housing_impulses
       test_housing_diagnosis test_ballbearing test_ballbearing_defect test_diagnosis_cwru test_report_chromium
       cli_bad_inputs cli_plot_report cli_signals cli_examples cli_guard cli_analyze_cwru cli_housing_simulate
-      cli_sweep_mpi cli_sweep_resume_kill cli_install_consumer cli_analysis_chain)
+      cli_sweep_mpi cli_sweep_resume_kill cli_install_consumer cli_analysis_chain cli_size_match)
   set(SPALL_TEST_TIMEOUT_SCALE 1)
   if(SPALL_SANITIZE)
     set(SPALL_TEST_TIMEOUT_SCALE 4)

@@ -9,6 +9,7 @@
 
 #include "cli/cli.h"
 #include "cli/figures.h"
+#include "cli/size_match.h"
 #include "spall/io.h"
 #include "spall/kinematics.h"
 #include "spall/record.h"
@@ -30,7 +31,7 @@ static void json_num_or_null(cJSON *o, const char *k, double v)
 int cmd_size(int argc, char **argv)
 {
     const char *input = NULL, *channel = NULL, *out = "spall-size", *bearing_name = NULL;
-    const char *geometry = NULL, *orders = NULL, *catalogue = NULL, *race_s = NULL;
+    const char *geometry = NULL, *orders = NULL, *catalogue = NULL, *race_s = NULL, *match = NULL;
     double fs = NAN, rpm = NAN, band_lo = NAN, band_hi = NAN;
     int force = 0, no_plots = 0, json = 0, quiet = 0;
     spall_status st;
@@ -63,6 +64,10 @@ int cmd_size(int argc, char **argv)
             if (strcmp(v, "outer") && strcmp(v, "inner") && strcmp(v, "auto"))
                 return cli_usage_error("size", "--race '%s': valid: outer, inner or auto (the diagnosis' verdict)", v);
             race_s = v;
+        } else if (cli_is(a, "--match")) {
+            if (strcmp(v, "housing"))
+                return cli_usage_error("size", "--match '%s': valid: housing (the model simulated and fitted)", v);
+            match = v;
         } else if (cli_bearing_opt(a, v, &bearing_name, &geometry, &orders, &catalogue))
             ;
         else if (cli_is(a, "--channel"))
@@ -77,6 +82,9 @@ int cmd_size(int argc, char **argv)
     if (orders)
         return cli_usage_error("size", "--orders gives fault frequencies only; the width needs the geometry "
                                        "(element and pitch diameter): use --bearing or --geometry");
+    if (match && (geometry || catalogue || !bearing_name))
+        return cli_usage_error("size", "--match housing simulates a catalogue bearing: give --bearing NAME "
+                                       "(built-in, `spall bearings`), not --geometry or --catalogue");
     spall_bearing b;
     spall_orders ord;
     int use_orders = 0;
@@ -92,6 +100,9 @@ int cmd_size(int argc, char **argv)
     spall_outdir *d = NULL;
     cJSON *root = NULL;
     spall_size_result *r = NULL;
+    cli_size_match_result mr;
+    memset(&mr, 0, sizeof mr);
+    int matched = 0;
     if (isnan(fs)) fs = rec->fs;
     if (!(fs > 0)) {
         rc = cli_usage_error("size", "%s does not give its sample rate: add --fs HZ", input);
@@ -164,6 +175,16 @@ int cmd_size(int argc, char **argv)
         st = SPALL_ERROR(st, "%s, channel %s: %s", input, rec->channel, msg);
         goto fail;
     }
+    if (match) {
+        if (!quiet && !json) fprintf(stderr, "spall size: --match housing: fitting the defect width (about 45 simulations)\n");
+        if ((st = cli_size_match(bearing_name, &b, &fq, rpm, fs, (double)rec->n / fs, r, &mr))) {
+            char msg[1024];
+            snprintf(msg, sizeof msg, "%s", spall_last_error());
+            st = SPALL_ERROR(st, "%s", msg);
+            goto fail;
+        }
+        matched = 1;
+    }
     /* averaged_event.csv: the averaged pass, time relative to the aligned exit */
     if (r->navg > 0) {
         size_t cap = 128 + r->navg * 96;
@@ -226,6 +247,65 @@ int cmd_size(int argc, char **argv)
             goto fail;
         }
     }
+    if (matched && r->navg > 0) {
+        /* the record's and the fitted simulation's averaged pass, normalised, on the record's grid */
+        size_t P = r->navg;
+        const spall_size_result *sm = mr.sim;
+        double *t = malloc(P * sizeof *t), *y[4];
+        for (int k = 0; k < 4; k++) y[k] = malloc(P * sizeof *y[k]);
+        size_t cap = 128 + P * 96;
+        char *csv = malloc(cap);
+        if (t && y[0] && y[1] && y[2] && y[3] && csv) {
+            double pe[4] = {0, 0, 0, 0};
+            for (size_t m = 0; m < P; m++) {
+                double tt = r->avg_t0 + m * r->avg_dt, u = (tt - sm->avg_t0) / sm->avg_dt;
+                size_t i = u >= 0 ? (size_t)u : 0;
+                double fr = u - (double)i;
+                int in = u >= 0 && i + 1 < sm->navg;
+                t[m] = 1e3 * tt;
+                y[0][m] = r->avg_env[m];
+                y[1][m] = in ? sm->avg_env[i] + fr * (sm->avg_env[i + 1] - sm->avg_env[i]) : 0;
+                y[2][m] = r->avg_low[m];
+                y[3][m] = in ? sm->avg_low[i] + fr * (sm->avg_low[i + 1] - sm->avg_low[i]) : 0;
+                for (int k = 0; k < 4; k++) pe[k] = fmax(pe[k], fabs(y[k][m]));
+            }
+            size_t len = (size_t)snprintf(csv, cap, "t [s],record_squared_envelope [1],simulated_squared_envelope [1],"
+                                          "record_low_band [1],simulated_low_band [1]\n");
+            for (size_t m = 0; m < P; m++) {
+                for (int k = 0; k < 4; k++) y[k][m] = pe[k] > 0 ? y[k][m] / pe[k] : 0;
+                if (len < cap)
+                    len += (size_t)snprintf(csv + len, cap - len, "%.9g,%.9g,%.9g,%.9g,%.9g\n", 1e-3 * t[m], y[0][m],
+                                            y[1][m], y[2][m], y[3][m]);
+            }
+            st = spall_outdir_write_file(d, "match_event.csv", csv, len);
+            if (!st && !no_plots) {
+                for (size_t m = 0; m < P; m++) {
+                    y[2][m] -= 2.5; /* the low band drawn below the envelope */
+                    y[3][m] -= 2.5;
+                }
+                const char *names[4] = {"record: squared envelope", "housing model: squared envelope",
+                                        "record: low band (-2.5)", "housing model: low band (-2.5)"};
+                const double *ys[4] = {y[0], y[1], y[2], y[3]};
+                char title[200];
+                snprintf(title, sizeof title, "Record and housing model at W = %.3f mm (misfit %.3g)", 1e3 * mr.width,
+                         mr.misfit);
+                spall_figure fig;
+                cli_fig_begin(&F, &fig, "match_event", title, "time from the exit (ms)", "normalised (1)");
+                fig.names = names;
+                cli_fig_end(&F, "match_event", spall_plot_time_history(&fig, t, P, ys, 4),
+                            "The averaged pass of the record and of the fitted housing model, both normalised");
+            }
+        } else {
+            st = SPALL_ERROR(SPALL_ENOMEM, "out of memory");
+        }
+        free(t), free(csv);
+        for (int k = 0; k < 4; k++) free(y[k]);
+        if (st) goto fail;
+        if (F.fatal) {
+            st = SPALL_ERROR(F.fatal, "%s", F.fatal_msg);
+            goto fail;
+        }
+    }
     const spall_analysis *an = r->analysis;
     root = cJSON_CreateObject();
     cJSON_AddStringToObject(root, "spall_result", "size");
@@ -281,6 +361,21 @@ int cmd_size(int argc, char **argv)
     json_num_or_null(bj, "resonance_hi_hz", r->band_hi);
     json_num_or_null(bj, "low_lo_hz", r->low_lo);
     json_num_or_null(bj, "low_hi_hz", r->low_hi);
+    if (matched) {
+        cJSON *mj = cJSON_AddObjectToObject(root, "match");
+        cJSON_AddStringToObject(mj, "model", "housing");
+        cJSON_AddStringToObject(mj, "fitted", "defect width (1-D: coarse grid, then GSL Brent)");
+        json_num_or_null(mj, "initial_width_mm", 1e3 * mr.initial_width);
+        json_num_or_null(mj, "width_mm", 1e3 * mr.width);
+        json_num_or_null(mj, "misfit", mr.misfit);
+        json_num_or_null(mj, "grid_lo_mm", 1e3 * mr.grid_lo);
+        json_num_or_null(mj, "grid_hi_mm", 1e3 * mr.grid_hi);
+        cJSON_AddBoolToObject(mj, "at_grid_edge", mr.at_grid_edge);
+        cJSON_AddNumberToObject(mj, "simulations", mr.evaluations);
+        json_num_or_null(mj, "simulated_estimate_mm", mr.sim && mr.sim->outcome == SPALL_SIZE_OK ? 1e3 * mr.sim->width : NAN);
+        cJSON_AddNumberToObject(mj, "radial_load_n", 500);
+        cJSON_AddNumberToObject(mj, "slip", 0.01);
+    }
     char *text = cJSON_Print(root);
     if (!text) {
         st = SPALL_ERROR(SPALL_ENOMEM, "out of memory");
@@ -304,6 +399,10 @@ int cmd_size(int argc, char **argv)
                    1e3 * r->width_iqr, 1e3 * r->dt, r->v_rel, r->passes, r->f_fault);
         else
             printf("  no estimate (%s): %s\n", spall_size_outcome_name(r->outcome), r->reason);
+        if (matched)
+            printf("  matched housing model: width %.3f mm (from %.3f mm), misfit %.4g, %d simulations%s\n",
+                   1e3 * mr.width, 1e3 * mr.initial_width, mr.misfit, mr.evaluations,
+                   mr.at_grid_edge ? " (best at the grid's edge: the minimum may lie beyond)" : "");
     }
     goto done;
 fail:
@@ -313,6 +412,7 @@ fail:
 done:
     cJSON_Delete(root);
     spall_size_result_free(r);
+    spall_size_result_free(mr.sim);
     spall_record_free(rec);
     return rc;
 }

@@ -147,7 +147,7 @@ const cli_command cli_commands[] = {
      cmd_analyze},
     {"size", "defect (spall) width from a record: entry-exit separation of the averaged pass",
      "usage: spall size INPUT --bearing NAME [--catalogue FILE] [--rpm N] [--fs HZ] [--channel VAR]\n"
-     "                  [--race outer|inner|auto] [--band LO:HI] [--out DIR] [--force]\n"
+     "                  [--race outer|inner|auto] [--band LO:HI] [--match housing] [--out DIR] [--force]\n"
      "                  [--no-plots] [--json] [--quiet]\n"
      "       spall size INPUT --geometry z=Z,d=LEN,D=LEN[,angle=ANG] [the options above]\n\n"
      "Estimates the width of an outer- or inner-race spall (Sawalhi & Randall 2011, MSSP 25:\n"
@@ -174,8 +174,16 @@ const cli_command cli_commands[] = {
      "entry_snr, v_rel_m_per_s, race_radius_mm, f_kinematic_hz, f_ses_hz, f_fault_hz,\n"
      "exit_scatter_rms_ms, passes, blocks, block_dt_ms[], bands{...}}), averaged_event.csv\n"
      "(t, squared envelope, low band and its derivative of the averaged pass) and the figure\n"
-     "averaged_event.png/.svg with the entry and exit marked.\n",
-     "--bearing= --geometry= --orders= --catalogue= --rpm= --fs= --channel= --race= --band= --out|-o= --force --no-plots --json --quiet|-q",
+     "averaged_event.png/.svg with the entry and exit marked.\n\n"
+     "--match housing runs the housing model (the built-in --bearing, the record's speed and\n"
+     "rate, 500 N, 1 % slip, the example cases' pedestal and 4624 Hz resonator: all chosen) with\n"
+     "the estimated width (1 mm when refused), and fits the width: 37 widths 0.4-2.2 x\n"
+     "the estimate (steps of 0.05 x), then GSL's Brent minimiser (at most 8 steps) of the mean\n"
+     "squared difference between the record's and the simulation's averaged pass (squared\n"
+     "envelope and low band, each normalised, exits aligned). summary.json match{model, width_mm, initial_width_mm,\n"
+     "misfit, grid_lo_mm, grid_hi_mm, at_grid_edge, simulations, simulated_estimate_mm, ...},\n"
+     "match_event.csv and the figure match_event.png/.svg (both passes overlaid).\n",
+     "--bearing= --geometry= --orders= --catalogue= --rpm= --fs= --channel= --race= --band= --match= --out|-o= --force --no-plots --json --quiet|-q",
      cmd_size},
     {"plot", "re-render the figures and report.html of a result folder",
      "usage: spall plot DIR [--formats png,svg,pdf|all] [--no-js]\n\n"
