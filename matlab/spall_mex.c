@@ -5,6 +5,7 @@
  *   f = spall_freq('6205-2rs-jem', 1797)                 % or spall_freq('bearing', ..., 'rpm', ...)
  *   r = spall_simulate('examples/seed000_outer_2mm.ini', 'set', {'operating.speed', '9000 rpm'})
  *   a = spall_analyze(x, 'fs', 12000, 'rpm', 1797, 'bearing', '6205-2rs-jem')
+ *   z = spall_size(x, 'fs', 25000, 'rpm', 1797, 'bearing', '6205-2rs-jem', 'race', 'outer')
  *   s = spall_sweep('case.ini', 'param', 'operating.speed=7000rpm:16000rpm:50rpm')
  *
  * Options are name/value pairs, the CLI's options without the dashes ('fs', 'rpm',
@@ -587,6 +588,53 @@ static void do_analyze(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[
     (void)nlhs;
 }
 
+static void do_size(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    char out[4200], path[4400];
+    argv_t a = {0};
+    if (nrhs < 1) mexErrMsgIdAndTxt("spall:input", "spall_size(x, 'fs', HZ, 'rpm', N, 'bearing', NAME): give the record");
+    make_tmp(out, sizeof out);
+    add(&a, "size");
+    if (mxIsChar(prhs[0])) {
+        add(&a, value_text(prhs[0], "input"));
+    } else {
+        if (!mxIsDouble(prhs[0]) || mxIsComplex(prhs[0]) || (mxGetM(prhs[0]) != 1 && mxGetN(prhs[0]) != 1))
+            fail("spall:input", "spall_size: x must be a real double vector (or a file name)");
+        snprintf(path, sizeof path, "%s/record.csv", tmpdir);
+        FILE *f = fopen(path, "w");
+        if (!f) fail("spall:run", "spall_size: cannot write the temporary record");
+        fputs("x,\n", f); /* the trailing comma makes ',' the delimiter of a one-column file */
+        const double *x = mxGetPr(prhs[0]);
+        for (size_t i = 0; i < mxGetNumberOfElements(prhs[0]); i++) fprintf(f, "%.17g\n", x[i]);
+        if (fclose(f)) fail("spall:run", "spall_size: cannot write the temporary record");
+        add(&a, path);
+        add(&a, "--channel");
+        add(&a, "x");
+    }
+    add_options(&a, nrhs, prhs, 1);
+    add(&a, "--out");
+    add(&a, out);
+    add(&a, "--no-plots");
+    add(&a, "--quiet");
+    run_cli(&a, NULL);
+    mxArray *r = mxCreateStructMatrix(1, 1, 0, NULL);
+    snprintf(path, sizeof path, "%s/summary.json", out);
+    mxArray *s = json_file(path);
+    set_field(r, "summary", s);
+    mxArray *z = get_path(s, "size", NULL);
+    set_field(r, "size", z);
+    static const char *const keys[] = {"estimated", "outcome", "reason", "race", "width_mm", "width_se_mm", "dt_ms"};
+    for (int k = 0; k < 7; k++) set_field(r, keys[k], z ? get_path(z, keys[k], NULL) : NULL);
+    set_field(r, "match", get_path(s, "match", NULL));
+    static const char *const names[] = {"averaged_event", "match_event"};
+    mxArray *t = tables_of(out, names, 2);
+    for (int k = 0; k < 2; k++) set_field(r, names[k], get_path(t, names[k], NULL));
+    mxDestroyArray(t);
+    cleanup();
+    plhs[0] = r;
+    (void)nlhs;
+}
+
 static void do_sweep(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     char out[4200];
@@ -612,10 +660,12 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         do_simulate(nlhs, plhs, nrhs, prhs);
     else if (!strcmp(cmd, "analyze"))
         do_analyze(nlhs, plhs, nrhs, prhs);
+    else if (!strcmp(cmd, "size"))
+        do_size(nlhs, plhs, nrhs, prhs);
     else if (!strcmp(cmd, "sweep"))
         do_sweep(nlhs, plhs, nrhs, prhs);
     else
         mexErrMsgIdAndTxt("spall:input", "spall MEX: built as '%s'; build it as spall_freq, spall_simulate, "
-                                         "spall_analyze or spall_sweep",
+                                         "spall_analyze, spall_size or spall_sweep",
                           fn);
 }

@@ -29,8 +29,8 @@ import numpy as np
 
 from ._core import LibraryNotFound, SpallError, SpallInputError, library, run, version
 
-__all__ = ["freq", "simulate", "analyze", "sweep", "bearings", "version", "UnitArray",
-           "SimulationResult", "AnalysisResult", "SweepResult", "SpallError", "SpallInputError",
+__all__ = ["freq", "simulate", "analyze", "size", "sweep", "bearings", "version", "UnitArray",
+           "SimulationResult", "AnalysisResult", "SizeResult", "SweepResult", "SpallError", "SpallInputError",
            "LibraryNotFound", "read_table"]
 __version__ = "0.1.0"
 
@@ -320,6 +320,67 @@ def analyze(x, fs=None, rpm=None, bearing=None, *, channel=None, band=None, tole
             args.append("--no-prewhiten")
         _run_folder("analyze", args, d)
         return AnalysisResult(d.out)
+
+
+class SizeResult:
+    """A defect-width estimate (`spall size`): .summary (summary.json), .size (its size
+    dict), .estimated (False: refused, see .outcome and .reason), .width_mm, .width_se_mm,
+    .dt_ms, .race, .averaged_event (averaged_event.csv: t, squared_envelope, low_band,
+    low_band_derivative) and, after match="housing", .match (the fit) and .match_event."""
+
+    def __init__(self, out):
+        self.summary = _summary(out)
+        self.size = self.summary.get("size", {}) or {}
+        self.estimated = bool(self.size.get("estimated"))
+        self.outcome = self.size.get("outcome")
+        self.reason = self.size.get("reason")
+        self.race = self.size.get("race")
+        self.width_mm = self.size.get("width_mm")
+        self.width_se_mm = self.size.get("width_se_mm")
+        self.dt_ms = self.size.get("dt_ms")
+        self.match = self.summary.get("match")
+        t = _tables(out)
+        self.averaged_event = t.get("averaged_event", {})
+        self.match_event = t.get("match_event", {})
+
+    def __repr__(self):
+        if self.estimated:
+            return f"<spall.SizeResult {self.race} race, width {self.width_mm:.3f} mm>"
+        return f"<spall.SizeResult refused: {self.outcome}>"
+
+
+def size(x, fs=None, rpm=None, bearing=None, *, channel=None, race=None, band=None, match=None,
+         name="x", unit=None, keep=None):
+    """The width of an outer- or inner-race spall (`spall size`): x is a 1-D array (then fs,
+    in Hz, is needed) or a path to a CSV, WAV or .mat record; rpm the shaft speed; bearing a
+    catalogue name; race "outer", "inner" or None (the diagnosis' verdict); band=(lo, hi) Hz
+    the resonance band; match="housing" fits the housing model's defect width too. A refusal
+    is a result (.estimated False, .outcome, .reason), not an exception."""
+    with _Folder(keep) as d:
+        if isinstance(x, (str, os.PathLike)):
+            src = os.fspath(x)
+        else:
+            a = np.asarray(x, dtype=float)
+            if a.ndim != 1:
+                raise SpallInputError(f"size: x must be one-dimensional (got shape {a.shape})")
+            src = os.path.join(d.tmp, "record.csv")
+            if unit is None:
+                unit = getattr(x, "unit", "") or ""
+            if not name or any(c in name for c in ',"[]\n'):
+                raise SpallInputError(f"size: name {name!r}: give a plain column name")
+            np.savetxt(src, a, fmt="%.17g", header=(f"{name} [{unit}]" if unit else name) + ",",
+                       comments="")
+            if channel is None:
+                channel = name
+        args = [src]
+        for v, flag in [(fs, "--fs"), (rpm, "--rpm"), (bearing, "--bearing"), (channel, "--channel"),
+                        (race, "--race"), (match, "--match")]:
+            if v is not None:
+                args += [flag, _fmt(v)]
+        if band is not None:
+            args += ["--band", f"{_fmt(band[0])}:{_fmt(band[1])}"]
+        _run_folder("size", args, d)
+        return SizeResult(d.out)
 
 
 class SweepResult:

@@ -142,6 +142,33 @@ def test_analyze_outer_race_fault_line():
     assert "outer" in a.verdict.lower()
 
 
+def test_size_matches_cli(tmp_path):
+    """spall.size on a housing-model record of a 2 mm outer-race spall (examples/housing_outer.ini,
+    20 m/s^2 noise) gives the CLI's summary, a width within 0.3 mm of 2 mm (docs/validation.md,
+    "Defect sizing"), and the sensor array passed directly gives the same width; a healthy
+    record is refused ("fault not clear"), not raised."""
+    case = os.path.join(SRC, "examples", "housing_outer.ini")
+    spall.simulate(case, set={"defect.width": "2 mm"}, keep=str(tmp_path / "sim"))
+    rec = tmp_path / "sim" / "sensor.csv"
+    s = spall.size(str(rec), rpm=1797, bearing="6205-2rs-jem", channel="a_sensor", race="outer")
+    cli("size", rec, "--channel", "a_sensor", "--rpm", "1797", "--bearing", "6205-2rs-jem", "--race", "outer",
+        "--out", tmp_path / "c", "--no-plots", "--quiet")
+    want = json.load(open(tmp_path / "c" / "summary.json"))
+    assert s.size == want["size"]
+    print(f"width expected 2.000 +- 0.3 mm, got {s.width_mm:.3f} mm (CLI {want['size']['width_mm']:.3f} mm)")
+    assert s.estimated and abs(s.width_mm - 2.0) <= 0.3
+    assert len(s.averaged_event["t"]) > 100
+    x = spall.read_table(rec)["a_sensor"]
+    s2 = spall.size(x, fs=25000, rpm=1797, bearing="6205-2rs-jem", race="outer", name="a_sensor", unit="m/s^2")
+    print(f"array input: width expected {s.width_mm:.4f} mm, got {s2.width_mm:.4f} mm")
+    assert abs(s2.width_mm - s.width_mm) < 1e-3
+    spall.simulate(os.path.join(SRC, "examples", "housing_healthy.ini"),
+                   keep=str(tmp_path / "h"))
+    h = spall.size(str(tmp_path / "h" / "sensor.csv"), rpm=1797, bearing="6205-2rs-jem", channel="a_sensor")
+    print(f"healthy: expected refused (fault not clear), got {h.outcome!r}")
+    assert not h.estimated and h.outcome == "fault not clear" and h.width_mm is None
+
+
 def test_sweep_matches_cli(tmp_path):
     p = "operating.speed=11000rpm:12000rpm:500rpm"
     s = spall.sweep(param=p, set=SHORT, threads=1)

@@ -11,6 +11,6 @@ fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 (cd "$tmp" && bash "$SRC/matlab/build_octave.sh" "$BUILD" "$tmp/mex") || { echo "FAIL: building the MEX files"; exit 1; }
-cd "$tmp" && SPALL_EXE=$SPALL octave-cli --no-gui --norc --eval "addpath('$tmp/mex'); source('$SRC/tests/octave/test_spall.m')" 2>&1 \
+cd "$tmp" && SPALL_EXE=$SPALL SPALL_SOURCE=$SRC octave-cli --no-gui --norc --eval "addpath('$tmp/mex'); source('$SRC/tests/octave/test_spall.m')" 2>&1 \
   | grep -v "ignoring const execution_exception"
 exit "${PIPESTATUS[0]}"

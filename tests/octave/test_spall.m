@@ -46,6 +46,17 @@ es = dlmread(fullfile(tmp, 'ana', 'envelope_spectrum.csv'), ',', 1, 0);
 ok = strcmp(a.verdict, wa.analysis.diagnosis.verdict) && isequal(a.envelope_spectrum.ses, es(:, 2)) ...
      && isequal(a.summary.analysis.statistics.kurtosis, wa.analysis.statistics.kurtosis);
 check(ok, sprintf('spall_analyze: verdict "%s" (CLI "%s"), envelope spectrum and kurtosis equal', a.verdict, wa.analysis.diagnosis.verdict)); fails += !ok;
+% size: a housing-model record of a 2 mm outer-race spall (examples/housing_outer.ini), as an
+% array, against spall size of its sensor.csv; within 0.3 mm of 2 mm (docs/validation.md)
+src = getenv('SPALL_SOURCE');
+system(sprintf('"%s" simulate "%s/examples/housing_outer.ini" --set defect.width=2mm --set output.timeseries=false --no-plots --quiet --out "%s/hs"', exe, src, tmp));
+sx = dlmread(fullfile(tmp, 'hs', 'sensor.csv'), ',', 1, 0);
+z = spall_size(sx(:, 2), 'fs', 25000, 'rpm', 1797, 'bearing', '6205-2rs-jem', 'race', 'outer');
+system(sprintf('"%s" size "%s/hs/sensor.csv" --channel a_sensor --rpm 1797 --bearing 6205-2rs-jem --race outer --no-plots --quiet --out "%s/sz"', exe, tmp, tmp));
+wz = jsondecode(fileread(fullfile(tmp, 'sz', 'summary.json')));
+ok = z.estimated && strcmp(z.outcome, 'estimate') && abs(z.width_mm - wz.size.width_mm) < 1e-6 && abs(z.width_mm - 2.0) <= 0.3 ...
+     && numel(z.averaged_event.t) > 100;
+check(ok, sprintf('spall_size: width expected %.4f mm (CLI; 2 mm +- 0.3 mm), got %.4f mm', wz.size.width_mm, z.width_mm)); fails += !ok;
 % sweep
 s = spall_sweep('param', 'operating.speed=11000rpm:12000rpm:500rpm', ...
                 'set', struct('solver', struct('periods', 60, 'transient_periods', 40)), 'threads', 1);
