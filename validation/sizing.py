@@ -270,6 +270,7 @@ def main():
     for r in errors:
         print("error (%s %g mm): %s" % (r["race"], r["width_mm"], r["error"]), file=sys.stderr)
     rows = [r for r in rows if "error" not in r]
+    rows.sort(key=lambda r: (r["race"], float(r["width_mm"]), str(r["snr_db"]), float(r["slip"]), r["seed"]))
     keys = sorted({k for r in rows for k in r})
     with open(os.path.join(HERE, "sizing.csv"), "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=keys)

@@ -433,7 +433,7 @@ spall_status spall_size_estimate(const double *x, size_t n, double fs, const spa
         if (a->diag.fault == SPALL_FAULT_OUTER || a->diag.fault == SPALL_FAULT_INNER)
             race = a->diag.fault;
         else if (a->diag.fault < 0)
-            return refuse(r, SPALL_SIZE_NOT_CLEAR, "no fault detected (%s)", a->diag.evidence);
+            return refuse(r, SPALL_SIZE_NOT_CLEAR, "%s", a->diag.evidence);
         else
             return refuse(r, SPALL_SIZE_UNSUPPORTED,
                           "the verdict is a %s fault: only outer- and inner-race defects are "
