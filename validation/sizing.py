@@ -79,7 +79,7 @@ def simulate(race, width, snr, slip, seed, tmp, spall):
             row.update({pre + "outcome": s["outcome"], pre + "est_mm": s["width_mm"],
                         pre + "se_mm": s["width_se_mm"], pre + "iqr_mm": s["width_iqr_mm"],
                         pre + "dt_ms": s["dt_ms"], pre + "passes": s["passes"],
-                        pre + "entry_snr": s["entry_snr"],
+                        pre + "entry_snr": s["entry_snr"], pre + "resolution_ms": s.get("resolution_ms"),
                         pre + "band": "%.0f-%.0f" % (s["bands"]["resonance_lo_hz"], s["bands"]["resonance_hi_hz"])})
         shutil.rmtree(so, ignore_errors=True)
     shutil.rmtree(out, ignore_errors=True)
@@ -105,7 +105,7 @@ def cwru(spall, tmp):
             s = d["size"]
             row.update({"verdict": d["diagnosis"]["verdict"], "outcome": s["outcome"],
                         "est_mm": s["width_mm"], "se_mm": s["width_se_mm"], "iqr_mm": s["width_iqr_mm"],
-                        "reason": s["reason"], "passes": s["passes"]})
+                        "reason": s["reason"], "passes": s["passes"], "resolution_ms": s.get("resolution_ms")})
         rows.append(row)
     return rows
 
@@ -164,19 +164,23 @@ def write_doc(rows, crows, errors, quick):
                           what, len(ee), len(rows), len(rows) - len(ee), sum(e) / len(e),
                           sum(abs(x) for x in e) / len(e), 100 * rel[len(rel) // 2],
                           "%.3f mm (%d records)" % (sum(big) / len(big), len(big)) if big else "-")]
+    res = [r for r in rows if r.get("r_resolution_ms")]
+    res_ms = "%.2f" % float(res[0]["r_resolution_ms"]) if res else "-"
+    res_mm = "%.2f" % (float(res[0]["r_resolution_ms"]) * V_REL) if res else "-"
+    low_band = "107-1250"
     lines += ["", "![true against estimated width](figures/sizing_width.png)", "",
               "What it shows. With the band around the resonator the wide defects (W >= 1.5 mm) are "
-              "sized within a few tenths of a millimetre down to 0 dB SNR, and 1 mm comes out about half a "
-              "millimetre wide. Narrower defects are refused or wrong: the entry must lie more than a quarter "
-              "period of the low band's top frequency before the exit (fs/20 = 1250 Hz: 0.2 ms, %.2f mm at "
-              "v_rel = %.3f m/s) and it must stand out of the exit's own low-band ringing, which it does not "
-              "below about 1 mm. With the kurtogram's band, the default, a noise-free record's band is the "
-              "most impulsive one above the resonator (8.3-12.5 kHz), where the exit's envelope peaks at "
-              "another instant, and the wide defects come out short; with noise the kurtogram finds the "
-              "resonator band or a broad one. The kurtogram's band is the one best for detection, not "
-              "necessarily for timing: give --band around the structure's resonance when it is known. "
-              "The refusals ('no double event', 'out of range') are the estimator declining, as it should, "
-              "where the entry is not found." % (0.2e-3 * V_REL * 1e3, V_REL)]
+              "sized within about 0.2 mm down to 0 dB SNR; 1 mm comes out about half a millimetre wide "
+              "when it is not refused. Narrower defects are refused: the entry cannot be told from the exit "
+              "closer than the low band's resolution, the main lobe of its impulse response (`resolution_ms`: "
+              "%s ms for the %s Hz band of these records, %s mm at v_rel = %.3f m/s). With the kurtogram's "
+              "band, the default, a noise-free record's band is the most impulsive one above the resonator "
+              "(8.3-12.5 kHz), where the exit's envelope peaks at another instant, and the wide defects come "
+              "out short or are refused; with noise the kurtogram finds the resonator band or a broad one. "
+              "The kurtogram's band is the one best for detection, not necessarily for timing: give --band "
+              "around the structure's resonance when it is known. At 0 dB a few records still give a number "
+              "far off (see the table): the stated uncertainty does not cover every such case." % (
+                  res_ms, low_band, res_mm, V_REL)]
     lines += ["", "CWRU records (../shared/data/cwru, drive end, 0 HP; nominal EDM fault 0.007 in = 0.178 mm):", ""]
     if not crows:
         lines += ["(not run: the data folder is absent)"]
@@ -195,11 +199,12 @@ def write_doc(rows, crows, errors, quick):
                 lines.append("- %s: %s" % (r["file"], r.get("reason", "")))
             if "error" in r:
                 lines.append("- %s: error: %s" % (r["file"], r["error"]))
-        q = 1.0 / (4.0 * 12000 / 20.0)
-        lines += ["", "The CWRU faults are EDM notches 0.178 mm wide. At 12 kHz the low band ends at fs/20 = 600 Hz, "
-                  "whose quarter period, %.2f ms, is %.2f mm at v_rel = %.3f m/s: a notch this narrow cannot be "
-                  "resolved, and a number the estimator gives for it is not the notch width."
-                  % (q * 1e3, q * V_REL * 1e3, V_REL)]
+        rr = [r for r in crows if r.get("resolution_ms")]
+        if rr:
+            q = float(rr[0]["resolution_ms"])
+            lines += ["", "The CWRU faults are EDM notches 0.178 mm wide. At 12 kHz the low band ends at fs/20 = 600 Hz, "
+                      "and its resolution is %.2f ms, %.2f mm at v_rel = %.3f m/s: a notch this narrow cannot be "
+                      "resolved, and a number the estimator gives for it is not the notch width." % (q, q * V_REL, V_REL)]
     try:
         import matplotlib
         matplotlib.use("Agg")

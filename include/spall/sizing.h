@@ -12,7 +12,8 @@
  * on its exit (cross-correlation of the resonance-band squared envelope within +-10 % of a
  * period), resampled to a whole number of samples per period; the exit at the peak of the
  * averaged squared envelope, the entry at the extremum of the derivative of the averaged
- * low-band signal of the sign opposite to the exit's; dt's spread over blocks of passes.
+ * low-band signal (the exit's own low-band pulse removed) of the sign opposite to that
+ * pulse; dt's spread over blocks of passes.
  * docs/parts/sizing.md gives the equations and every chosen threshold. */
 #ifndef SPALL_SIZING_H
 #define SPALL_SIZING_H
@@ -34,7 +35,8 @@ typedef enum spall_size_outcome {
     SPALL_SIZE_OK = 0,          /* a width estimate                                        */
     SPALL_SIZE_NOT_CLEAR = 1,   /* the race's fault family is not clear in the diagnosis   */
     SPALL_SIZE_NO_ENTRY = 2,    /* no double event: the entry does not stand above the noise */
-    SPALL_SIZE_OUT_OF_RANGE = 3,/* dt < 2 samples or at the edge of the half-period search */
+    SPALL_SIZE_OUT_OF_RANGE = 3,/* dt under the low band's resolution (or 2 samples), or the
+                                   entry at the edge of the half-period search               */
     SPALL_SIZE_FEW_PASSES = 4,  /* fewer passes than the averaging needs                   */
     SPALL_SIZE_UNSUPPORTED = 5  /* a rolling-element or cage fault: not sized              */
 } spall_size_outcome;
@@ -77,6 +79,8 @@ typedef struct spall_size_result {
     double width, width_se, width_iqr; /* v_rel x the above, m                              */
     double t_entry, t_exit;  /* located events, s                                           */
     double entry_snr;        /* |entry derivative| / median standard error of the average   */
+    double resolution;       /* least dt resolved: the main-lobe width of the low band's
+                                impulse response (twice its first zero), s                 */
     double align_rms;        /* rms of the exits' scatter about a uniform train, s          */
     size_t navg;             /* samples of the averaged pass                                */
     double avg_dt;           /* their spacing, s (1 / (f_fault navg))                       */

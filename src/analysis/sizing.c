@@ -95,44 +95,70 @@ static double quantile(const double *v, size_t n, double q)
     return r;
 }
 
+/* The low band's impulse response h (the zero-phase filter of a unit impulse), HN samples
+ * with its centre at HN/2, at fractional offset u samples from the centre (0 outside). */
+typedef struct lowpulse {
+    const double *h;
+    size_t hn;
+    double fs;
+} lowpulse;
+
+static double hval(const lowpulse *lp, double u)
+{
+    return interp(lp->h, lp->hn, (double)(lp->hn / 2) + u);
+}
+
 /* The events in one averaged pass of P samples, sample h at the aligned exit: E the squared
  * envelope, Lw the low band, D its derivative. The exit at the largest E within +-guard_e
- * of h; the sign s of the exit's low-band pulse at the largest |Lw| within +-qs of it; the
- * entry (the unloading moves the low band the other way) at the largest -s D in
- * [exit - P/2 + 1, exit - max(qs, 2)]. Fractional sample indices; 0 when found, -1 else. */
-static int locate(const double *E, const double *Lw, const double *D, size_t P, size_t h, size_t guard_e, size_t qs,
-                  double *i_exit, double *i_entry, size_t *k_entry, int *at_edge)
+ * of h. The exit's own low-band pulse, a h(t - t_exit), is fitted to Lw within +-qs samples
+ * of it (least squares) and its derivative removed from D, so that its flanks and side lobes
+ * are not taken for the entry; s = sign(a). The entry (the unloading moves the low band the
+ * other way) at the largest -s D in [exit - P/2 + 1, exit - max(qs, 2)]. Fractional sample
+ * indices; 0 when found, -1 else. */
+static int locate(const double *E, const double *Lw, const double *D, size_t P, size_t h, size_t guard_e,
+                  size_t qs, const lowpulse *lp, double *i_exit, double *i_entry, size_t *k_entry,
+                  int *at_edge)
 {
     size_t lo = h > guard_e ? h - guard_e : 0, hi = h + guard_e < P ? h + guard_e : P - 1;
     size_t ke = lo;
     for (size_t k = lo; k <= hi; k++)
         if (E[k] > E[ke]) ke = k;
-    *i_exit = (double)ke + parabolic(E, P, ke);
-    size_t a = ke > qs ? ke - qs : 0, b = ke + qs < P ? ke + qs : P - 1, kd = a;
-    for (size_t k = a; k <= b; k++)
-        if (fabs(Lw[k]) > fabs(Lw[kd])) kd = k;
-    double sgn = Lw[kd] >= 0.0 ? 1.0 : -1.0; /* the exit's low-band pulse */
+    double ie = (double)ke + parabolic(E, P, ke);
+    *i_exit = ie;
+    size_t a = ke > qs ? ke - qs : 0, b = ke + qs < P ? ke + qs : P - 1;
+    double num = 0.0, den = 0.0;
+    for (size_t k = a; k <= b; k++) {
+        double hv = hval(lp, (double)k - ie);
+        num += Lw[k] * hv;
+        den += hv * hv;
+    }
+    double amp = den > 0 ? num / den : 0.0;
+    double sgn = amp >= 0.0 ? 1.0 : -1.0; /* the exit's low-band pulse */
     size_t g = qs > 2 ? qs : 2; /* the exit's own low-band response reaches this far back */
     if (ke < g + 2) return -1;
     size_t w0 = ke > P / 2 - 1 ? ke - (P / 2 - 1) : 1, w1 = ke - g;
+    double *nd = malloc(P * sizeof *nd);
+    if (!nd) return -1;
+    for (size_t k = 0; k < P; k++) {
+        double u = (double)k - ie;
+        double dh = 0.5 * (hval(lp, u + 1.0) - hval(lp, u - 1.0)) * lp->fs;
+        nd[k] = -sgn * (D[k] - amp * dh);
+    }
     size_t kb = w0;
     double best = -INFINITY;
     for (size_t k = w0; k <= w1; k++)
-        if (-sgn * D[k] > best) {
-            best = -sgn * D[k];
+        if (nd[k] > best) {
+            best = nd[k];
             kb = k;
         }
-    if (!(best > 0.0)) return -1;
-    *at_edge = kb == w0 ? 1 : kb == w1 ? 2 : 0;
-    double *nd = malloc(P * sizeof *nd);
-    double off = 0.0;
-    if (nd) {
-        for (size_t k = 0; k < P; k++) nd[k] = -sgn * D[k];
-        off = parabolic(nd, P, kb);
+    if (!(best > 0.0)) {
         free(nd);
+        return -1;
     }
-    *i_entry = (double)kb + off;
+    *at_edge = kb == w0 ? 1 : kb == w1 ? 2 : 0;
+    *i_entry = (double)kb + parabolic(nd, P, kb);
     *k_entry = kb;
+    free(nd);
     return 0;
 }
 
@@ -155,7 +181,7 @@ static spall_status refuse(spall_size_result *r, spall_size_outcome o, const cha
 /* Steps 4-8 on the prepared signals env (squared envelope) and dlow (low-band derivative). */
 static spall_status average_and_locate(spall_size_result *r, const spall_size_options *o,
                                        const double *env, const double *low, const double *dlow,
-                                       size_t n, double fs, double T0)
+                                       size_t n, double fs, double T0, const lowpulse *lp)
 {
     /* the averaging grid: P samples per period, the exit at sample h = P/2 */
     size_t P = (size_t)floor(T0 * fs + 0.5);
@@ -305,7 +331,7 @@ static spall_status average_and_locate(spall_size_result *r, const spall_size_op
     double ie, ii;
     size_t ki;
     int edge = 0;
-    int found = locate(r->avg_env, r->avg_low, r->avg_dlow, P, h, guard_e, qs, &ie, &ii, &ki, &edge);
+    int found = locate(r->avg_env, r->avg_low, r->avg_dlow, P, h, guard_e, qs, lp, &ie, &ii, &ki, &edge);
     double se_med = NAN;
     if (found == 0) {
         size_t w0 = (size_t)ie > P / 2 - 1 ? (size_t)ie - (P / 2 - 1) : 1;
@@ -321,7 +347,7 @@ static spall_status average_and_locate(spall_size_result *r, const spall_size_op
         size_t k2;
         int ed2 = 0;
         r->block_dt[b] = NAN;
-        if (locate(E, Lb, D, P, h, guard_e, qs, &e2, &i2, &k2, &ed2) == 0 && !ed2) {
+        if (locate(E, Lb, D, P, h, guard_e, qs, lp, &e2, &i2, &k2, &ed2) == 0 && !ed2) {
             r->block_dt[b] = (e2 - i2) * ds;
             bdt[nbd++] = r->block_dt[b];
         }
@@ -366,6 +392,11 @@ static spall_status average_and_locate(spall_size_result *r, const spall_size_op
                       "the exit (a quarter period of the low band's %.0f Hz top, where the exit's "
                       "own low-band response reaches): the entry is not resolved from the exit",
                       (double)(qs > 2 ? qs : 2) * ds * 1e3, r->low_hi);
+    if (r->dt < r->resolution)
+        return refuse(r, SPALL_SIZE_OUT_OF_RANGE,
+                      "dt = %.3f ms is under the low band's resolution, %.3f ms (the main lobe of its "
+                      "response to the exit, %.0f-%.0f Hz): the entry is not resolved from the exit",
+                      r->dt * 1e3, r->resolution * 1e3, r->low_lo, r->low_hi);
     if (r->dt < 2.0 * ds)
         return refuse(r, SPALL_SIZE_OUT_OF_RANGE,
                       "dt = %.3f ms is under 2 samples (%.3f ms at %g Hz): not resolved",
@@ -491,7 +522,28 @@ spall_status spall_size_estimate(const double *x, size_t n, double fs, const spa
         }
         double R = race == SPALL_FAULT_OUTER ? 0.5 * (b->dm + b->d) : 0.5 * (b->dm - b->d);
         r->race_radius = R;
-        st = average_and_locate(r, &o, env, low, dlow, nn, fs, 1.0 / f0);
+        /* the low band's impulse response, for the exit's own pulse (locate) */
+        size_t hn = (size_t)floor(fs / f0 + 0.5) + 4;
+        double *hk = calloc(nn, sizeof *hk), *hh = malloc(hn * sizeof *hh);
+        if (!hk || !hh) st = SPALL_ERROR(SPALL_ENOMEM, "size: out of memory");
+        if (!st) {
+            hk[nn / 2] = 1.0;
+            st = spall_filter_bandpass(fl, hk, fs, r->low_lo, r->low_hi, 4, hk);
+        }
+        if (!st) {
+            for (size_t i = 0; i < hn; i++) {
+                long j = (long)(nn / 2) - (long)(hn / 2) + (long)i;
+                hh[i] = j >= 0 && j < (long)nn ? hk[j] : 0.0;
+            }
+            lowpulse lp = {hh, hn, fs};
+            /* resolution: the main lobe of the low band's impulse response, 2 x its first zero */
+            size_t z0 = 1;
+            while (hn / 2 + z0 < hn && hh[hn / 2 + z0] > 0.0) z0++;
+            r->resolution = 2.0 * (double)z0 / fs;
+            st = average_and_locate(r, &o, env, low, dlow, nn, fs, 1.0 / f0, &lp);
+        }
+        free(hk);
+        free(hh);
         r->v_rel = 2.0 * PI * R * r->f_fault / b->z;
         if (!st && r->outcome == SPALL_SIZE_OK) {
             r->width = r->v_rel * r->dt;

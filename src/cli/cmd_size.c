@@ -345,6 +345,7 @@ int cmd_size(int argc, char **argv)
     json_num_or_null(sj, "t_entry_ms", 1e3 * r->t_entry);
     json_num_or_null(sj, "t_exit_ms", 1e3 * r->t_exit);
     json_num_or_null(sj, "entry_snr", r->entry_snr);
+    json_num_or_null(sj, "resolution_ms", r->resolution > 0 ? 1e3 * r->resolution : NAN);
     json_num_or_null(sj, "v_rel_m_per_s", r->v_rel);
     json_num_or_null(sj, "race_radius_mm", 1e3 * r->race_radius);
     json_num_or_null(sj, "f_kinematic_hz", r->f_kin);
