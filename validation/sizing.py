@@ -105,7 +105,9 @@ def cwru(spall, tmp):
             s = d["size"]
             row.update({"verdict": d["diagnosis"]["verdict"], "outcome": s["outcome"],
                         "est_mm": s["width_mm"], "se_mm": s["width_se_mm"], "iqr_mm": s["width_iqr_mm"],
-                        "reason": s["reason"], "passes": s["passes"], "resolution_ms": s.get("resolution_ms")})
+                        "reason": s["reason"], "passes": s["passes"], "resolution_ms": s.get("resolution_ms"),
+                        "low_band": "%.0f-%.0f" % (s["bands"]["low_lo_hz"] or 0, s["bands"]["low_hi_hz"] or 0)
+                        if s["bands"].get("low_hi_hz") else None})
         rows.append(row)
     return rows
 
@@ -202,9 +204,9 @@ def write_doc(rows, crows, errors, quick):
         rr = [r for r in crows if r.get("resolution_ms")]
         if rr:
             q = float(rr[0]["resolution_ms"])
-            lines += ["", "The CWRU faults are EDM notches 0.178 mm wide. At 12 kHz the low band ends at fs/20 = 600 Hz, "
-                      "and its resolution is %.2f ms, %.2f mm at v_rel = %.3f m/s: a notch this narrow cannot be "
-                      "resolved, and a number the estimator gives for it is not the notch width." % (q, q * V_REL, V_REL)]
+            lines += ["", "The CWRU faults are EDM notches 0.178 mm wide. The low band of %s (%s Hz, under half its "
+                      "demodulation band's low edge) resolves %.2f ms, %.2f mm at v_rel = %.3f m/s: a notch this "
+                      "narrow cannot be resolved." % (rr[0]["file"], rr[0].get("low_band"), q, q * V_REL, V_REL)]
     try:
         import matplotlib
         matplotlib.use("Agg")
