@@ -172,7 +172,7 @@ def write_doc(rows, crows, errors, quick):
     low_band = "107-1250"
     lines += ["", "![true against estimated width](figures/sizing_width.png)", "",
               "What it shows. With the band around the resonator the wide defects (W >= 1.5 mm) are "
-              "sized within about 0.2 mm down to 0 dB SNR; 1 mm comes out about half a millimetre wide "
+              "sized within about 0.2 mm down to 0 dB SNR; 1 mm comes out about 0.6 mm too wide "
               "when it is not refused. Narrower defects are refused: the entry cannot be told from the exit "
               "closer than the low band's resolution, the main lobe of its impulse response (`resolution_ms`: "
               "%s ms for the %s Hz band of these records, %s mm at v_rel = %.3f m/s). With the kurtogram's "
