@@ -86,6 +86,34 @@ def simulate(race, width, snr, slip, seed, tmp, spall):
     return row
 
 
+def matched(race, width, tmp, spall):
+    """spall size --match housing on a housing record (10 dB SNR, 1 % slip with another seed
+    than the fit's), resonator band."""
+    out = os.path.join(tmp, "m_%s_%g" % (race, width))
+    case = os.path.join(tmp, "case_%s.ini" % race)
+    rc, err = run([spall, "simulate", case, "--no-plots", "--quiet", "--set", "output.timeseries=false",
+                   "--set", "defect.width=%gmm" % width, "--set", "housing.slip=0.01", "--set", "housing.slip_seed=41",
+                   "--set", "housing.noise_seed=42", "--set", "housing.noise_snr=10", "--out", out])
+    row = {"race": race, "width_mm": width}
+    if rc != 0:
+        row["error"] = err
+        return row
+    so = out + "-m"
+    rc, err = run([spall, "size", os.path.join(out, "sensor.csv"), "--channel", "a_sensor", "--bearing", "6205-2rs-jem",
+                   "--rpm", "1797", "--race", race, "--band", RESONATOR_BAND, "--match", "housing", "--out", so,
+                   "--quiet", "--no-plots"])
+    if rc != 0:
+        row["error"] = err
+    else:
+        d = json.load(open(os.path.join(so, "summary.json")))
+        row.update({"outcome": d["size"]["outcome"], "est_mm": d["size"]["width_mm"],
+                    "fit_mm": d["match"]["width_mm"], "misfit": d["match"]["misfit"],
+                    "edge": d["match"]["at_grid_edge"], "sims": d["match"]["simulations"]})
+    shutil.rmtree(out, ignore_errors=True)
+    shutil.rmtree(so, ignore_errors=True)
+    return row
+
+
 def cwru(spall, tmp):
     rows = []
     if not os.path.isdir(CWRU):
@@ -108,6 +136,16 @@ def cwru(spall, tmp):
                         "reason": s["reason"], "passes": s["passes"], "resolution_ms": s.get("resolution_ms"),
                         "low_band": "%.0f-%.0f" % (s["bands"]["low_lo_hz"] or 0, s["bands"]["low_hi_hz"] or 0)
                         if s["bands"].get("low_hi_hz") else None})
+        if race == "outer":  # the matched housing model too
+            rc, err = run([spall, "size", p, "--channel", ch, "--fs", str(fs), "--bearing", "6205-2rs-jem",
+                           "--race", race, "--match", "housing", "--out", so + "-m", "--force", "--quiet",
+                           "--no-plots"])
+            if rc == 0:
+                m = json.load(open(os.path.join(so + "-m", "summary.json")))["match"]
+                row.update({"fit_mm": m["width_mm"], "misfit": m["misfit"], "edge": m["at_grid_edge"],
+                            "grid": "%.2f-%.2f" % (m["grid_lo_mm"], m["grid_hi_mm"])})
+            else:
+                row["match_error"] = err
         rows.append(row)
     return rows
 
@@ -128,7 +166,7 @@ def fmt(v, f="%.3f"):
     return "-" if v in (None, "") else f % float(v)
 
 
-def write_doc(rows, crows, errors, quick):
+def write_doc(rows, crows, errors, quick, mrows=()):
     lines = ["<!-- sizing:begin (written by validation/sizing.py; do not edit) -->", ""]
     if quick:
         lines += ["(quick run: 8 records)", ""]
@@ -183,6 +221,22 @@ def write_doc(rows, crows, errors, quick):
               "around the structure's resonance when it is known. At 0 dB a few records still give a number "
               "far off (see the table): the stated uncertainty does not cover every such case." % (
                   res_ms, low_band, res_mm, V_REL)]
+    if mrows:
+        lines += ["", "Matched simulation (`--match housing`, `--band %s`) on housing records at 10 dB SNR with 1 %% "
+                  "slip drawn with another seed than the fit's (the fit runs the same model without noise):" % RESONATOR_BAND, "",
+                  "| race | true W (mm) | estimate (mm) | fitted W (mm) | error (mm) | misfit | simulations |",
+                  "|---|---|---|---|---|---|---|"]
+        for r in sorted(mrows, key=lambda r: (r["race"], r["width_mm"])):
+            if "error" in r:
+                lines.append("| %s | %g | error: %s | - | - | - | - |" % (r["race"], r["width_mm"], r["error"][:80]))
+                continue
+            est = "%.3f" % r["est_mm"] if r["outcome"] == "estimate" else r["outcome"]
+            lines.append("| %s | %g | %s | %.3f%s | %+.3f | %.3g | %d |" % (
+                r["race"], r["width_mm"], est, r["fit_mm"], " (grid edge)" if r["edge"] else "",
+                r["fit_mm"] - r["width_mm"], r["misfit"], r["sims"]))
+        lines += ["", "The fit runs the model that made these records, so it can recover the width where the "
+                  "event timing alone is biased (1 mm); on a measured record the fitted width is only as good as "
+                  "the model's load, resonances and drop are for that machine."]
     lines += ["", "CWRU records (../shared/data/cwru, drive end, 0 HP; nominal EDM fault 0.007 in = 0.178 mm):", ""]
     if not crows:
         lines += ["(not run: the data folder is absent)"]
@@ -201,6 +255,16 @@ def write_doc(rows, crows, errors, quick):
                 lines.append("- %s: %s" % (r["file"], r.get("reason", "")))
             if "error" in r:
                 lines.append("- %s: error: %s" % (r["file"], r["error"]))
+        for r in crows:
+            if "fit_mm" in r:
+                mm = [m["misfit"] for m in mrows if "misfit" in m]
+                lines.append("- %s, `--match housing`: fitted W = %.3f mm%s, misfit %.3g (grid %s mm; the simulated "
+                             "records' fits above: misfit at most %s). The housing model's load and resonator "
+                             "(500 N, 4624 Hz, chosen) are not this rig's." % (
+                                 r["file"], r["fit_mm"], " at the grid's edge" if r["edge"] else "", r["misfit"],
+                                 r["grid"], "%.3g" % max(mm) if mm else "-"))
+            if "match_error" in r:
+                lines.append("- %s, `--match housing`: error: %s" % (r["file"], r["match_error"]))
         rr = [r for r in crows if r.get("resolution_ms")]
         if rr:
             q = float(rr[0]["resolution_ms"])
@@ -270,6 +334,11 @@ def main():
                 rows.append(f.result())
                 if k % 10 == 0:
                     print("%d / %d records" % (k + 1, len(futs)), flush=True)
+        mrows = []
+        if not a.quick:
+            with cf.ThreadPoolExecutor(a.jobs) as ex:
+                futs = [ex.submit(matched, race, w, tmp, spall) for race in ("outer", "inner") for w in (1.0, 2.0, 3.0)]
+                mrows = [f.result() for f in futs]
         crows = cwru(spall, tmp)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -283,7 +352,7 @@ def main():
         w = csv.DictWriter(fh, fieldnames=keys)
         w.writeheader()
         w.writerows(rows)
-    write_doc(rows, crows, errors, a.quick)
+    write_doc(rows, crows, errors, a.quick, mrows)
 
 
 if __name__ == "__main__":
