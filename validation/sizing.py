@@ -12,7 +12,7 @@ hand.
 
     /usr/bin/python3 validation/sizing.py [--spall build/spall] [--quick] [--jobs 2]
 
-About 4 minutes on 2 cores (--quick: 8 records).
+About 3 minutes on 2 cores (--quick: 8 records, no matched simulations).
 """
 import argparse
 import concurrent.futures as cf
