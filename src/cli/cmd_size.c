@@ -386,6 +386,7 @@ int cmd_size(int argc, char **argv)
     if (!st && json) puts(text);
     free(text);
     if (st) goto fail;
+    if (!no_plots && (st = cli_report_from_summary(out, root, &F))) goto fail;
     st = spall_outdir_close(d);
     d = NULL;
     if (st) goto fail;

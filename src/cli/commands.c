@@ -182,7 +182,7 @@ const cli_command cli_commands[] = {
      "entry_snr, resolution_ms, v_rel_m_per_s, race_radius_mm, f_kinematic_hz, f_ses_hz, f_fault_hz,\n"
      "exit_scatter_rms_ms, passes, blocks, block_dt_ms[], bands{...}}), averaged_event.csv\n"
      "(t, squared envelope, low band and its derivative of the averaged pass) and the figure\n"
-     "averaged_event.png/.svg with the entry and exit marked.\n\n"
+     "averaged_event.png/.svg with the entry and exit marked, and report.html.\n\n"
      "--match housing runs the housing model (the built-in --bearing, the record's speed and\n"
      "rate, 500 N, 1 % slip, the example cases' pedestal and 4624 Hz resonator: all chosen) with\n"
      "the estimated width (1 mm when refused), and fits the width: 37 widths 0.4-2.2 x\n"

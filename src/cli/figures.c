@@ -740,13 +740,49 @@ static void report_diagnosis_json(spall_report *r, const cJSON *dg, const cJSON 
     }
 }
 
+/* The defect-size sections of a `spall size` summary: the estimate (or why there is none)
+ * and the matched simulation. */
+static void report_size_json(spall_report *r, const cJSON *sz, const cJSON *mj)
+{
+    spall_report_section(r, "Defect size");
+    char msg[512];
+    if (cJSON_IsTrue(jget(sz, "estimated"))) {
+        snprintf(msg, sizeof msg, "%s race spall: width %.3f mm +- %.3f mm (standard error over the blocks of "
+                 "passes; block IQR %.3f mm)", jstro(sz, "race", "?"), jnum(sz, "width_mm"), jnum(sz, "width_se_mm"),
+                 jnum(sz, "width_iqr_mm"));
+        spall_report_note(r, SPALL_NOTE_VERDICT, msg);
+        spall_report_kvf(r, "entry to exit", "%.4f ms +- %.4f ms", jnum(sz, "dt_ms"), jnum(sz, "dt_se_ms"));
+        spall_report_kvf(r, "element speed relative to the race", "%.4g m/s (race radius %.4g mm)",
+                         jnum(sz, "v_rel_m_per_s"), jnum(sz, "race_radius_mm"));
+    } else {
+        snprintf(msg, sizeof msg, "No estimate (%s): %s", jstro(sz, "outcome", "?"), jstro(sz, "reason", ""));
+        spall_report_note(r, SPALL_NOTE_WARNING, msg);
+    }
+    spall_report_kvf(r, "passes averaged", "%.0f in %.0f blocks; fault frequency %.6g Hz (kinematic %.6g Hz)",
+                     jnum(sz, "passes"), jnum(sz, "blocks"), jnum(sz, "f_fault_hz"), jnum(sz, "f_kinematic_hz"));
+    const cJSON *bj = jget(sz, "bands");
+    spall_report_kvf(r, "bands", "exit: resonance band %.6g - %.6g Hz; entry: low band %.6g - %.6g Hz",
+                     jnum(bj, "resonance_lo_hz"), jnum(bj, "resonance_hi_hz"), jnum(bj, "low_lo_hz"),
+                     jnum(bj, "low_hi_hz"));
+    if (mj) {
+        spall_report_section(r, "Matched simulation");
+        spall_report_kv(r, "model", jstro(mj, "model", "?"));
+        spall_report_kv(r, "fitted", jstro(mj, "fitted", "?"));
+        spall_report_kvf(r, "width", "%.4g mm (from %.4g mm; grid %.4g - %.4g mm%s)", jnum(mj, "width_mm"),
+                         jnum(mj, "initial_width_mm"), jnum(mj, "grid_lo_mm"), jnum(mj, "grid_hi_mm"),
+                         cJSON_IsTrue(jget(mj, "at_grid_edge")) ? ", at its edge: not a fit" : "");
+        spall_report_kvf(r, "misfit (residual)", "%.4g, over %.0f simulations", jnum(mj, "misfit"),
+                         jnum(mj, "simulations"));
+    }
+}
+
 spall_status cli_report_from_summary(const char *dir, const cJSON *s, cli_figs *F)
 {
     const char *kind = jstr(s, "spall_result");
     char title[320];
     const cJSON *in = jget(s, "input");
-    if (kind && strcmp(kind, "analyze") == 0)
-        snprintf(title, sizeof title, "spall analyze: %s (%s)", jstro(in, "path", "?"),
+    if (kind && (strcmp(kind, "analyze") == 0 || strcmp(kind, "size") == 0))
+        snprintf(title, sizeof title, "spall %s: %s (%s)", kind, jstro(in, "path", "?"),
                  jstro(in, "channel", "?"));
     else
         snprintf(title, sizeof title, "spall %s: %s, model %s", kind ? kind : "result",
@@ -791,9 +827,12 @@ spall_status cli_report_from_summary(const char *dir, const cJSON *s, cli_figs *
                  f.shaft * 60.0);
         spall_report_freqs_table(r, cap, &f);
     }
-    const cJSON *an = jget(s, "analysis");
+    const cJSON *an = jget(s, "analysis"), *sz = jget(s, "size");
     spall_report_section(r, "Diagnosis");
-    if (jget(an, "diagnosis")) {
+    if (sz) {
+        spall_report_note(r, SPALL_NOTE_VERDICT, jstro(jget(s, "diagnosis"), "evidence", "?"));
+        report_size_json(r, sz, jget(s, "match"));
+    } else if (jget(an, "diagnosis")) {
         const cJSON *band = jget(an, "demodulation_band");
         spall_report_kvf(r, "analysed channel", "%s (%s), %.0f samples at %.6g Hz",
                          jstro(an, "channel", "?"), jstro(an, "unit", "?"),

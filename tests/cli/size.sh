@@ -25,6 +25,8 @@ v=$(python3 -c "import math; fs=1797/60; dm=39.04; D=7.94; print('%.3f' % (math.
 check "v_rel (m/s, 3 digits)" "$v" "$(field "$s" "'%.3f' % d['size']['v_rel_m_per_s']")"
 check "averaged_event.csv written" yes "$([ -s "$tmp/so/averaged_event.csv" ] && echo yes || echo no)"
 check "figure written" yes "$([ -s "$tmp/so/averaged_event.png" ] && [ -s "$tmp/so/averaged_event.svg" ] && echo yes || echo no)"
+check "report.html names the estimate" yes "$(grep -q "Defect size" "$tmp/so/report.html" && grep -q "$(field "$s" "'%.3f mm' % d['size']['width_mm']")" "$tmp/so/report.html" && echo yes || echo no)"
+check "report.html shows the figure" yes "$(grep -q 'averaged_event' "$tmp/so/report.html" && echo yes || echo no)"
 check "entry before exit" yes "$(field "$s" "'yes' if d['size']['t_entry_ms'] < d['size']['t_exit_ms'] else 'no'")"
 
 "$SPALL" simulate "$SRC/examples/housing_healthy.ini" --no-plots --quiet --set output.timeseries=false --out "$tmp/healthy"

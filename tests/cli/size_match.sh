@@ -21,6 +21,8 @@ check "fitted width within 0.1 mm of 1.5 mm" yes "$(field "$s" "'yes' if abs(d['
 check "fit not at the grid's edge" False "$(field "$s" "d['match']['at_grid_edge']")"
 check "match_event.csv written" yes "$([ -s "$tmp/m/match_event.csv" ] && echo yes || echo no)"
 check "match figure written" yes "$([ -s "$tmp/m/match_event.png" ] && echo yes || echo no)"
+check "report.html: the matched simulation, its residual and the overlay" yes \
+  "$(grep -q 'Matched simulation' "$tmp/m/report.html" && grep -q 'misfit' "$tmp/m/report.html" && grep -q 'match_event' "$tmp/m/report.html" && echo yes || echo no)"
 "$SPALL" simulate "$SRC/examples/housing_healthy.ini" --set solver.duration=0.45s --no-plots --quiet \
   --set output.timeseries=false --out "$tmp/healthy"
 "$SPALL" size "$tmp/healthy/sensor.csv" --channel a_sensor --rpm 1797 --bearing 6205-2rs-jem \
