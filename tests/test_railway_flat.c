@@ -120,6 +120,11 @@ int main(void)
         printf("300 km/h: az_inner f_s..5f_s %.3g %.3g %.3g %.3g %.3g, FCFO %.3g 2FCFO %.3g; ay_inner FCFO %.3g 2FCFO %.3g bg %.3g\n",
                fl[0], fl[1], fl[2], fl[3], fl[4], fo[0], fo[1], ly[0], ly[1], ly[2]);
         printf("300 km/h: strongest flat harmonic below 600 Hz %.3g\n", flmax);
+        CHECK_VALUE("v300.flat_max", flmax, "m/s^2");
+        CHECK_VALUE("v300.fcfo", fo[0], "m/s^2");
+        CHECK_VALUE("v300.fcfo2", fo[1], "m/s^2");
+        CHECK_VALUE("v300.lat_fcfo", vmax(ly, 2), "m/s^2");
+        CHECK_VALUE("v300.lat_background", ly[2], "m/s^2");
         CHECK_TRUE("300 km/h: a flat line (k f_s < 600 Hz) dominates FCFO in az_inner", flmax > 2 * vmax(fo, 2), NULL);
         CHECK_TRUE("300 km/h: FCFO stays visible laterally (10x background)", vmax(ly, 2) > 10 * ly[2], NULL);
         share300 = vmax(fo, 2) / flmax;
@@ -132,6 +137,8 @@ int main(void)
         printf("100 km/h: strongest flat harmonic below 600 Hz %.3g\n", flmax);
         double share100 = vmax(fo, 2) / flmax;
         printf("FCFO / strongest flat line, vertical: %.3g at 300 km/h, %.3g at 100 km/h\n", share300, share100);
+        CHECK_VALUE("share300", share300, "");
+        CHECK_VALUE("share100", share100, "");
         CHECK_TRUE("the bearing's share of the vertical spectrum grows as the speed falls (x2)", share100 > 2 * share300, NULL);
         CHECK_TRUE("100 km/h: FCFO visible laterally (10x background)", vmax(ly, 2) > 10 * ly[2], NULL);
     } else {
@@ -157,6 +164,8 @@ int main(void)
             nmax = fmax(nmax, r.x[i]);
         }
         printf("new flat, 100 km/h: wheel force %.4g .. %.4g N\n", nmin, nmax);
+        CHECK_VALUE("new_flat.n_min", nmin, "N");
+        CHECK_VALUE("new_flat.n_max", nmax, "N");
         CHECK_TRUE("new flat: the wheel unloads below half the static force", nmin < 0.5 * 63e3, NULL);
         CHECK_TRUE("new flat: the impact exceeds 1.2x the static force", nmax > 1.2 * 63e3, NULL);
         free(r.x);

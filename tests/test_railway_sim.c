@@ -118,6 +118,8 @@ int main(void)
     if (run(&p, 0.6, 0.1, 0, &r) == 0) {
         double f = peak(&r, 100, 300, &a);
         printf("outer: peak %.2f Hz amp %.3g, abs peak %.4g m/s^2\n", f, a, peak_abs(&r));
+        CHECK_VALUE("outer.peak_hz", f, "Hz");
+        CHECK_VALUE("outer.period", 1.0 / f, "s");
         CHECK_CLOSE("outer defect: impact period (seed 002: 0.0071 s)", 0.0071, 1.0 / f, 0.02);
     }
     free(r.x);
@@ -128,6 +130,11 @@ int main(void)
         double f = peak(&r, 150, 300, &a), l0 = line(&r, 186.43);
         double sb1 = line(&r, 186.43 - 19.22), sb2 = line(&r, 186.43 + 19.22), bg = line(&r, 186.43 - 9.6);
         printf("inner: peak %.2f Hz amp %.3g, FCFI line %.3g, sidebands %.3g %.3g, bg %.3g\n", f, a, l0, sb1, sb2, bg);
+        CHECK_VALUE("inner.peak_hz", f, "Hz");
+        CHECK_VALUE("inner.fcfi_line", l0, "m/s^2");
+        CHECK_VALUE("inner.sb_lo", sb1, "m/s^2");
+        CHECK_VALUE("inner.sb_hi", sb2, "m/s^2");
+        CHECK_VALUE("inner.background", bg, "m/s^2");
         /* the strongest line of 150-300 Hz belongs to the family FCFI + k f_s, |k| <= 2 */
         double k = (f - 186.43) / 19.22;
         CHECK_CLOSE_ABS("inner defect: strongest line is FCFI + k ARF (k integer)", round(k), k, 0.05);
@@ -143,6 +150,11 @@ int main(void)
         double f = peak(&r, 120, 137, &a), l2 = line(&r, 131.52), l1 = line(&r, 65.76), vc = line(&r, 140.34);
         double sb1 = line(&r, 131.52 - 8.255), sb2 = line(&r, 131.52 + 8.255), bg = line(&r, 131.52 - 4.1);
         printf("roller: peak %.2f Hz amp %.3g, 2BSF %.3g, BSF %.3g, VC %.3g, sidebands %.3g %.3g, bg %.3g\n", f, a, l2, l1, vc, sb1, sb2, bg);
+        CHECK_VALUE("roller.peak_hz", f, "Hz");
+        CHECK_VALUE("roller.bsf_line", l1, "m/s^2");
+        CHECK_VALUE("roller.sb_lo", sb1, "m/s^2");
+        CHECK_VALUE("roller.sb_hi", sb2, "m/s^2");
+        CHECK_VALUE("roller.background", bg, "m/s^2");
         CHECK_CLOSE("roller defect: impact rate 2 BSF (seed 002 Table 3: 131.52 Hz)", 131.52, f, 0.01);
         CHECK_TRUE("roller defect: 2 BSF line 5x above the background", l2 > 5 * bg, NULL);
         CHECK_TRUE("roller defect: FCFR = BSF 65.76 Hz line (T = 0.0152 s) 3x above the background", l1 > 3 * bg, NULL);
@@ -162,6 +174,10 @@ int main(void)
             free(r.x);
         }
     printf("Table 4 trend: healthy %.4g -> %.4g, outer defect %.4g -> %.4g m/s^2\n", pk[0][0], pk[0][1], pk[1][0], pk[1][1]);
+    CHECK_VALUE("t4.healthy_none", pk[0][0], "m/s^2");
+    CHECK_VALUE("t4.healthy_german_high", pk[0][1], "m/s^2");
+    CHECK_VALUE("t4.outer_none", pk[1][0], "m/s^2");
+    CHECK_VALUE("t4.outer_german_high", pk[1][1], "m/s^2");
     /* seed 002: +2056 % healthy, +11.4 % outer defect; we check the trend, not the numbers */
     CHECK_TRUE("irregularity raises the healthy peak by > 10x", pk[0][1] > 10 * pk[0][0], NULL);
     CHECK_TRUE("irregularity raises the defective peak by < 2x", pk[1][1] < 2 * pk[1][0], NULL);
