@@ -343,6 +343,9 @@ typedef struct spall_case_key {
     const char *unit;         /* display unit for docs and messages ("mm"; NULL = SI)  */
     const char *doc;          /* one-line description                                  */
     const char *note;         /* source or "chosen" note, or NULL                      */
+    const char *read_by;      /* the models that read the key, comma-separated ("" none);
+                                 NULL: every model. A key set for a model not listed is an
+                                 error (spall_setup_model)                              */
 } spall_case_key;
 
 /* Number of descriptors and the i-th one (NULL past the end). */

@@ -245,6 +245,13 @@ spall_status spall_case_markdown(FILE *f)
                 md_escape(f, k->note);
                 fputs(".*", f);
             }
+            if (k->read_by) {
+                fputs(k->read_by[0] ? " *Read by: " : " *Read by no model (refused in a case).*", f);
+                if (k->read_by[0]) {
+                    md_escape(f, k->read_by);
+                    fputs("; set for another model, it is refused.*", f);
+                }
+            }
             fputs(" |\n", f);
         }
         if (strcmp(sec, "solver") == 0)

@@ -22,24 +22,9 @@ spall_status spall_ballbearing_create_from_case(const struct spall_case *cc, con
     p.bearing = *b;
     /* [rotor] keys of the lumped models have no meaning here: refuse them rather than
      * silently ignoring them */
-    static const char *const lumped[] = {"rotor.mass",
-                                         "rotor.damping",
-                                         "rotor.stiffness_x",
-                                         "rotor.stiffness_y",
-                                         "rotor.damping_x",
-                                         "rotor.damping_y",
-                                         "rotor.eccentricity",
-                                         "rotor.gravity",
-                                         "rotor.friction",
-                                         "bearing.contact_exponent",
-                                         "bearing.line_stiffness"};
-    for (size_t i = 0; i < sizeof lumped / sizeof lumped[0]; i++)
-        if (spall_case_is_set(c, lumped[i]))
-            return SPALL_ERROR(SPALL_EINVAL,
-                               "%s is set, but the ballbearing model does not use it (masses, "
-                               "pedestal and damping are in [ballbearing]; friction is "
-                               "ballbearing.traction)",
-                               lumped[i]);
+    /* the lumped-rotor keys ([rotor] mass, damping, ..., bearing.contact_exponent and
+     * line_stiffness) are refused by spall_setup_model from the key table (read_by): the
+     * masses, pedestal and damping are in [ballbearing], friction is ballbearing.traction */
     if (c->operating.rotating_ring != SPALL_RING_INNER)
         return SPALL_ERROR(
             SPALL_EINVAL,

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "models/defect_windows_impl.h"
+#include "models/model_util_impl.h"
 #include "spall/case.h"
 #include "spall/housing.h"
 
@@ -19,9 +20,13 @@ spall_status spall_housing_create_from_case(const struct spall_case *cc, const s
     double w = spall_case_shaft_speed(c);
     double wi = c->operating.rotating_ring == SPALL_RING_OUTER ? 0.0 : w;
     double wo = c->operating.rotating_ring == SPALL_RING_OUTER ? w : 0.0;
+    double K, n_law;
+    spall_status sk = spall_model_case_stiffness(c, b, &K, &n_law);
+    if (sk) return sk;
     spall_status st =
-        spall_housing_params_from_bearing(b, wi, wo, c->bearing.contact_stiffness, &p);
+        spall_housing_params_from_bearing(b, wi, wo, K, &p);
     if (st) return st;
+    if (n_law > 0) p.n = n_law;
     if (c->bearing.contact_exponent > 0) p.n = c->bearing.contact_exponent;
     if (c->rotor.friction != 0.0)
         return SPALL_ERROR(SPALL_EINVAL,

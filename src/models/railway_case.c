@@ -26,23 +26,8 @@ spall_status spall_railway_create_from_case(const struct spall_case *c, const sp
         return SPALL_ERROR(SPALL_EINVAL,
                            "operating.axial_load = %g N: in trb-vehicle the axial load comes from the "
                            "wheel-rail contact; use 0", c->operating.axial_load);
-    /* keys this model does not read are an error, not silently ignored */
-    static const char *const unused[] = {"rotor.mass", "rotor.damping", "rotor.stiffness_x", "rotor.stiffness_y",
-                                         "rotor.damping_x", "rotor.damping_y", "rotor.eccentricity", "rotor.gravity",
-                                         "rotor.friction", "operating.speed", "operating.radial_load",
-                                         "operating.load_angle", "operating.rotating_ring", NULL};
-    for (int i = 0; unused[i]; i++)
-        if (spall_case_is_set(c, unused[i]))
-            return SPALL_ERROR(SPALL_EINVAL,
-                               "%s is not used by model trb-vehicle (loads, masses and gravity come from the "
-                               "vehicle; the speed from operating.train_speed): remove it", unused[i]);
-    for (size_t i = 0; i < spall_case_key_count(); i++) {
-        const spall_case_key *k = spall_case_key_get(i);
-        char dotted[96];
-        snprintf(dotted, sizeof dotted, "%s.%s", k->section, k->key);
-        if (strcmp(k->section, "housing") == 0 && spall_case_is_set(c, dotted))
-            return SPALL_ERROR(SPALL_EINVAL, "%s: [housing] keys are not used by model trb-vehicle: remove them", dotted);
-    }
+    /* keys of the shared sections this model does not read, and the [housing] section, are
+     * refused by spall_setup_model from the key table (read_by) */
     p.detailed_box = c->vehicle.detailed_box - 1;
     p.flat_wheel = p.detailed_box;
     p.release_mode = c->vehicle.roller_release;

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "models/defect_windows_impl.h"
+#include "models/model_util_impl.h"
 #include "spall/case.h"
 #include "spall/contact.h"
 #include "spall/rotor2dof.h"
@@ -51,8 +52,12 @@ spall_status spall_rotor2dof_create_from_case(const struct spall_case *cc, const
     double w = spall_case_shaft_speed(c); /* train_speed / wheel_radius when given */
     double wi = c->operating.rotating_ring == SPALL_RING_OUTER ? 0.0 : w;
     double wo = c->operating.rotating_ring == SPALL_RING_OUTER ? w : 0.0;
-    spall_status st = spall_rotor2dof_params_from_bearing(b, wi, wo, c->bearing.contact_stiffness, &p);
+    double K, n_law;
+    spall_status sk = spall_model_case_stiffness(c, b, &K, &n_law);
+    if (sk) return sk;
+    spall_status st = spall_rotor2dof_params_from_bearing(b, wi, wo, K, &p);
     if (st) return st;
+    if (n_law > 0) p.n = n_law;
     if (c->bearing.contact_exponent > 0) p.n = c->bearing.contact_exponent;
     p.mass = c->rotor.mass;
     p.damping = c->rotor.damping;

@@ -82,6 +82,20 @@ static const struct {
     {"vehicle", "trb-vehicle"}, {"track", "trb-vehicle"}, {"wheel", "trb-vehicle"},
 };
 
+/* name is one of the comma-separated list */
+static int model_in(const char *list, const char *name)
+{
+    size_t n = strlen(name);
+    for (const char *p = list; *p;) {
+        const char *e = strchr(p, ',');
+        size_t l = e ? (size_t)(e - p) : strlen(p);
+        if (l == n && strncmp(p, name, n) == 0) return 1;
+        if (!e) break;
+        p = e + 1;
+    }
+    return 0;
+}
+
 spall_status spall_setup_model(const spall_case *c, const spall_bearing *b, spall_model *m)
 {
     for (size_t i = 0; i < spall_case_key_count(); i++) {
@@ -99,6 +113,21 @@ spall_status spall_setup_model(const spall_case *c, const spall_bearing *b, spal
                                dotted, where, model_sections[j].model, c->rotor.model,
                                model_sections[j].model);
         }
+    }
+    /* keys of the shared sections that only some models read (the table's read_by) */
+    for (size_t i = 0; i < spall_case_key_count(); i++) {
+        const spall_case_key *k = spall_case_key_get(i);
+        if (!k->read_by || strcmp(k->section, "defect") == 0) continue;
+        char dotted[96], where[96];
+        snprintf(dotted, sizeof dotted, "%s.%s", k->section, k->key);
+        if (!spall_case_is_set(c, dotted) || model_in(k->read_by, c->rotor.model)) continue;
+        spall_case_where(c, dotted, where, sizeof where);
+        if (!k->read_by[0])
+            return SPALL_ERROR(SPALL_EINVAL, "%s (%s) is read by no model: remove it", dotted, where);
+        return SPALL_ERROR(SPALL_EINVAL,
+                           "%s (%s) is not read by model %s (it is read by %s): remove it, or set "
+                           "rotor.model to one of those",
+                           dotted, where, c->rotor.model, k->read_by);
     }
     return with_origin(c, spall_model_create(c->rotor.model, c, b, m),
                        "bearing,rotor,operating,defect,solver");

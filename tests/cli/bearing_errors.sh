@@ -28,6 +28,11 @@ check clearance_huge "clearance" '[bearing]\nclearance = 10 mm'
 check model_section "read by the trb-vehicle model only" '[track]\nirregularity = german-high'
 check model_section_housing "read by the housing model only" '[housing]\nnoise_snr = 10'
 check model_section_crb "read by the crb model only" '[crb]\nshaft_mass = 3 kg'
+# keys of the shared sections that only some models read (the key table's read_by column)
+check read_by_crb "rotor.friction (.*read_by_crb.ini:5) is not read by model crb (it is read by rotor2dof,housing)" '[bearing]\nname = harris-209\n[rotor]\nmodel = crb\nfriction = 0.1'
+check read_by_none "bearing.preload (.*read_by_none.ini:2) is read by no model" '[bearing]\npreload = 100 N'
+check read_by_railway "rotor.mass (.*read_by_railway.ini:5) is not read by model trb-vehicle" '[bearing]\nname = s2-trb\n[rotor]\nmodel = trb-vehicle\nmass = 3 kg\n[operating]\ntrain_speed = 200 km/h\nwheel_radius = 0.46 m'
+check read_by_ballbearing "bearing.contact_exponent (.*read_by_ballbearing.ini:3) is not read by model ballbearing" '[bearing]\nname = h7018c\ncontact_exponent = 1.5\n[rotor]\nmodel = ballbearing\n[operating]\nspeed = 6000 rpm\nradial_load = 11 kN\naxial_load = 2 kN'
 "$SPALL" freq --bearing 6003 --rpm 1000 > /dev/null 2> "$tmp/err"; rc=$?
 if [ $rc -eq 2 ] && grep -q 'did you mean "6002"' "$tmp/err"; then echo "PASS unknown bearing: exit 2 with a suggestion"; pass=$((pass+1));
 else echo "FAIL unknown bearing: exit $rc: $(cat "$tmp/err")"; fail=$((fail+1)); fi
