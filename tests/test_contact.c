@@ -98,11 +98,16 @@ static void test_harris209(void)
     CHECK_CLOSE("K_i (N/m^1.5)", 3.23061e10, s.k_i, R4);
     CHECK_CLOSE("K_o (N/m^1.5)", 3.41552e10, s.k_o, R4);
     CHECK_CLOSE("K (N/m^1.5)", 1.17412e10, s.k, R4);
+    CHECK_VALUE("h209.k", s.k, "N/m^1.5");
     CHECK_CLOSE("K (N/mm^1.5)", 3.7128e5, s.k / pow(1000.0, 1.5), R4);
     CHECK_CLOSE("n", 1.5, s.n, 0.0);
 
     spall_contact_load L;
     CHECK_INT("load 1000 N", SPALL_OK, spall_contact_stiffness_load(&s, 1000.0, &L));
+    CHECK_VALUE("h209.a_i", L.inner.a * 1e3, "mm");
+    CHECK_VALUE("h209.pmax_i", L.inner.p_max * 1e-9, "GPa");
+    CHECK_VALUE("h209.delta_i", L.inner.delta * 1e6, "um");
+    CHECK_VALUE("h209.delta", L.delta * 1e6, "um");
     CHECK_CLOSE("a_i at 1000 N (mm)", 1.5388, L.inner.a * 1e3, R4);
     CHECK_CLOSE("b_i at 1000 N (mm)", 0.1657, L.inner.b * 1e3, 2e-4);
     CHECK_CLOSE("p_max,i at 1000 N (GPa)", 1.872, L.inner.p_max * 1e-9, 3e-4);
@@ -124,6 +129,8 @@ static void test_harris209(void)
     CHECK_CLOSE("kappa_o BH77", 7.3300, b77.outer.kappa, R4);
     CHECK_CLOSE("kappa_i HB83", 9.1391, h83.inner.kappa, R4);
     CHECK_CLOSE("kappa_o HB83", 7.1033, h83.outer.kappa, R4);
+    CHECK_VALUE("h209.bh77_dk", 100.0 * (b77.k / s.k - 1.0), "%");
+    CHECK_VALUE("h209.hb83_dk", 100.0 * (h83.k / s.k - 1.0), "%");
     CHECK_CLOSE("BH77 K / exact K - 1 (about +1.1 %)", 0.011, b77.k / s.k - 1.0, 0.1);
     CHECK_CLOSE("HB83 K / exact K - 1 (about +0.5 %)", 0.005, h83.k / s.k - 1.0, 0.2);
 }
@@ -138,6 +145,7 @@ static void test_6002(void)
     spall_contact_stiffness_compute(&b, NULL, 0.0, &s);
     CHECK_CONTAINS("default law for a ball bearing", s.law, "hertz");
     CHECK_CLOSE("6002 K (f = 0.52)", 7.206e9, s.k, 1e-4);
+    CHECK_VALUE("s6002.k", s.k, "N/m^1.5");
     CHECK_CLOSE("6002 K_i", 1.9806e10, s.k_i, R4);
     CHECK_CLOSE("6002 K_o", 2.0985e10, s.k_o, R4);
     CHECK_CLOSE("6002 kappa_i", 9.336, s.inner.kappa, 1e-4);
@@ -150,6 +158,7 @@ static void test_6002(void)
     b.fi = b.fo = 0.5213;
     spall_contact_stiffness_compute(&b, "hertz", 0.0, &s);
     CHECK_CLOSE("6002 K (f = 0.5213) = seed S0 Table 1", 7.055e9, s.k, 1e-3);
+    CHECK_VALUE("s6002.k_5213", s.k, "N/m^1.5");
     double flo = 0.52, fhi = 0.523;
     for (int it = 0; it < 60; it++) {
         b.fi = b.fo = 0.5 * (flo + fhi);
@@ -159,6 +168,7 @@ static void test_6002(void)
         else
             fhi = b.fi;
     }
+    CHECK_VALUE("s6002.f_seed", 0.5 * (flo + fhi), "");
     CHECK_CLOSE_ABS("conformity giving K = 7.055e9 rounds to 0.5213", 0.5213, 0.5 * (flo + fhi),
                     5e-5);
     /* contact size at the seed load 6 N, f = 0.52 (Zhao et al. 2019 Table 1, derived here) */
@@ -176,6 +186,7 @@ static void test_line(void)
 {
     /* Palmgren 1959: l = 10 mm, Q = 1000 N -> 3.050 um; K_l = 8.0593e4 l^(8/9) N/mm^(10/9);
      * two contacts in series 3.7310e4 l^(8/9) */
+    CHECK_VALUE("line.palmgren_delta", spall_palmgren_deflection(1000.0, 10e-3) * 1e6, "um");
     CHECK_CLOSE("Palmgren delta (um)", 3.050, spall_palmgren_deflection(1000.0, 10e-3) * 1e6, 2e-4);
     double kl = spall_palmgren_k(10e-3) / pow(1000.0, 10.0 / 9.0);
     CHECK_CLOSE("Palmgren K_l / l^(8/9) (N/mm^(10/9))", 8.0593e4, kl / pow(10.0, 8.0 / 9.0), R4);
@@ -191,6 +202,7 @@ static void test_line(void)
     CHECK_CLOSE("TRB c_f (corrected, +0.119)", 0.119, row.c_f, 5e-3);
     CHECK_CLOSE("TRB K_ne (N/mm^(10/9))", 1.04336e6, row.k_ne / pow(1000.0, 10.0 / 9.0), R4);
     CHECK_CLOSE("TRB K_ne (N/m^(10/9))", 2.24785e9, row.k_ne, R4);
+    CHECK_VALUE("line.trb_kne", row.k_ne, "N/m^(10/9)");
 
     spall_bearing b;
     CHECK_INT("catalogue has s2-trb", SPALL_OK, spall_catalogue_find("s2-trb", &b));
@@ -201,6 +213,7 @@ static void test_line(void)
     CHECK_CLOSE("bearing K_ne (N/m^(10/9))", 2.24785e9, s.k, R4);
     spall_contact_load L;
     spall_contact_stiffness_load(&s, 10e3, &L);
+    CHECK_VALUE("line.trb_delta_10kn", L.delta * 1e6, "um");
     CHECK_CLOSE_ABS("TRB delta_n at Q_o = 10 kN (um)", 15.25, L.delta * 1e6, 0.005);
     CHECK_CLOSE("TRB K_ne delta_n^(10/9) = Q_o", 10e3, s.k * pow(L.delta, 10.0 / 9.0), 1e-12);
     /* Palmgren law on the TRB: two identical contacts, K = K_l 2^(-10/9) */

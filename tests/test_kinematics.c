@@ -23,6 +23,10 @@ static void test_s0(void)
     spall_freqs f;
     CHECK_INT("6002 at 200 Hz", SPALL_OK, spall_kinematics(&b, 200.0, 0.0, b.alpha, &f));
     /* D = 4.7625 mm row [V] */
+    CHECK_VALUE("s0.ftf", f.ftf, "Hz");
+    CHECK_VALUE("s0.bpfo", f.bpfo, "Hz");
+    CHECK_VALUE("s0.bpfi", f.bpfi, "Hz");
+    CHECK_VALUE("s0.bsf", f.bsf, "Hz");
     CHECK_CLOSE("FTF (D 4.7625)", 79.734, f.ftf, 1e-5);
     CHECK_CLOSE("BPFO (D 4.7625)", 717.606, f.bpfo, 1e-6);
     CHECK_CLOSE("BPFI (D 4.7625)", 1082.394, f.bpfi, 1e-6);
@@ -36,6 +40,9 @@ static void test_s0(void)
     /* D = 4.760 mm row [V], reproducing the seed to its digits */
     b.d = 4.760e-3;
     spall_kinematics(&b, 200.0, 0.0, 0.0, &f);
+    CHECK_VALUE("s0_d4760.ftf", f.ftf, "Hz");
+    CHECK_VALUE("s0_d4760.bpfo", f.bpfo, "Hz");
+    CHECK_VALUE("s0_d4760.bpfi", f.bpfi, "Hz");
     CHECK_CLOSE("FTF (D 4.760)", 79.745, f.ftf, 1e-5);
     CHECK_CLOSE("BPFO (D 4.760)", 717.702, f.bpfo, 1e-6);
     CHECK_CLOSE("BPFI (D 4.760)", 1082.298, f.bpfi, 1e-6);
@@ -50,6 +57,12 @@ static void test_s2(void)
     spall_bearing b = get("s2-trb");
     spall_freqs f;
     CHECK_INT("railway 200 km/h", SPALL_OK, spall_kinematics_railway(&b, 200.0 / 3.6, 0.46, &f));
+    CHECK_VALUE("s2.axle", f.shaft, "Hz");
+    CHECK_VALUE("s2.crf", f.ftf, "Hz");
+    CHECK_VALUE("s2.fcfo", f.bpfo, "Hz");
+    CHECK_VALUE("s2.fcfi", f.bpfi, "Hz");
+    CHECK_VALUE("s2.bsf", f.bsf, "Hz");
+    CHECK_VALUE("s2.bsf2", f.bsf2, "Hz");
     CHECK_CLOSE("ARF (axle) 19.22 [S]", 19.22, f.shaft, 2e-4);
     CHECK_CLOSE("axle 19.2216 [V]", 19.2216, f.shaft, 5e-6);
     CHECK_CLOSE("CRF 8.255", 8.255, f.ftf, 1e-4);
@@ -68,6 +81,7 @@ static void test_s2(void)
     CHECK_CLOSE("300 km/h BSF", 98.64, f.bsf, 5e-5);
     /* the inner-race angle gives FCFO = 140.18 instead (why the seed used alpha_o) */
     spall_kinematics(&b, 200.0 / 3.6 / (2 * PI * 0.46), 0.0, b.alpha_i, &f);
+    CHECK_VALUE("s2.fcfo_alpha_i", f.bpfo, "Hz");
     CHECK_CLOSE("FCFO with alpha_i = 7.5 deg", 140.18, f.bpfo, 5e-5);
 }
 
@@ -77,6 +91,11 @@ static void test_cwru_h7018c(void)
     spall_bearing b = get("cwru");
     spall_freqs f;
     spall_kinematics(&b, 1.0, 0.0, 0.0, &f);
+    CHECK_VALUE("cwru.ftf", f.ftf, "");
+    CHECK_VALUE("cwru.bpfo", f.bpfo, "");
+    CHECK_VALUE("cwru.bpfi", f.bpfi, "");
+    CHECK_VALUE("cwru.bsf", f.bsf, "");
+    CHECK_VALUE("cwru.bsf2", f.bsf2, "");
     CHECK_CLOSE("CWRU FTF x", 0.39831, f.ftf, 2e-5);
     CHECK_CLOSE("CWRU BPFO x", 3.58478, f.bpfo, 2e-6);
     CHECK_CLOSE("CWRU BPFI x", 5.41522, f.bpfi, 2e-6);
@@ -85,6 +104,7 @@ static void test_cwru_h7018c(void)
     /* H7018C at 6000 rpm, alpha = 15 deg (inferred geometry) */
     b = get("h7018c");
     spall_kinematics(&b, 100.0, 0.0, b.alpha, &f);
+    CHECK_VALUE("h7018c.bpfi", f.bpfi, "Hz");
     CHECK_CLOSE("H7018C BPFI 1473.9 Hz [S3]", 1473.9, f.bpfi, 5e-5);
     CHECK_CLOSE("H7018C BPFI 1473.89 [V]", 1473.89, f.bpfi, 5e-6);
     CHECK_CLOSE("H7018C BPFO 1226.11", 1226.11, f.bpfo, 5e-6);
@@ -102,6 +122,7 @@ static void test_identities(void)
     double W = 2e-3, Di = b.dm - b.d, De = b.dm + b.d;
     double wi = 2 * PI * 200.0, wc = 2 * PI * f.ftf;
     double t_inner = (2 * W / Di) / (wi - wc), t_outer = (2 * W / De) / wc;
+    CHECK_VALUE("dwell_ms", t_inner * 1e3, "ms");
     CHECK_CLOSE("dwell on the inner race (ms)", 0.2825, t_inner * 1e3, 2e-4);
     CHECK_CLOSE("dwell on the outer race (ms)", 0.2825, t_outer * 1e3, 2e-4);
     CHECK_CLOSE("dwell inner = outer (pure rolling)", t_outer, t_inner, 1e-13);

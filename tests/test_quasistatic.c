@@ -62,6 +62,7 @@ static void test_seed0_static(void)
     spall_quasistatic_result r;
     CHECK_INT("S0 static solve", SPALL_OK, spall_quasistatic_solve(&b, &in, &r));
     double x = bisect_x(6.0, 9, 7.055e9, 1.5, 20e-6);
+    CHECK_VALUE("s0.x_um", r.x * 1e6, "um");
     CHECK_CLOSE("S0 static x vs independent bisection (m)", x, r.x, 1e-9);
     CHECK_CLOSE_ABS("S0 static y = 0 by symmetry (m)", 0.0, r.y, 1e-9 * x);
     CHECK_CLOSE_ABS("S0 static z = 0 (no axial load)", 0.0, r.z, 1e-15);
@@ -73,6 +74,7 @@ static void test_seed0_static(void)
     CHECK_CLOSE("load-zone half-angle acos(u/x)", acos(20e-6 / x), r.zone_half_angle, 1e-9);
     /* linearised stiffness n K delta^(n-1) = 1.00e7 N/m (derived here for the Zhao et al. 2019 set) */
     double d1 = r.el[0].delta;
+    CHECK_VALUE("s0.k_one_ball", 1.5 * 7.055e9 * sqrt(d1), "N/m");
     CHECK_CLOSE("static contact stiffness, ball at 0 deg (N/m)", 1.00e7, 1.5 * 7.055e9 * sqrt(d1),
                 5e-3);
     /* two balls at +-20 deg: 1.43e7 N/m */
@@ -81,6 +83,7 @@ static void test_seed0_static(void)
     double kk = 0;
     for (int j = 0; j < r.count; j++)
         if (r.el[j].delta > 0) kk += 1.5 * 7.055e9 * sqrt(r.el[j].delta) * pow(cos(r.el[j].phi), 2);
+    CHECK_VALUE("s0.k_pair", kk, "N/m");
     CHECK_CLOSE("static stiffness, balls at +-20 deg (N/m)", 1.43e7, kk, 5e-3);
     CHECK_CLOSE_ABS("symmetric pair: y = 0", 0.0, r.y, 1e-15);
     /* an arbitrary azimuth and load direction: check the force balance directly */
@@ -144,6 +147,7 @@ static void test_stribeck(void)
     CHECK_INT("Z = 180 solve", SPALL_OK, spall_quasistatic_solve(&m, &in, &r));
     double stribeck = 2 * sqrt(PI) * tgamma(2.25) / tgamma(1.75);
     CHECK_CLOSE("closed form 4.3701", 4.3701, stribeck, 2e-5);
+    CHECK_VALUE("stribeck.ratio_u0", m.z * r.q_max / in.fr, "");
     CHECK_CLOSE("Z Q_max / F_r -> 4.37 (Stribeck, u = 0)", stribeck, m.z * r.q_max / in.fr, 1e-5);
 
     /* (c) with clearance: Harris's eps = (1 - u/x)/2 and Z Q_max / F_r -> 1/J_r(eps), about 5
@@ -155,6 +159,10 @@ static void test_stribeck(void)
     CHECK_INT("Z = 180 with clearance", SPALL_OK, spall_quasistatic_solve(&m, &in, &r));
     double eps = 0.5 * (1 - in.clearance / r.x);
     double ratio = m.z * r.q_max / in.fr;
+    CHECK_VALUE("stribeck.eps", eps, "");
+    CHECK_VALUE("stribeck.zone_deg", r.zone_half_angle * 180 / PI, "deg");
+    CHECK_VALUE("stribeck.ratio", ratio, "");
+    CHECK_VALUE("stribeck.harris_jr", 1.0 / harris_jr(eps, 1.5), "");
     CHECK_CLOSE("Z Q_max / F_r = 1/J_r(eps) (Harris)", 1.0 / harris_jr(eps, 1.5), ratio, 2e-4);
     CHECK_TRUE("Stribeck 'about 5' with clearance: ratio in [4.37, 5.5]",
                ratio > 4.37 && ratio < 5.5, NULL);
@@ -174,6 +182,7 @@ static void test_stribeck(void)
     CHECK_CLOSE("209 x vs bisection", x, r.x, 1e-9);
     CHECK_CLOSE("209 Q_max = K (x - u)^1.5", cs.k * pow(x - 10e-6, 1.5), r.q_max, 1e-9);
     ratio = 9 * r.q_max / 5000.0;
+    CHECK_VALUE("h209.ratio", ratio, "");
     CHECK_TRUE("209, u = 10 um, 5 kN: Z Q_max / F_r in [4.37, 5.5]", ratio > 4.37 && ratio < 5.5,
                NULL);
     printf("     (209, u = 10 um, F_r = 5 kN: Z Q_max/F_r = %.4f, %d balls loaded)\n", ratio,
@@ -232,6 +241,8 @@ static void test_jones_axial(void)
     spall_quasistatic_init(&in, &b);
     in.fa = fa;
     CHECK_INT("pure axial solve", SPALL_OK, spall_quasistatic_solve(&b, &in, &r));
+    CHECK_VALUE("jones.alpha0_deg", acos(ca0) * 180 / PI, "deg");
+    CHECK_VALUE("jones.alpha_deg", r.el[4].alpha * 180 / PI, "deg");
     CHECK_CLOSE("free contact angle acos(1 - u/A) (deg)", 26.50, acos(ca0) * 180 / PI, 2e-3);
     CHECK_CLOSE("loaded contact angle vs Harris's equation", alpha, r.el[4].alpha, 1e-9);
     CHECK_CLOSE("element load F_a / (Z sin alpha)", fa / (9 * sin(alpha)), r.el[4].q, 1e-9);
