@@ -81,6 +81,16 @@ static void test_error_estimate(const spall_stepper *st, int dense_order)
     printf("%s: h = %g, %g: estimate %.4e, %.4e; local error %.4e, %.4e; lower order %.4e, %.4e; "
            "dense %.4e, %.4e\n",
            name, h1, h2, e1, e2, s1, s2, l1, l2, d1, d2);
+    {
+        /* the docs quote these as NAME.est_order etc. (tests/check.h CHECK_VALUE) */
+        const char *key[4] = {"est_order", "local_order", "lower_order", "dense_order"};
+        double v[4] = {log2(e1 / e2), log2(s1 / s2), log2(l1 / l2), log2(d1 / d2)};
+        for (int i = 0; i < 4; i++) {
+            char id[64];
+            snprintf(id, sizeof id, "%s.%s", name, key[i]);
+            CHECK_VALUE(id, v[i], "");
+        }
+    }
     snprintf(what, sizeof what, "%s: error estimate ~ h^%d (log2 of its ratio for h, h/2)", name, st->err_order);
     CHECK_CLOSE_ABS(what, (double)st->err_order, log2(e1 / e2), 0.15);
     snprintf(what, sizeof what, "%s: lower-order solution y - yerr: local error ~ h^%d", name, st->err_order);
@@ -152,6 +162,7 @@ static void test_guard(void)
     y[0] = 1.0;
     s = spall_integrate(w, &sys, 0.0, y, 10.0, 0.0, NULL, NULL);
     CHECK_INT("step_budget = 100 + 500/s: SPALL_ESTEP", SPALL_ESTEP, s);
+    CHECK_VALUE("guard.rate_stop_t", spall_integrator_time(w), "s");
     CHECK_CLOSE_ABS("spent where 1000 t = 100 + 500 t: t = 0.2 s", 0.2, spall_integrator_time(w), 1.5 * h);
     spall_integrator_free(w);
 
@@ -212,6 +223,7 @@ static void test_guard(void)
     spall_counters c = spall_integrator_counters(w);
     printf("stiff decay: %ld accepted, %ld rejected steps before the stop; %s\n", c.steps, c.rejected,
            spall_last_error());
+    CHECK_VALUE("guard.stiff_hmin_steps", (double)(c.steps + c.rejected), "");
     CHECK_TRUE("stopped within 100 steps", c.steps + c.rejected < 100, NULL);
     spall_integrator_free(w);
     /* the same with h_min below the stable step runs to the end */
@@ -221,6 +233,7 @@ static void test_guard(void)
     s = spall_integrate(w, &sys, 0.0, y, 0.01, 0.0, NULL, NULL);
     CHECK_INT("stiff decay with h_min = 0.1 us: runs to the end", SPALL_OK, s);
     c = spall_integrator_counters(w);
+    CHECK_VALUE("guard.stiff_steps", (double)c.steps, "");
     CHECK_CLOSE("its steps: about t lambda / 3.3 (stability-limited)", 0.01 * 1e6 / 3.3, (double)c.steps, 0.1);
     spall_integrator_free(w);
 

@@ -116,6 +116,14 @@ static double run_err(const char *name, osc *o, double h, double tol, int stop_d
 }
 
 /* ---- 1. damped oscillator: error consistent with the order */
+/* a value the docs quote, as "NAME.KEY" (tests/check.h CHECK_VALUE) */
+static void value(const char *name, const char *key, double v, const char *unit)
+{
+    char id[96];
+    snprintf(id, sizeof id, "%s.%s", name, key);
+    CHECK_VALUE(id, v, unit);
+}
+
 static void test_order(const spall_integrator_type *ty)
 {
     osc o = {W, ZETA, 0.0, 0.0, 0, 0.0, 0};
@@ -128,6 +136,11 @@ static void test_order(const spall_integrator_type *ty)
         double p1 = log2(e1 / e2), p2 = log2(e2 / e3);
         printf("%s damped oscillator: err(h=T/100) %.3e, (T/200) %.3e, (T/400) %.3e; observed orders %.3f %.3f\n",
                ty->name, e1, e2, e3, p1, p2);
+        value(ty->name, "order.err1", e1, "");
+        value(ty->name, "order.err2", e2, "");
+        value(ty->name, "order.err3", e3, "");
+        value(ty->name, "order.p1", p1, "");
+        value(ty->name, "order.p2", p2, "");
         snprintf(what, sizeof what, "%s observed order, halving h (design %d; ratio 2^p)", ty->name, ty->order);
         CHECK_CLOSE(what, (double)ty->order, p2, 0.05);
     } else {
@@ -138,6 +151,11 @@ static void test_order(const spall_integrator_type *ty)
         for (int i = 0; i < 3; i++) {
             err[i] = run_err(ty->name, &o, 0.0, tols[i], 0, T, &nf[i], NULL);
             printf("%s damped oscillator: tol %.0e err %.3e nfev %ld\n", ty->name, tols[i], err[i], nf[i]);
+            char key[32];
+            snprintf(key, sizeof key, "order.err%d", i + 1);
+            value(ty->name, key, err[i], "");
+            snprintf(key, sizeof key, "order.nfev%d", i + 1);
+            value(ty->name, key, (double)nf[i], "");
             snprintf(what, sizeof what, "%s error <= 100 tol at tol %.0e", ty->name, tols[i]);
             char det[96];
             snprintf(det, sizeof det, "err %.3e, bound %.3e", err[i], 100 * tols[i]);
@@ -145,6 +163,7 @@ static void test_order(const spall_integrator_type *ty)
         }
         double p = log(err[0] / err[2]) / log((double)nf[2] / (double)nf[0]);
         printf("%s observed work-precision order %.3f\n", ty->name, p);
+        value(ty->name, "order.p", p, "");
         snprintf(what, sizeof what, "%s observed order from err vs rhs calls (design %d)", ty->name, ty->order);
         CHECK_CLOSE(what, (double)ty->order, p, 0.2);
     }
@@ -182,9 +201,11 @@ static void test_energy(const spall_integrator_type *ty)
         printf("%s energy ratio after 200 periods (h = P/100): expected |R(iwh)|^2N = %.15f\n", ty->name, ratio);
         snprintf(what, sizeof what, "%s E_end/E_0 vs the stability function", ty->name);
         CHECK_CLOSE(what, ratio, e1 / e0, 1e-9);
+        value(ty->name, "energy.ratio", e1 / e0, "");
     } else {
         /* bound (chosen): 200 periods x 20 x rtol = 4e-7 */
         printf("%s max |E/E0 - 1| over 200 periods at tol 1e-10: %.3e (bound 4e-7)\n", ty->name, drift);
+        value(ty->name, "energy.drift", drift, "");
         snprintf(what, sizeof what, "%s energy drift bounded by 200 periods x 20 tol", ty->name);
         char det[96];
         snprintf(det, sizeof det, "drift %.3e <= 4e-7", drift);
@@ -335,6 +356,15 @@ static void test_discontinuity(const spall_integrator_type *ty)
         double pb = log2(eb[0] / eb[2]) / 2.0, pl = log2(el[0] / el[2]) / 2.0;
         printf("%s force step at t = 0.3737: blind err %.3e %.3e %.3e (order %.2f); landing err %.3e %.3e %.3e "
                "(order %.2f)\n", ty->name, eb[0], eb[1], eb[2], pb, el[0], el[1], el[2], pl);
+        for (int i = 0; i < 3; i++) {
+            char key[32];
+            snprintf(key, sizeof key, "step.blind%d", i + 1);
+            value(ty->name, key, eb[i], "");
+            snprintf(key, sizeof key, "step.land%d", i + 1);
+            value(ty->name, key, el[i], "");
+        }
+        value(ty->name, "step.p_blind", pb, "");
+        value(ty->name, "step.p_land", pl, "");
         /* landing keeps the grid t0 + k h: the step containing ts is split in two */
         spall_integrator *w = make(ty->name, T / 100, 0, 1);
         spall_ode sys = osc_system(&o);
@@ -354,6 +384,14 @@ static void test_discontinuity(const spall_integrator_type *ty)
         double p = log(err[0] / err[2]) / log((double)nf[2] / (double)nf[0]);
         printf("%s force step at t = 0.3737: err %.3e %.3e %.3e, nfev %ld %ld %ld, order %.2f\n", ty->name, err[0],
                err[1], err[2], nf[0], nf[1], nf[2], p);
+        for (int i = 0; i < 3; i++) {
+            char key[32];
+            snprintf(key, sizeof key, "step.err%d", i + 1);
+            value(ty->name, key, err[i], "");
+            snprintf(key, sizeof key, "step.nfev%d", i + 1);
+            value(ty->name, key, (double)nf[i], "");
+        }
+        value(ty->name, "step.p", p, "");
         snprintf(what, sizeof what, "%s through the edge converges at design order %d", ty->name, ty->order);
         CHECK_CLOSE(what, (double)ty->order, p, 0.2);
         CHECK_TRUE("error <= 100 tol at tol 1e-10 through the edge", err[2] <= 1e-8, NULL);
@@ -543,6 +581,8 @@ static void test_dense(const spall_integrator_type *ty)
     double bound = ty->adaptive ? 1e-8 : e_steps + pow(W * h, 4) * X0 * 1.2 / 384.0;
     printf("%s dense output max error on the grid: %.3e (bound %.3e; at the steps %.3e)\n", ty->name, d.maxerr,
            bound, e_steps);
+    value(ty->name, "dense.maxerr", d.maxerr, "");
+    value(ty->name, "dense.e_steps", e_steps, "");
     char what[160];
     snprintf(what, sizeof what, "%s dense output accuracy", ty->name);
     CHECK_CLOSE_ABS(what, 0.0, d.maxerr, bound);

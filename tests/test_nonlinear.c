@@ -102,6 +102,7 @@ static void test_duffing(void)
     spall_ode s1 = duff_sys(&d1);
     CHECK_INT("Benettin on the period-1 Duffing", SPALL_OK, spall_lyapunov_benettin(&s1, 0.0, y0, &lo, &lam1));
     /* -c/2 for complex Floquet multipliers; 0.003 allows the finite averaging time */
+    CHECK_VALUE("duffing.lambda", lam1, "1/s");
     CHECK_CLOSE_ABS("period-1 Duffing: largest Lyapunov exponent = -c/2", -0.025, lam1, 0.003);
     mo.lyapunov = lam1;
     spall_motion_info mi;
@@ -121,6 +122,7 @@ static void test_duffing(void)
     double lam2 = NAN;
     CHECK_INT("Benettin on Ueda", SPALL_OK, spall_lyapunov_benettin(&s2, 0.0, y0, &lo, &lam2));
     printf("Ueda largest Lyapunov exponent: %.5f 1/s (%.4f per forcing period)\n", lam2, lam2 * T);
+    CHECK_VALUE("ueda.lambda", lam2, "1/s");
     /* literature [R, not verified here]: about 0.1 1/s; the test asks only for a clearly
      * positive value, 0.05 < lambda < 0.2 */
     CHECK_TRUE("Ueda: positive largest Lyapunov exponent (0.05 .. 0.2)", lam2 > 0.05 && lam2 < 0.2, NULL);
@@ -142,11 +144,13 @@ static void test_duffing(void)
     double rough = 0.0;
     spall_poincare_closed_curve(pts, np, 2, &rough);
     printf("Ueda section roughness %.3f\n", rough);
+    CHECK_VALUE("ueda.roughness", rough, "");
     CHECK_TRUE("Ueda section is not a closed curve (roughness > 0.05)", rough > 0.05, NULL);
     /* without a given exponent: Rosenstein on the section itself */
     mo.lyapunov = NAN;
     spall_motion_classify(pts, np, 2, &mo, &mi);
     printf("Ueda (Rosenstein on the section): %s: %s\n", spall_motion_str(mi.type), mi.reason);
+    CHECK_VALUE("ueda.rosenstein_section", mi.lyapunov, "");
     CHECK_INT("Ueda is chaotic from the section alone", SPALL_MOTION_CHAOTIC, mi.type);
     /* the spectrum of x is broadband: fewer of its power in 8 lines than the two-tone */
     double lf = 0.0;
@@ -155,6 +159,7 @@ static void test_duffing(void)
     spall_series_columns(buf, n, 2, &col, 1, xs);
     spall_spectrum_line_fraction(xs, n, 8, &lf);
     printf("Ueda x(t) power in its 8 strongest lines: %.3f\n", lf);
+    CHECK_VALUE("ueda.line_fraction8", lf, "");
     CHECK_TRUE("Ueda spectrum is broadband (< 0.9 of the power in 8 lines)", lf < 0.9, NULL);
     free(xs);
 }
@@ -180,6 +185,7 @@ static void test_logistic(void)
     printf("logistic r = 4: <ln d(k)> =");
     for (int k = 0; k <= 6; k++) printf(" %.3f", curve[k]);
     printf("\n");
+    CHECK_VALUE("logistic.lambda", lam, "");
     CHECK_CLOSE("logistic r = 4: Lyapunov exponent ln 2 (Rosenstein)", log(2.0), lam, 0.05);
 
     spall_motion_opts mo = spall_motion_opts_default();
@@ -228,6 +234,7 @@ static void test_two_tone(void)
     double rough;
     spall_poincare_closed_curve(pts, np, 2, &rough);
     printf("two-tone section roughness %.4f\n", rough);
+    CHECK_VALUE("two_tone.roughness", rough, "");
     CHECK_TRUE("two-tone section is a closed curve (roughness < 0.05)", rough < 0.05, NULL);
     spall_motion_opts mo = spall_motion_opts_default();
     mo.sample_period = T;
@@ -255,6 +262,7 @@ static void test_two_tone(void)
     double lf;
     spall_spectrum_line_fraction(xs, SPP * NP, 2, &lf);
     printf("two-tone power in 2 lines: %.5f\n", lf);
+    CHECK_VALUE("two_tone.line_fraction2", lf, "");
     CHECK_TRUE("two-tone spectrum: > 0.99 of the power in 2 lines", lf > 0.99, NULL);
 }
 
@@ -283,6 +291,7 @@ static void test_lorenz(void)
     double y0[3] = {1.0, 1.0, 20.0}, lam = NAN;
     CHECK_INT("Benettin on Lorenz", SPALL_OK, spall_lyapunov_benettin(&s, 0.0, y0, &lo, &lam));
     /* 0.9056 (Sprott 2003); 0.03 absolute covers the finite averaging time T = 1000 */
+    CHECK_VALUE("lorenz.lambda", lam, "1/s");
     CHECK_CLOSE_ABS("Lorenz largest Lyapunov exponent", 0.9056, lam, 0.03);
 }
 
@@ -408,12 +417,14 @@ static void test_benettin_linear(void)
     /* the finite-time average of ln|Phi v| is biased by at most ln(cond V)/T, V the
      * eigenvectors: in the plain norm ln(w)/T = 0.0087 (T = 100) */
     printf("linear oscillator, plain norm: lambda %.6f (exact %.6f)\n", lam, -l.zeta * l.w);
+    CHECK_VALUE("linear.lambda_plain", lam, "1/s");
     CHECK_CLOSE_ABS("damped linear oscillator: lambda = -zeta w (plain norm)", -l.zeta * l.w, lam, 0.0087);
     /* in the norm (x, v/w) the rotation is nearly circular: bias O(zeta)/T */
     const double sc[2] = {1.0, l.w};
     lo.scale = sc;
     CHECK_INT("Benettin with a scaled norm", SPALL_OK, spall_lyapunov_benettin(&s, 0.0, y0, &lo, &lam));
     printf("linear oscillator, scaled norm: lambda %.6f\n", lam);
+    CHECK_VALUE("linear.lambda_scaled", lam, "1/s");
     CHECK_CLOSE_ABS("damped linear oscillator: lambda = -zeta w (scaled norm)", -l.zeta * l.w, lam, 0.002);
 }
 
@@ -447,6 +458,9 @@ static void test_k_loop_torus(void)
     spall_poincare_curve_alignment(pts, NP, 2, &al);
     spall_poincare_curve_alignment(cloud, NP, 2, &alc);
     printf("5-loop torus: roughness %.3f, nearest-neighbour cos %.3f; cloud: %.3f\n", rough, al, alc);
+    CHECK_VALUE("torus.roughness", rough, "");
+    CHECK_VALUE("torus.alignment", al, "");
+    CHECK_VALUE("torus.cloud_alignment", alc, "");
     CHECK_TRUE("5-loop torus is no single closed curve (roughness >= 0.05)", rough >= 0.05, NULL);
     CHECK_TRUE("5-loop torus lies on curves (median nearest-neighbour cos < -0.95)", al < -0.95, NULL);
     CHECK_TRUE("uniform cloud does not (median cos > -0.5)", alc > -0.5, NULL);
