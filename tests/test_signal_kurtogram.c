@@ -68,6 +68,7 @@ int main(void)
     for (size_t i = 0; i < m->nkurt; i++)
         if (fabs(m->kurt[i]) > kmax) kmax = fabs(m->kurt[i]);
     /* deepest band has n/2^6 = 1024 samples: sd(K) ~ 2/sqrt(1024) = 0.06; 6 sd */
+    CHECK_VALUE("noise.kmax", kmax, "");
     CHECK_CLOSE_ABS("white noise: max |K| over the map (Gaussian: 0)", 0.0, kmax, 0.36);
 
     /* 3. impulse train (period 1/97.3 s) of resonances at 3.7 kHz (damping ratio 0.03, chosen)
@@ -85,6 +86,11 @@ int main(void)
     CHECK_INT("kurtogram_compute", SPALL_OK, spall_kurtogram_compute(k, x, fs, 0.0, &p));
     printf("impulse train: pick fc = %.1f Hz, bw = %.1f Hz, level %.3f, K = %.3f (level 0: %.3f)\n",
            p.fc, p.bw, p.level, p.kurtosis, m->kurt[0]);
+    CHECK_VALUE("train.fc", p.fc, "Hz");
+    CHECK_VALUE("train.bw", p.bw, "Hz");
+    CHECK_VALUE("train.level", p.level, "");
+    CHECK_VALUE("train.k", p.kurtosis, "");
+    CHECK_VALUE("train.k_raw", m->kurt[0], "");
     CHECK_TRUE("pick contains the 3.7 kHz resonance", fabs(p.fc - fr) <= 0.5 * p.bw, NULL);
     CHECK_TRUE("pick is a sub-band (level >= 1)", p.level >= 1.0, NULL);
     CHECK_TRUE("picked kurtosis well above the raw signal's", p.kurtosis > m->kurt[0] + 1.0, NULL);

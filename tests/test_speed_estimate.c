@@ -43,6 +43,7 @@ int main(void)
     const double fs = 12000.0, f0 = 1797.0 / 60.0; /* the CWRU rig's nominal 1797 rpm */
     const size_t n = 121265;                       /* 10.1 s, as CWRU record 105 */
     const double offs[] = {+0.01, -0.01, +0.0237};
+    double worst = 0.0; /* largest relative error of the noisy records */
     for (size_t j = 0; j < sizeof offs / sizeof offs[0]; j++) {
         double f_true = f0 * (1 + offs[j]);
         double *x = record(n, fs, f_true, 2.0, 0.8);
@@ -52,15 +53,18 @@ int main(void)
         char w[128];
         snprintf(w, sizeof w, "shaft rate %+.2f %% off nominal, within 0.1 %%", 100 * offs[j]);
         CHECK_CLOSE(w, f_true, se.f_hz, 1e-3);
+        worst = fmax(worst, fabs(se.f_hz / f_true - 1.0));
         CHECK_CLOSE("rpm = 60 f", 60 * se.f_hz, se.rpm, 1e-15);
         CHECK_TRUE("not at the search edge", !se.at_edge, NULL);
         free(x);
     }
+    CHECK_VALUE("noisy.worst_rel_err", worst, "");
     /* a clean record: the refinement is much finer than the 0.1 % bound */
     double *x = record(n, fs, f0 * 1.01, 0.0, 0.0);
     spall_speed_estimate se;
     spall_shaft_speed_estimate(x, n, fs, f0, 0.03, 5, &se);
     CHECK_CLOSE("noise-free, 1 % off: within 0.01 %", f0 * 1.01, se.f_hz, 1e-4);
+    CHECK_VALUE("clean.rel_err", fabs(se.f_hz / (f0 * 1.01) - 1.0), "");
     /* errors: a record too short to resolve +-3 %, a search past Nyquist, bad arguments */
     CHECK_TRUE("0.3 s record refused",
                spall_shaft_speed_estimate(x, 4096, fs, f0, 0.03, 5, &se) != SPALL_OK, NULL);
