@@ -112,6 +112,11 @@ static void test_modes(void)
         /* resolution 2.5 Hz (0.4 s) refined by the parabola; damping 5 % moves a peak of
          * the acceleration response by < 0.3 % */
         CHECK_CLOSE(what, f, fp, 0.01);
+        char key[32];
+        snprintf(key, sizeof key, "modes.lin%d", k + 1);
+        CHECK_VALUE(key, f, "Hz");
+        snprintf(key, sizeof key, "modes.sim%d", k + 1);
+        CHECK_VALUE(key, fp, "Hz");
     }
     rec_free(&r);
     spall_model_destroy(&m);
@@ -163,6 +168,9 @@ static void test_modes_at_speed(void)
                      chans[c], k + 1);
             /* 2 %: the bin is 48.8 Hz, and the varying compliance moves the modes by ~1 % */
             CHECK_CLOSE(what, f, fb, 0.02);
+            char key[48];
+            snprintf(key, sizeof key, "speed.%s.mode%d", chans[c], k + 1);
+            CHECK_VALUE(key, fb, "Hz");
         }
     }
     free(psd);
@@ -178,7 +186,7 @@ static void test_pedestal_trend(void)
     static const double kp[3] = {5e6, 15e6, 5e7}, fel[3] = {380.4, 593.1, 1038.0};
     /* tolerances: by construction at 15e6 (m_p was fitted there); the model's trend is a
      * 2-mass chain, which the seed's table follows to about 3 % at most (Niu et al. 2014);
-     * measured deviations -9.4 % and +1.9 % (docs/parts/housing.md) */
+     * the deviations got are claims hs-test-pedestal-f*-dev (validation/claims.toml) */
     static const double tol[3] = {0.12, 0.005, 0.05};
     double f[3];
     for (int i = 0; i < 3; i++) {
@@ -193,6 +201,14 @@ static void test_pedestal_trend(void)
         snprintf(what, sizeof what, "pedestal mode at k_p = %g N/m vs seed 003 Table 3 (Hz)",
                  kp[i]);
         CHECK_CLOSE(what, fel[i], f[i], tol[i]);
+        char key[32];
+        snprintf(key, sizeof key, "pedestal.f%d", i + 1);
+        CHECK_VALUE(key, f[i], "Hz");
+        if (i == 1) {
+            CHECK_VALUE("pedestal.contact1", mo.freq[2], "Hz");
+            CHECK_VALUE("pedestal.contact2", mo.freq[3], "Hz");
+            CHECK_VALUE("pedestal.contact3", mo.freq[4], "Hz");
+        }
         if (i == 1)
             printf("  contact-dominated modes at 15e6: %.0f %.0f %.0f Hz (seed 003 f_eh 5636 Hz "
                    "with F_a = 5000 N)\n",

@@ -33,7 +33,7 @@ static spall_status sample(void *u, double t, const double *out, size_t n)
 /* Run one example case file end to end as `spall simulate` would set it up (setup.h),
  * pass a_sensor through the case's sensor channel and diagnose; expect: spall_fault_kind
  * or -1. */
-static void one(const char *file, int expect)
+static void one(const char *file, const char *key, int expect)
 {
     char path[512];
     snprintf(path, sizeof path, "%s/examples/%s", SPALL_SOURCE_DIR, file);
@@ -83,6 +83,17 @@ static void one(const char *file, int expect)
             const spall_hypothesis *h = &a->diag.hyp[a->diag.rank[k]];
             printf("  rank %d: %-16s passed %d harmonics %d sidebands %d score %.1f\n", k + 1,
                    h->name, h->passed, h->harmonics_found, h->sidebands_found, h->score);
+            if (k < 2) {
+                char id[64];
+                snprintf(id, sizeof id, "%s.rank%d.harmonics", key, k + 1);
+                CHECK_VALUE(id, h->harmonics_found, "");
+                snprintf(id, sizeof id, "%s.rank%d.sidebands", key, k + 1);
+                CHECK_VALUE(id, h->sidebands_found, "");
+                snprintf(id, sizeof id, "%s.rank%d.score", key, k + 1);
+                CHECK_VALUE(id, h->score, "");
+                snprintf(id, sizeof id, "%s.rank%d.passed", key, k + 1);
+                CHECK_VALUE(id, h->passed, "");
+            }
         }
         if (expect >= 0) {
             snprintf(what, sizeof what, "%s: its line ranked first", file);
@@ -104,9 +115,9 @@ static void one(const char *file, int expect)
 
 int main(void)
 {
-    one("housing_healthy.ini", -1);
-    one("housing_outer.ini", SPALL_FAULT_OUTER);
-    one("housing_inner.ini", SPALL_FAULT_INNER);
-    one("housing_ball.ini", SPALL_FAULT_ELEMENT);
+    one("housing_healthy.ini", "healthy", -1);
+    one("housing_outer.ini", "outer", SPALL_FAULT_OUTER);
+    one("housing_inner.ini", "inner", SPALL_FAULT_INNER);
+    one("housing_ball.ini", "ball", SPALL_FAULT_ELEMENT);
     return check_summary();
 }

@@ -61,6 +61,13 @@ static void test_two_impulses(void)
                 2 * W * (Di + De) / (p.omega_i * Di * De), wv, 1e-12);
     printf("  Q0 = %.1f N, delta0 = %.2f um, s_1/2 = %.3f mm, W/v = %.4f ms, predicted %.4f ms\n",
            Q0, d0 * 1e6, s_half * 1e3, wv * 1e3, pred * 1e3);
+    CHECK_VALUE("two.q0", Q0, "N");
+    CHECK_VALUE("two.delta0", d0, "m");
+    CHECK_VALUE("two.s_half", s_half, "m");
+    CHECK_VALUE("two.v", v, "m/s");
+    CHECK_VALUE("two.w_over_v", wv, "s");
+    CHECK_VALUE("two.predicted", pred, "s");
+    CHECK_VALUE("two.spacing", t_up - t_down, "s");
     CHECK_CLOSE("contact force: entry-to-impact spacing vs (W - 2 s_1/2)/v (s)", pred,
                 t_up - t_down, 0.10);
     CHECK_CLOSE("contact force: spacing vs W / v, the finite ball size shortening it (s)", wv,
@@ -83,6 +90,10 @@ static void test_two_impulses(void)
     }
     printf("  housing |a|: before %.1f, entry %.1f at %.4f ms, impact %.1f at %.4f ms (m/s^2)\n",
            a_base, a1, ta1 * 1e3, a2, ta2 * 1e3);
+    CHECK_VALUE("two.a_entry", a1, "m/s^2");
+    CHECK_VALUE("two.t_a_entry", ta1, "s");
+    CHECK_VALUE("two.a_impact", a2, "m/s^2");
+    CHECK_VALUE("two.t_a_impact", ta2, "s");
     CHECK_TRUE("housing acceleration: entry impulse above the healthy level (x2)", a1 > 2 * a_base,
                NULL);
     CHECK_TRUE("housing acceleration: trailing-edge impact above the entry (re-stressing)", a2 > a1,
@@ -93,6 +104,9 @@ static void test_two_impulses(void)
     spall_housing_modes_compute(&p, &b, &mo);
     printf("  force events at %.4f and %.4f ms; x contact mode %.0f Hz\n", t_down * 1e3, t_up * 1e3,
            mo.freq[3]);
+    CHECK_VALUE("two.t_down", t_down, "s");
+    CHECK_VALUE("two.t_up", t_up, "s");
+    CHECK_VALUE("two.contact_x_mode", mo.freq[3], "Hz");
     CHECK_CLOSE_ABS("housing acceleration: impulse spacing vs contact-force spacing (s)",
                     t_up - t_down, ta2 - ta1, 1.0 / mo.freq[3]);
     CHECK_TRUE("housing acceleration: each peak follows its force event within one mode period",
@@ -158,6 +172,7 @@ static void test_speed_fluctuation(void)
         err = fmax(err, fabs(te[k] - lo));
         printf("  entry %zu: predicted %.6f s, simulated %.6f s\n", k + 1, lo, te[k]);
     }
+    CHECK_VALUE("fluct.entry_err", err, "s");
     CHECK_CLOSE_ABS("speed fluctuation: entries at tau^-1 of the constant-speed times (s)", 0.0,
                     err, 1.5 * dt);
     int fsh = out_index(&m, "f_shaft");
@@ -182,6 +197,7 @@ static void test_slip(void)
         double e = spall_housing_slip_offset(&p, (int)(k % 9), k / 9);
         s2 += e * e;
     }
+    CHECK_VALUE("slip.offset_std", sqrt(s2 / 1e5), "rad");
     CHECK_CLOSE("slip offsets: standard deviation slip 2 pi / Z (rad)", 0.02 * 2 * M_PI / 9,
                 sqrt(s2 / 1e5), 0.01);
     spall_model m;
@@ -205,6 +221,10 @@ static void test_slip(void)
         var += pow(te[k + 1] - te[k] - mean, 2) / (ni - 1);
     printf("  %zu intervals: mean %.4f ms (T_bp %.4f ms), std/T_bp %.4f\n", ni, mean * 1e3,
            tbp * 1e3, sqrt(var) / tbp);
+    CHECK_VALUE("slip.intervals", (double)ni, "");
+    CHECK_VALUE("slip.mean_interval", mean, "s");
+    CHECK_VALUE("slip.t_bp", tbp, "s");
+    CHECK_VALUE("slip.std_rel", sqrt(var) / tbp, "");
     CHECK_CLOSE("slip: mean entry interval is the ball-pass period (s)", tbp, mean, 0.01);
     /* independent arrivals of std slip T_bp: intervals have std sqrt(2) slip T_bp; ~60
      * intervals (adjacent ones correlated) estimate it to about +-25 % */
@@ -282,6 +302,11 @@ static void test_rotor2dof_finite(void)
     printf("  rotor2dof: Q0 = %.3f N, delta0 = %.3f um, W/v = %.5f ms, (W - 2 s_1/2)/v = %.5f ms, "
            "simulated %.5f ms\n",
            Q0, d0 * 1e6, W / v * 1e3, (W - 2 * s_half) / v * 1e3, (t_up - t_down) * 1e3);
+    CHECK_VALUE("r2dof.q0", Q0, "N");
+    CHECK_VALUE("r2dof.delta0", d0, "m");
+    CHECK_VALUE("r2dof.w_over_v", W / v, "s");
+    CHECK_VALUE("r2dof.predicted", (W - 2 * s_half) / v, "s");
+    CHECK_VALUE("r2dof.spacing", t_up - t_down, "s");
     CHECK_CLOSE("rotor2dof finite-size: entry-to-impact spacing vs (W - 2 s_1/2)/v (s)",
                 (W - 2 * s_half) / v, t_up - t_down, 0.05);
     rec_free(&r);
@@ -290,8 +315,9 @@ static void test_rotor2dof_finite(void)
 
 /* Seed 003 (Niu et al. 2014): the impact force is a non-linear function of the defect width
  * (it rises, then falls; 1.0 and 3.0 mm give about the same force). Here: the peak element
- * load after the defect centre for W = 0.75, 1.0 and 1.5 mm (6205, 1797 rpm, 500 N). */
-static double impact_force(double W)
+ * load after the defect centre, and the largest |a_housing| then, for W = 0.25 to 3 mm
+ * (6205, 1797 rpm, 500 N). */
+static double impact_force(double W, double *amax)
 {
     spall_bearing b;
     spall_housing_params p;
@@ -307,10 +333,14 @@ static double impact_force(double W)
     rec r;
     double tc = 0.5 / p.omega_c; /* element 1 at the defect centre */
     run(&m, tc + W / (p.omega_c * p.r_outer) + 1e-3, 1e-6, NULL, &r);
-    int q1 = out_index(&m, "Q1");
+    int q1 = out_index(&m, "Q1"), ah = out_index(&m, "a_housing");
     double qmax = 0;
+    *amax = 0;
     for (size_t i = 0; i < r.n; i++)
-        if (r.t[i] > tc) qmax = fmax(qmax, r.v[i * r.nch + q1]);
+        if (r.t[i] > tc) {
+            qmax = fmax(qmax, r.v[i * r.nch + q1]);
+            *amax = fmax(*amax, fabs(r.v[i * r.nch + ah]));
+        }
     rec_free(&r);
     spall_model_destroy(&m);
     return qmax;
@@ -318,10 +348,20 @@ static double impact_force(double W)
 
 static void test_impact_vs_width(void)
 {
-    double q075 = impact_force(0.75e-3), q10 = impact_force(1.0e-3), q15 = impact_force(1.5e-3);
-    printf("  impact force: W = 0.75 mm %.1f N, 1.0 mm %.1f N, 1.5 mm %.1f N\n", q075, q10, q15);
+    double q[12], a[12];
+    for (int k = 0; k < 12; k++) {
+        double w_mm = 0.25 * (k + 1);
+        q[k] = impact_force(w_mm * 1e-3, &a[k]);
+        printf("  impact force: W = %.2f mm %.1f N, max |a_housing| %.1f m/s^2\n", w_mm, q[k], a[k]);
+        char key[32];
+        snprintf(key, sizeof key, "width.q%03d", (int)lround(100 * w_mm));
+        CHECK_VALUE(key, q[k], "N");
+        snprintf(key, sizeof key, "width.a%03d", (int)lround(100 * w_mm));
+        CHECK_VALUE(key, a[k], "m/s^2");
+    }
+    /* W = 0.75, 1.0, 1.5 mm are entries 2, 3, 5 */
     CHECK_TRUE("impact force is not monotonic in the defect width (seed 003 Fig. 14): F(0.75) > F(1.0) < F(1.5)",
-               q075 > q10 && q10 < q15, NULL);
+               q[2] > q[3] && q[3] < q[5], NULL);
 }
 
 int main(void)
