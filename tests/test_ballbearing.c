@@ -80,6 +80,10 @@ static void test_low_speed_quasistatic(void)
     spall_ballbearing_ball_state(&m, T, y, worst_j, &b0);
     printf("  worst ball %d: dynamic Q_i %.4f N, Q_o %.4f N, quasi-static %.4f N\n", worst_j + 1,
            b0.qi, b0.qo, qs.el[worst_j].q);
+    CHECK_VALUE("low.worst_q_rel", worst, "");
+    CHECK_VALUE("low.worst_angle", worst_angle, "rad");
+    CHECK_VALUE("low.x_rel", fabs((y[0] - y[10]) / qs.x - 1.0), "");
+    CHECK_VALUE("low.z_rel", fabs(y[2] / qs.z - 1.0), "");
     CHECK_CLOSE_ABS("low speed: worst |Q_dyn - Q_qs| / Q_max (quasi-static, 1 %)", 0.0, worst,
                     0.01);
     CHECK_CLOSE_ABS("low speed: worst contact-angle difference (rad, 1 % of alpha)", 0.0,
@@ -112,7 +116,7 @@ static void test_high_speed_centrifugal(void)
     CHECK_INT("integrate 5 ms", SPALL_OK, spall_integrate(w, &m.ode, 0.0, y, T, 0.0, NULL, NULL));
     double mb = spall_bearing_element_mass(&p.bearing);
     int n_outer_above = 0, n_loaded = 0;
-    double worst = 0.0;
+    double worst = 0.0, fc_max = 0.0;
     for (int j = 0; j < p.bearing.z; j++) {
         spall_bb_ball_state b;
         spall_ballbearing_ball_state(&m, T, y, j, &b);
@@ -125,8 +129,11 @@ static void test_high_speed_centrifugal(void)
             /* Q_o cos a_o - Q_i cos a_i = m r w^2 to the ball's radial acceleration */
             double got = b.qo * cos(b.alpha_o) - b.qi * cos(b.alpha_i);
             worst = fmax(worst, fabs(got - fc) / fc);
+            fc_max = fmax(fc_max, fc);
         }
     }
+    CHECK_VALUE("high.worst_rel", worst, "");
+    CHECK_VALUE("high.fc", fc_max, "N");
     CHECK_INT("high speed: outer contact force above inner for every ball (seed 003 Fig. 16)",
               p.bearing.z, n_outer_above);
     CHECK_TRUE("high speed: some balls loaded at the inner race", n_loaded >= 5, "n_loaded < 5");
@@ -161,6 +168,8 @@ static void test_contact_angles_with_speed(void)
         da[k] = b.alpha_i - b.alpha_o;
         printf("  %g rpm: alpha_i %.4f deg, alpha_o %.4f deg\n", rpm[k], b.alpha_i * 180 / PI,
                b.alpha_o * 180 / PI);
+        CHECK_VALUE(k ? "axial.alpha_i_15000" : "axial.alpha_i_60", b.alpha_i * 180 / PI, "deg");
+        CHECK_VALUE(k ? "axial.alpha_o_15000" : "axial.alpha_o_60", b.alpha_o * 180 / PI, "deg");
         free(y);
         spall_model_destroy(&m);
     }
@@ -191,6 +200,9 @@ static void test_orbit_speed(void)
         hi = fmax(hi, wo);
     }
     printf("  orbital speeds %.3f .. %.3f rad/s, FTF %.3f rad/s\n", lo, hi, ftf);
+    CHECK_VALUE("orbit.lo", lo, "rad/s");
+    CHECK_VALUE("orbit.hi", hi, "rad/s");
+    CHECK_VALUE("orbit.ftf", ftf, "rad/s");
     CHECK_CLOSE("slowest ball vs pure-rolling FTF (5 %)", ftf, lo, 0.05);
     CHECK_CLOSE("fastest ball vs pure-rolling FTF (5 %)", ftf, hi, 0.05);
     CHECK_TRUE("orbital speed varies through the load zone (> 0.2 %)", (hi - lo) / ftf > 0.002,
@@ -264,6 +276,10 @@ static void test_defect_passage(void)
         if (tr.q[i] > tr.q[imax]) imax = i;
     printf("  Q_o before %.1f N, min %.1f N at %.4f ms, impact max %.1f N at %.4f ms\n", q0,
            tr.q[imin], tr.t[imin] * 1e3, tr.q[imax], tr.t[imax] * 1e3);
+    CHECK_VALUE("defect.q0", q0, "N");
+    CHECK_VALUE("defect.q_min", tr.q[imin], "N");
+    CHECK_VALUE("defect.q_max", tr.q[imax], "N");
+    CHECK_VALUE("defect.t_max", tr.t[imax], "s");
     CHECK_TRUE("loss of contact at entry: Q_min < Q_before / 2", tr.q[imin] < 0.5 * q0, "no loss");
     CHECK_TRUE("trailing-edge impact: Q_max > Q_before", tr.q[imax] > q0, "no impact");
     /* seed 003 (Figs. 12-13): the two impulses are 180 deg apart in phase — the pedestal
@@ -275,6 +291,8 @@ static void test_defect_passage(void)
         if (fabs(tr.ax[i]) > fabs(a_impact)) a_impact = tr.ax[i];
     printf("  pedestal a_x: entry extreme %.1f m/s^2, impact extreme %.1f m/s^2\n", a_entry,
            a_impact);
+    CHECK_VALUE("defect.a_entry", a_entry, "m/s^2");
+    CHECK_VALUE("defect.a_impact", a_impact, "m/s^2");
     CHECK_TRUE("entry and impact impulses of opposite sign (180 deg apart)",
                a_entry * a_impact < 0.0, "same sign");
     CHECK_TRUE("both impulses well above the healthy level (> 300 m/s^2)",
@@ -284,6 +302,7 @@ static void test_defect_passage(void)
            ro = 0.5 * p.bearing.dm + 0.5 * p.bearing.d * cos(p.bearing.alpha);
     double t_pass = p.defects[0].width / (ro * wo);
     double t_entry = 10.0 * PI / 180.0 / wo - 0.5 * t_pass;
+    CHECK_VALUE("defect.t_expected", t_entry + t_pass, "s");
     CHECK_CLOSE_ABS("impact about one passage time after entry (ms)", t_entry * 1e3 + t_pass * 1e3,
                     tr.t[imax] * 1e3, 0.6 * t_pass * 1e3);
     spall_integrator_free(w);
@@ -319,6 +338,7 @@ static void test_sim_driver(void)
                "too few events");
     printf("  sim: %ld steps, %ld events, %zu samples\n", r.counters.steps,
            r.counters.discontinuities, r.n_samples);
+    CHECK_VALUE("sim.events", (double)r.counters.discontinuities, "");
     spall_sim_result_free(&r);
     spall_model_destroy(&m);
 }
@@ -338,6 +358,7 @@ static void test_case_binding(void)
     /* 14 ring states + 2 cage + 8 per ball */
     CHECK_INT("state size 14 + 2 + 8 Z", 14 + 2 + 8 * 27, (int)m.n_state);
     CHECK_CLOSE("kinematic BPFI (H7018C inferred from Niu et al. 2014: 1473.89 Hz)", 1473.89, m.freqs.bpfi, 1e-5);
+    CHECK_VALUE("binding.bpfi", m.freqs.bpfi, "Hz");
     spall_model_destroy(&m);
     const char *bad = "[bearing]\nname = s2-trb\n[rotor]\nmodel = ballbearing\n";
     if (spall_case_parse_string(&c, bad, "bad") == SPALL_OK &&

@@ -83,6 +83,10 @@ static void test_edge_contact(void)
     printf(
         "  delta0 %.4f mm, K_o %.4g N/m^1.5: edge load exact %.1f N, drop form %.1f N (%+.2f %%)\n",
         d0 * 1e3, ko, q_exact, q_drop, 100.0 * (q_drop / q_exact - 1.0));
+    CHECK_VALUE("edge.q_exact", q_exact, "N");
+    CHECK_VALUE("edge.q_drop", q_drop, "N");
+    CHECK_VALUE("edge.q_model", s1.qo, "N");
+    CHECK_VALUE("edge.q_err", fabs(s1.qo / q_exact - 1.0), "");
     CHECK_CLOSE("edge contact load = K_o (r - sqrt(e^2 + (r - delta0)^2))^1.5", q_exact, s1.qo,
                 2e-3);
     /* the contact damping acts on the rate of that penetration: with the ball orbiting at
@@ -100,6 +104,9 @@ static void test_edge_contact(void)
         spall_ballbearing_ball_state(&m1, 0.0, y, 0, &sn);
         spall_ballbearing_ball_state(&m2, 0.0, y, 0, &sd);
         double fd = c * e * wb * ro / sqrt(e * e + h * h);
+        CHECK_VALUE("edge.fd_exact", fd, "N");
+        CHECK_VALUE("edge.fd_model", sd.qo - sn.qo, "N");
+        CHECK_VALUE("edge.fd_err", fabs((sd.qo - sn.qo) / fd - 1.0), "");
         CHECK_CLOSE("edge damping force = c e w R_o / |c - E| (approach rate v sin psi)", fd,
                     sd.qo - sn.qo, 2e-3);
         spall_model_destroy(&m2);
@@ -126,6 +133,8 @@ static int sample(double t, const double *y, void *u)
 
 /* Impact force of ball 1 crossing an outer defect of width W, depth H centred at 20 deg:
  * the largest outer load from the window's middle to 0.3 ms after its exit. */
+static double q_before_; /* the crossing ball's outer load before the defect (last impact()) */
+
 static double impact(double W, double H, double *wstar)
 {
     spall_ballbearing_params p;
@@ -151,6 +160,7 @@ static double impact(double W, double H, double *wstar)
     spall_contact_stiffness ks;
     spall_contact_stiffness_compute(b, "hertz", b->alpha, &ks);
     double d0 = pow(s.qo / ks.k_o, 2.0 / 3.0); /* outer deflection before the entry */
+    q_before_ = s.qo;
     double v = wc * ro, a = rp * wc * wc * cos(s.alpha_o);
     *wstar = v * sqrt(2.0 * (H - d0) / a) + sqrt(2.0 * r * H - H * H);
     double half = W / (2.0 * ro), th = p.defects[0].centre;
@@ -172,15 +182,32 @@ static void test_width_turnover(double H, double w0, double w1, double *wb, doub
 {
     double best = -1.0, wbest = NAN, wstar = NAN;
     printf("  depth %.2f mm: width (mm) -> impact force (N):", H * 1e3);
+    double qs[64], wg[64];
+    int nq = 0;
     for (double W = w0; W <= w1 + 1e-9; W += 0.1e-3) {
         double q = impact(W, H, &wstar);
         printf(" %.1f:%.0f", W * 1e3, q);
+        if (nq < 64) {
+            qs[nq] = q;
+            wg[nq++] = W;
+        }
         if (q > best) {
             best = q;
             wbest = W;
         }
     }
     printf("\n");
+    char key[40];
+    for (int k = 0; k < nq; k++) {
+        snprintf(key, sizeof key, "h%03d.w%02d", (int)lround(H * 1e5), (int)lround(wg[k] * 1e4));
+        CHECK_VALUE(key, qs[k], "N");
+    }
+    snprintf(key, sizeof key, "h%03d.q_before", (int)lround(H * 1e5));
+    CHECK_VALUE(key, q_before_, "N");
+    snprintf(key, sizeof key, "h%03d.w_best", (int)lround(H * 1e5));
+    CHECK_VALUE(key, wbest, "m");
+    snprintf(key, sizeof key, "h%03d.w_star", (int)lround(H * 1e5));
+    CHECK_VALUE(key, wstar, "m");
     char what[96];
     snprintf(what, sizeof what,
              "width of the largest impact, depth %.2f mm, vs free-flight W* (mm)", H * 1e3);

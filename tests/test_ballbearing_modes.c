@@ -37,6 +37,17 @@ static spall_bb_resonances run(double kp, double fa)
     printf("k_p %.3g N/m, F_a %.0f N: f_el %.2f Hz (modal %.2f Hz, zeta %.3f), f_eh %.1f Hz "
            "(modal %.1f Hz)\n",
            kp, fa, r.f_el, r.f_el_modal, r.zeta_el, r.f_eh, r.f_eh_modal);
+    char key[48];
+    snprintf(key, sizeof key, "fa%.0f.kp%.0f.f_el", fa, kp / 1e6);
+    CHECK_VALUE(key, r.f_el, "Hz");
+    snprintf(key, sizeof key, "fa%.0f.kp%.0f.f_el_modal", fa, kp / 1e6);
+    CHECK_VALUE(key, r.f_el_modal, "Hz");
+    snprintf(key, sizeof key, "fa%.0f.kp%.0f.zeta_el", fa, kp / 1e6);
+    CHECK_VALUE(key, r.zeta_el, "");
+    snprintf(key, sizeof key, "fa%.0f.kp%.0f.f_eh", fa, kp / 1e6);
+    CHECK_VALUE(key, r.f_eh, "Hz");
+    snprintf(key, sizeof key, "fa%.0f.kp%.0f.f_eh_modal", fa, kp / 1e6);
+    CHECK_VALUE(key, r.f_eh_modal, "Hz");
     return r;
 }
 
