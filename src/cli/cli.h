@@ -71,6 +71,10 @@ int cli_bearing_opt(const char *a, const char *v, const char **name, const char 
  * and --bearing exclude each other (usage error); --bearing looks in FILE first, then in
  * the built-in catalogue. With --orders, *use_orders = 1 and *ord holds them (b is then a
  * stand-in named "orders" with no geometry). Returns 0, or the exit code after reporting. */
+/* 1 when the folder out is the folder of the input (the input itself when is_dir): a run
+ * never writes there (--force would delete the input). */
+int cli_out_is_input_dir(const char *out, const char *input, int is_dir);
+
 int cli_bearing_choice(const char *cmd, const char *name, const char *geometry, const char *orders,
                        const char *catalogue, const char *default_name, spall_bearing *b,
                        spall_orders *ord, int *use_orders);

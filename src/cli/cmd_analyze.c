@@ -607,26 +607,10 @@ int cmd_analyze(int argc, char **argv)
         dopt.band_lo = band_lo;
         dopt.band_hi = band_hi;
     }
-    {
-        /* never write into the folder the input comes from: --force would delete it */
-        char idir[4200];
-        snprintf(idir, sizeof idir, "%s", input);
-        if (!is_dir) {
-            char *sl = strrchr(idir, '/');
-            if (sl)
-                *sl = '\0';
-            else
-                snprintf(idir, sizeof idir, ".");
-        }
-        struct stat so, si;
-        if (stat(out, &so) == 0 && stat(idir, &si) == 0 && so.st_dev == si.st_dev &&
-            so.st_ino == si.st_ino) {
-            rc = cli_fail("analyze", SPALL_ERROR(SPALL_EINVAL,
-                          "--out %s is the folder of the input %s: write the analysis into "
-                          "another folder",
-                          out, input));
-            goto done;
-        }
+    if (cli_out_is_input_dir(out, input, is_dir)) { /* --force would delete it */
+        rc = cli_fail("analyze", SPALL_ERROR(SPALL_EINVAL, "--out %s is the folder of the input %s: write the "
+                                             "analysis into another folder", out, input));
+        goto done;
     }
     if ((st = spall_outdir_create(out, force, &d))) {
         rc = cli_fail("analyze", st);

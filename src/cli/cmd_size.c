@@ -146,23 +146,10 @@ int cmd_size(int argc, char **argv)
         so.band_lo = band_lo;
         so.band_hi = band_hi;
     }
-    {
-        /* never write into the folder the input comes from */
-        char idir[4200];
-        snprintf(idir, sizeof idir, "%s", input);
-        if (!is_dir) {
-            char *sl = strrchr(idir, '/');
-            if (sl)
-                *sl = '\0';
-            else
-                snprintf(idir, sizeof idir, ".");
-        }
-        struct stat s1, s2;
-        if (stat(out, &s1) == 0 && stat(idir, &s2) == 0 && s1.st_dev == s2.st_dev && s1.st_ino == s2.st_ino) {
-            rc = cli_fail("size", SPALL_ERROR(SPALL_EINVAL, "--out %s is the folder of the input %s: write into another "
-                                              "folder", out, input));
-            goto done;
-        }
+    if (cli_out_is_input_dir(out, input, is_dir)) {
+        rc = cli_fail("size", SPALL_ERROR(SPALL_EINVAL, "--out %s is the folder of the input %s: write into another "
+                                          "folder", out, input));
+        goto done;
     }
     if ((st = spall_outdir_create(out, force, &d))) {
         rc = cli_fail("size", st);

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cli/cli.h"
 #include "spall/units.h"
@@ -125,6 +126,21 @@ int cli_bearing_opt(const char *a, const char *v, const char **name, const char 
     if (!to) return 0;
     *to = v;
     return 1;
+}
+
+int cli_out_is_input_dir(const char *out, const char *input, int is_dir)
+{
+    char idir[4200];
+    snprintf(idir, sizeof idir, "%s", input);
+    if (!is_dir) {
+        char *sl = strrchr(idir, '/');
+        if (sl)
+            *sl = '\0';
+        else
+            snprintf(idir, sizeof idir, ".");
+    }
+    struct stat so, si;
+    return stat(out, &so) == 0 && stat(idir, &si) == 0 && so.st_dev == si.st_dev && so.st_ino == si.st_ino;
 }
 
 int cli_bearing_choice(const char *cmd, const char *name, const char *geometry, const char *orders,
