@@ -541,25 +541,36 @@ static void do_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs
     (void)nlhs;
 }
 
-static void do_analyze(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+/* Run `spall CMD x-or-file [options] --out TMP --no-plots --quiet` for spall_analyze and
+ * spall_size (a vector x goes to a one-column CSV record); returns summary.json as a
+ * struct and the output folder in out. */
+static mxArray *run_record_command(const char *cmd, char *out, size_t cap, int nrhs, const mxArray *prhs[])
 {
-    char out[4200], path[4400];
+    char path[4400];
     argv_t a = {0};
-    if (nrhs < 1) mexErrMsgIdAndTxt("spall:input", "spall_analyze(x, 'fs', HZ, 'rpm', N, 'bearing', NAME): give the record");
-    make_tmp(out, sizeof out);
-    add(&a, "analyze");
+    if (nrhs < 1) {
+        char msg[160];
+        snprintf(msg, sizeof msg, "spall_%s(x, 'fs', HZ, 'rpm', N, 'bearing', NAME): give the record", cmd);
+        mexErrMsgIdAndTxt("spall:input", "%s", msg);
+    }
+    make_tmp(out, cap);
+    add(&a, cmd);
     if (mxIsChar(prhs[0])) {
         add(&a, value_text(prhs[0], "input"));
     } else {
-        if (!mxIsDouble(prhs[0]) || mxIsComplex(prhs[0]) || (mxGetM(prhs[0]) != 1 && mxGetN(prhs[0]) != 1))
-            fail("spall:input", "spall_analyze: x must be a real double vector (or a file name)");
+        char msg[160];
+        if (!mxIsDouble(prhs[0]) || mxIsComplex(prhs[0]) || (mxGetM(prhs[0]) != 1 && mxGetN(prhs[0]) != 1)) {
+            snprintf(msg, sizeof msg, "spall_%s: x must be a real double vector (or a file name)", cmd);
+            fail("spall:input", msg);
+        }
+        snprintf(msg, sizeof msg, "spall_%s: cannot write the temporary record", cmd);
         snprintf(path, sizeof path, "%s/record.csv", tmpdir);
         FILE *f = fopen(path, "w");
-        if (!f) fail("spall:run", "spall_analyze: cannot write the temporary record");
+        if (!f) fail("spall:run", msg);
         fputs("x,\n", f); /* the trailing comma makes ',' the delimiter of a one-column file */
         const double *x = mxGetPr(prhs[0]);
         for (size_t i = 0; i < mxGetNumberOfElements(prhs[0]); i++) fprintf(f, "%.17g\n", x[i]);
-        if (fclose(f)) fail("spall:run", "spall_analyze: cannot write the temporary record");
+        if (fclose(f)) fail("spall:run", msg);
         add(&a, path);
         add(&a, "--channel");
         add(&a, "x");
@@ -570,9 +581,15 @@ static void do_analyze(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[
     add(&a, "--no-plots");
     add(&a, "--quiet");
     run_cli(&a, NULL);
-    mxArray *r = mxCreateStructMatrix(1, 1, 0, NULL);
     snprintf(path, sizeof path, "%s/summary.json", out);
-    mxArray *s = json_file(path);
+    return json_file(path);
+}
+
+static void do_analyze(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    char out[4200];
+    mxArray *s = run_record_command("analyze", out, sizeof out, nrhs, prhs);
+    mxArray *r = mxCreateStructMatrix(1, 1, 0, NULL);
     set_field(r, "summary", s);
     set_field(r, "diagnosis", get_path(s, "analysis", "diagnosis"));
     mxArray *d = get_path(s, "analysis", "diagnosis");
@@ -590,36 +607,9 @@ static void do_analyze(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[
 
 static void do_size(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
-    char out[4200], path[4400];
-    argv_t a = {0};
-    if (nrhs < 1) mexErrMsgIdAndTxt("spall:input", "spall_size(x, 'fs', HZ, 'rpm', N, 'bearing', NAME): give the record");
-    make_tmp(out, sizeof out);
-    add(&a, "size");
-    if (mxIsChar(prhs[0])) {
-        add(&a, value_text(prhs[0], "input"));
-    } else {
-        if (!mxIsDouble(prhs[0]) || mxIsComplex(prhs[0]) || (mxGetM(prhs[0]) != 1 && mxGetN(prhs[0]) != 1))
-            fail("spall:input", "spall_size: x must be a real double vector (or a file name)");
-        snprintf(path, sizeof path, "%s/record.csv", tmpdir);
-        FILE *f = fopen(path, "w");
-        if (!f) fail("spall:run", "spall_size: cannot write the temporary record");
-        fputs("x,\n", f); /* the trailing comma makes ',' the delimiter of a one-column file */
-        const double *x = mxGetPr(prhs[0]);
-        for (size_t i = 0; i < mxGetNumberOfElements(prhs[0]); i++) fprintf(f, "%.17g\n", x[i]);
-        if (fclose(f)) fail("spall:run", "spall_size: cannot write the temporary record");
-        add(&a, path);
-        add(&a, "--channel");
-        add(&a, "x");
-    }
-    add_options(&a, nrhs, prhs, 1);
-    add(&a, "--out");
-    add(&a, out);
-    add(&a, "--no-plots");
-    add(&a, "--quiet");
-    run_cli(&a, NULL);
+    char out[4200];
+    mxArray *s = run_record_command("size", out, sizeof out, nrhs, prhs);
     mxArray *r = mxCreateStructMatrix(1, 1, 0, NULL);
-    snprintf(path, sizeof path, "%s/summary.json", out);
-    mxArray *s = json_file(path);
     set_field(r, "summary", s);
     mxArray *z = get_path(s, "size", NULL);
     set_field(r, "size", z);
