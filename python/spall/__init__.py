@@ -285,6 +285,24 @@ def _kurtogram_matrix(k):
     return m
 
 
+def _record_source(cmd, x, d, name, unit, channel):
+    """The input path of `spall CMD` for x (a path, or a 1-D array written as a one-column
+    CSV record named `name` with `unit` into the run's temporary folder) and its channel."""
+    if isinstance(x, (str, os.PathLike)):
+        return os.fspath(x), channel
+    a = np.asarray(x, dtype=float)
+    if a.ndim != 1:
+        raise SpallInputError(f"{cmd}: x must be one-dimensional (got shape {a.shape})")
+    src = os.path.join(d.tmp, "record.csv")
+    if unit is None:
+        unit = getattr(x, "unit", "") or ""
+    if not name or any(c in name for c in ',"[]\n'):
+        raise SpallInputError(f"{cmd}: name {name!r}: give a plain column name")
+    # the header's trailing comma makes ',' the delimiter of a one-column file
+    np.savetxt(src, a, fmt="%.17g", header=(f"{name} [{unit}]" if unit else name) + ",", comments="")
+    return src, channel if channel is not None else name
+
+
 def analyze(x, fs=None, rpm=None, bearing=None, *, channel=None, band=None, tolerance=None,
             prewhiten=True, name="x", unit=None, keep=None):
     """Envelope analysis and fault diagnosis of a record: x is a 1-D array (then fs, in Hz,
@@ -293,22 +311,7 @@ def analyze(x, fs=None, rpm=None, bearing=None, *, channel=None, band=None, tole
     fixes the demodulation band; tolerance in %. An array is named `name` with `unit` (by
     default its .unit when it is a UnitArray) in the result."""
     with _Folder(keep) as d:
-        if isinstance(x, (str, os.PathLike)):
-            src = os.fspath(x)
-        else:
-            a = np.asarray(x, dtype=float)
-            if a.ndim != 1:
-                raise SpallInputError(f"analyze: x must be one-dimensional (got shape {a.shape})")
-            src = os.path.join(d.tmp, "record.csv")
-            if unit is None:
-                unit = getattr(x, "unit", "") or ""
-            if not name or any(c in name for c in ',"[]\n'):
-                raise SpallInputError(f"analyze: name {name!r}: give a plain column name")
-            # the header's trailing comma makes ',' the delimiter of a one-column file
-            np.savetxt(src, a, fmt="%.17g", header=(f"{name} [{unit}]" if unit else name) + ",",
-                       comments="")
-            if channel is None:
-                channel = name
+        src, channel = _record_source("analyze", x, d, name, unit, channel)
         args = [src]
         for v, flag in [(fs, "--fs"), (rpm, "--rpm"), (bearing, "--bearing"), (channel, "--channel"),
                         (tolerance, "--tolerance")]:
@@ -357,21 +360,7 @@ def size(x, fs=None, rpm=None, bearing=None, *, channel=None, race=None, band=No
     the resonance band; match="housing" fits the housing model's defect width too. A refusal
     is a result (.estimated False, .outcome, .reason), not an exception."""
     with _Folder(keep) as d:
-        if isinstance(x, (str, os.PathLike)):
-            src = os.fspath(x)
-        else:
-            a = np.asarray(x, dtype=float)
-            if a.ndim != 1:
-                raise SpallInputError(f"size: x must be one-dimensional (got shape {a.shape})")
-            src = os.path.join(d.tmp, "record.csv")
-            if unit is None:
-                unit = getattr(x, "unit", "") or ""
-            if not name or any(c in name for c in ',"[]\n'):
-                raise SpallInputError(f"size: name {name!r}: give a plain column name")
-            np.savetxt(src, a, fmt="%.17g", header=(f"{name} [{unit}]" if unit else name) + ",",
-                       comments="")
-            if channel is None:
-                channel = name
+        src, channel = _record_source("size", x, d, name, unit, channel)
         args = [src]
         for v, flag in [(fs, "--fs"), (rpm, "--rpm"), (bearing, "--bearing"), (channel, "--channel"),
                         (race, "--race"), (match, "--match")]:
