@@ -329,6 +329,7 @@ int main(void)
         printf("reference: edge-landing RK4 T/4000 vs T/8000 differ by %.3g (relative); "
                "extrapolated reference error estimate %.3g\n", rel_err(y1, y2), ref_err);
         CHECK_TRUE("reference accurate to better than 1e-10", ref_err < 1e-10, NULL);
+        CHECK_VALUE("edges.ref_err", ref_err, "");
         double tol[6] = {1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11}, err[6], calls[6];
         for (int k = 0; k < 6; k++) {
             double y[4];
@@ -344,6 +345,8 @@ int main(void)
         }
         double slope = (5 * sxy - sx * sy) / (5 * sxx - sx * sx);
         printf("dopri5 through defect edges: error ~ calls^%.3f (design order 5)\n", slope);
+        CHECK_VALUE("edges.dopri5_slope", slope, "");
+        CHECK_VALUE("edges.dopri5_err_1e-11", err[5], "");
         CHECK_TRUE("dopri5 converges at its design order through defect edges (slope in [-6, -4])",
                    slope <= -4.0 && slope >= -6.0, NULL);
         CHECK_TRUE("dopri5 at rtol 1e-11 agrees with the reference to 1e-8", err[5] < 1e-8, NULL);
@@ -357,6 +360,9 @@ int main(void)
         }
         double order_blind = log(eb[0] / eb[3]) / log(8.0);
         printf("rk4 blind across defect edges: observed order %.3f (4 for smooth problems)\n", order_blind);
+        CHECK_VALUE("edges.rk4_blind_order", order_blind, "");
+        CHECK_VALUE("edges.rk4_blind_err_500", eb[0], "");
+        CHECK_VALUE("edges.rk4_blind_err_4000", eb[3], "");
         CHECK_TRUE("blind RK4 loses its order at defect edges (observed < 2.5)", order_blind < 2.5, NULL);
     }
     test_kinks();
