@@ -82,6 +82,13 @@ int cli_bearing_choice(const char *cmd, const char *name, const char *geometry, 
 /* Add a number to a JSON object, rejecting non-finite values (JSON has no NaN). */
 void cli_json_num(cJSON *obj, const char *key, double v);
 
+/* The head of a record command's summary.json (analyze, size): spall_result = kind, version,
+ * schema, partial false, and input {path, kind, channel, samples, sample_rate_hz, rpm};
+ * *in (may be NULL) receives the input object. */
+struct spall_record;
+cJSON *cli_record_summary(const char *kind, const char *input, const struct spall_record *rec, double fs,
+                          double rpm, cJSON **in);
+
 /* The subcommands (one file each under src/cli/). */
 int cmd_bearings(int argc, char **argv);
 int cmd_freq(int argc, char **argv);

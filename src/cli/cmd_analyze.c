@@ -11,7 +11,6 @@
 
 #include "cli/cli.h"
 #include "cli/figures.h"
-#include "spall/version.h"
 #include "spall/io.h"
 #include "spall/kinematics.h"
 #include "spall/record.h"
@@ -758,18 +757,8 @@ int cmd_analyze(int argc, char **argv)
         }
         cJSON_AddItemToObject(ot, "diagnosis", dj2);
     }
-    root = cJSON_CreateObject();
-    cJSON_AddStringToObject(root, "spall_result", "analyze");
-    cJSON_AddStringToObject(root, "spall_version", SPALL_VERSION_STRING);
-    cJSON_AddNumberToObject(root, "schema", SPALL_SCHEMA_VERSION);
-    cJSON_AddBoolToObject(root, "partial", 0);
-    cJSON *in = cJSON_AddObjectToObject(root, "input");
-    cJSON_AddStringToObject(in, "path", input);
-    cJSON_AddStringToObject(in, "kind", rec->kind);
-    cJSON_AddStringToObject(in, "channel", rec->channel);
-    cJSON_AddNumberToObject(in, "samples", (double)rec->n);
-    cli_json_num(in, "sample_rate_hz", fs);
-    cli_json_num(in, "rpm", rpm);
+    cJSON *in = NULL;
+    root = cli_record_summary("analyze", input, rec, fs, rpm, &in);
     cJSON_AddStringToObject(in, "rpm_source", rpm_source);
     cJSON_AddStringToObject(root, "bearing", b.name);
     if (geometry || orders || catalogue) cJSON_AddStringToObject(root, "bearing_source", b.source);

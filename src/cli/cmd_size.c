@@ -14,19 +14,11 @@
 #include "spall/kinematics.h"
 #include "spall/record.h"
 #include "spall/sizing.h"
-#include "spall/version.h"
 
 /* the same limits as spall analyze (src/cli/cmd_analyze.c) */
 #define SIZE_MAX_ABS 1e100
 #define SIZE_MIN_SAMPLES 4096
 
-static void json_num_or_null(cJSON *o, const char *k, double v)
-{
-    if (isfinite(v))
-        cJSON_AddNumberToObject(o, k, v);
-    else
-        cJSON_AddNullToObject(o, k);
-}
 
 int cmd_size(int argc, char **argv)
 {
@@ -294,18 +286,7 @@ int cmd_size(int argc, char **argv)
         }
     }
     const spall_analysis *an = r->analysis;
-    root = cJSON_CreateObject();
-    cJSON_AddStringToObject(root, "spall_result", "size");
-    cJSON_AddStringToObject(root, "spall_version", SPALL_VERSION_STRING);
-    cJSON_AddNumberToObject(root, "schema", SPALL_SCHEMA_VERSION);
-    cJSON_AddBoolToObject(root, "partial", 0);
-    cJSON *in = cJSON_AddObjectToObject(root, "input");
-    cJSON_AddStringToObject(in, "path", input);
-    cJSON_AddStringToObject(in, "kind", rec->kind);
-    cJSON_AddStringToObject(in, "channel", rec->channel);
-    cJSON_AddNumberToObject(in, "samples", (double)rec->n);
-    cli_json_num(in, "sample_rate_hz", fs);
-    cli_json_num(in, "rpm", rpm);
+    root = cli_record_summary("size", input, rec, fs, rpm, NULL);
     cJSON_AddStringToObject(root, "bearing", b.name);
     cJSON *fj = cJSON_AddObjectToObject(root, "frequencies");
     cli_json_num(fj, "shaft_hz", fq.shaft);
@@ -323,44 +304,44 @@ int cmd_size(int argc, char **argv)
         cJSON_AddStringToObject(sj, "race", r->race == SPALL_FAULT_OUTER ? "outer" : "inner");
     else
         cJSON_AddNullToObject(sj, "race");
-    json_num_or_null(sj, "width_mm", 1e3 * r->width);
-    json_num_or_null(sj, "width_se_mm", 1e3 * r->width_se);
-    json_num_or_null(sj, "width_iqr_mm", 1e3 * r->width_iqr);
-    json_num_or_null(sj, "dt_ms", 1e3 * r->dt);
-    json_num_or_null(sj, "dt_se_ms", 1e3 * r->dt_se);
-    json_num_or_null(sj, "dt_iqr_ms", 1e3 * r->dt_iqr);
-    json_num_or_null(sj, "t_entry_ms", 1e3 * r->t_entry);
-    json_num_or_null(sj, "t_exit_ms", 1e3 * r->t_exit);
-    json_num_or_null(sj, "entry_snr", r->entry_snr);
-    json_num_or_null(sj, "resolution_ms", r->resolution > 0 ? 1e3 * r->resolution : NAN);
-    json_num_or_null(sj, "v_rel_m_per_s", r->v_rel);
-    json_num_or_null(sj, "race_radius_mm", 1e3 * r->race_radius);
-    json_num_or_null(sj, "f_kinematic_hz", r->f_kin);
-    json_num_or_null(sj, "f_ses_hz", r->f_ses);
-    json_num_or_null(sj, "f_fault_hz", r->f_fault);
-    json_num_or_null(sj, "exit_scatter_rms_ms", 1e3 * r->align_rms);
+    cli_json_num(sj, "width_mm", 1e3 * r->width);
+    cli_json_num(sj, "width_se_mm", 1e3 * r->width_se);
+    cli_json_num(sj, "width_iqr_mm", 1e3 * r->width_iqr);
+    cli_json_num(sj, "dt_ms", 1e3 * r->dt);
+    cli_json_num(sj, "dt_se_ms", 1e3 * r->dt_se);
+    cli_json_num(sj, "dt_iqr_ms", 1e3 * r->dt_iqr);
+    cli_json_num(sj, "t_entry_ms", 1e3 * r->t_entry);
+    cli_json_num(sj, "t_exit_ms", 1e3 * r->t_exit);
+    cli_json_num(sj, "entry_snr", r->entry_snr);
+    cli_json_num(sj, "resolution_ms", r->resolution > 0 ? 1e3 * r->resolution : NAN);
+    cli_json_num(sj, "v_rel_m_per_s", r->v_rel);
+    cli_json_num(sj, "race_radius_mm", 1e3 * r->race_radius);
+    cli_json_num(sj, "f_kinematic_hz", r->f_kin);
+    cli_json_num(sj, "f_ses_hz", r->f_ses);
+    cli_json_num(sj, "f_fault_hz", r->f_fault);
+    cli_json_num(sj, "exit_scatter_rms_ms", 1e3 * r->align_rms);
     cJSON_AddNumberToObject(sj, "passes", (double)r->passes);
     cJSON_AddNumberToObject(sj, "blocks", r->nblocks);
     cJSON *bl = cJSON_AddArrayToObject(sj, "block_dt_ms");
     for (int k = 0; k < r->nblocks && k < 32; k++)
         cJSON_AddItemToArray(bl, isfinite(r->block_dt[k]) ? cJSON_CreateNumber(1e3 * r->block_dt[k]) : cJSON_CreateNull());
     cJSON *bj = cJSON_AddObjectToObject(sj, "bands");
-    json_num_or_null(bj, "resonance_lo_hz", r->band_lo);
-    json_num_or_null(bj, "resonance_hi_hz", r->band_hi);
-    json_num_or_null(bj, "low_lo_hz", r->low_lo);
-    json_num_or_null(bj, "low_hi_hz", r->low_hi);
+    cli_json_num(bj, "resonance_lo_hz", r->band_lo);
+    cli_json_num(bj, "resonance_hi_hz", r->band_hi);
+    cli_json_num(bj, "low_lo_hz", r->low_lo);
+    cli_json_num(bj, "low_hi_hz", r->low_hi);
     if (matched) {
         cJSON *mj = cJSON_AddObjectToObject(root, "match");
         cJSON_AddStringToObject(mj, "model", "housing");
         cJSON_AddStringToObject(mj, "fitted", "defect width (1-D: coarse grid, then GSL Brent)");
-        json_num_or_null(mj, "initial_width_mm", 1e3 * mr.initial_width);
-        json_num_or_null(mj, "width_mm", 1e3 * mr.width);
-        json_num_or_null(mj, "misfit", mr.misfit);
-        json_num_or_null(mj, "grid_lo_mm", 1e3 * mr.grid_lo);
-        json_num_or_null(mj, "grid_hi_mm", 1e3 * mr.grid_hi);
+        cli_json_num(mj, "initial_width_mm", 1e3 * mr.initial_width);
+        cli_json_num(mj, "width_mm", 1e3 * mr.width);
+        cli_json_num(mj, "misfit", mr.misfit);
+        cli_json_num(mj, "grid_lo_mm", 1e3 * mr.grid_lo);
+        cli_json_num(mj, "grid_hi_mm", 1e3 * mr.grid_hi);
         cJSON_AddBoolToObject(mj, "at_grid_edge", mr.at_grid_edge);
         cJSON_AddNumberToObject(mj, "simulations", mr.evaluations);
-        json_num_or_null(mj, "simulated_estimate_mm", mr.sim && mr.sim->outcome == SPALL_SIZE_OK ? 1e3 * mr.sim->width : NAN);
+        cli_json_num(mj, "simulated_estimate_mm", mr.sim && mr.sim->outcome == SPALL_SIZE_OK ? 1e3 * mr.sim->width : NAN);
         cJSON_AddNumberToObject(mj, "radial_load_n", 500);
         cJSON_AddNumberToObject(mj, "slip", 0.01);
     }

@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include "cli/cli.h"
+#include "spall/record.h"
 #include "spall/units.h"
 #include "spall/version.h"
 
@@ -108,6 +109,25 @@ void cli_json_num(cJSON *obj, const char *key, double v)
         cJSON_AddNumberToObject(obj, key, v);
     else
         cJSON_AddNullToObject(obj, key);
+}
+
+cJSON *cli_record_summary(const char *kind, const char *input, const struct spall_record *rec, double fs,
+                          double rpm, cJSON **in)
+{
+    cJSON *root = cJSON_CreateObject();
+    cJSON_AddStringToObject(root, "spall_result", kind);
+    cJSON_AddStringToObject(root, "spall_version", SPALL_VERSION_STRING);
+    cJSON_AddNumberToObject(root, "schema", SPALL_SCHEMA_VERSION);
+    cJSON_AddBoolToObject(root, "partial", 0);
+    cJSON *i = cJSON_AddObjectToObject(root, "input");
+    cJSON_AddStringToObject(i, "path", input);
+    cJSON_AddStringToObject(i, "kind", rec->kind);
+    cJSON_AddStringToObject(i, "channel", rec->channel);
+    cJSON_AddNumberToObject(i, "samples", (double)rec->n);
+    cli_json_num(i, "sample_rate_hz", fs);
+    cli_json_num(i, "rpm", rpm);
+    if (in) *in = i;
+    return root;
 }
 
 spall_status cli_bearing(const char *name, spall_bearing *b)

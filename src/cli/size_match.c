@@ -82,7 +82,10 @@ static spall_status simulate(match_ctx *c, double w, double **x, size_t *n)
     if (!st) st = spall_setup_bearing(&cs, &b);
     if (!st) st = spall_setup_model(&cs, &b, &m);
     if (!st) st = spall_setup_sim(&cs, &m, &so);
-    if (st) return st;
+    if (st) {
+        spall_model_destroy(&m); /* a model made before spall_setup_sim failed */
+        return st;
+    }
     sink_buf sb = {NULL, 0, 0, m.analysis_output < m.n_outputs ? m.analysis_output : 0};
     for (size_t i = 0; i < m.n_outputs; i++)
         if (strcmp(m.outputs[i].name, "a_sensor") == 0) sb.chan = i;
