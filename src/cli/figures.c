@@ -460,6 +460,25 @@ static void spectrum_plot(cli_figs *F, const char *name, const char *xl, const c
     cli_fig_plot(F, name, &p);
 }
 
+/* A squared-envelope spectrum figure (frequencies or orders x) up to xmax, the fault lines
+ * of f marked and their +-tol search bands shaded, with its interactive plot. */
+static void ses_figure(cli_figs *F, const char *name, const char *title, const char *xl, const char *yl,
+                       const double *x, const double *ses, size_t n, const spall_freqs *f, double xmax,
+                       double tol, const char *cap)
+{
+    spall_figure fig;
+    spall_plot_mark marks[256];
+    spall_plot_fault_band bands[256];
+    size_t nm = 0, nbd = 0;
+    cli_fig_begin(F, &fig, name, title, xl, yl);
+    fig.xmin = 0;
+    fig.xmax = xmax;
+    spall_plot_marks_bearing(f, SPALL_MARK_ALL, 3, xmax, marks, 256, &nm);
+    if (spall_plot_fault_bands(f, SPALL_MARK_ALL, 3, tol, xmax, bands, 256, &nbd)) nbd = 0;
+    cli_fig_end(F, name, spall_plot_spectrum_bands(&fig, x, ses, n, marks, nm, bands, nbd), cap);
+    spectrum_plot(F, name, xl, yl, x, ses, n, f, xmax, tol);
+}
+
 void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, const spall_freqs *f,
                           double fs, const double *freq, const double *amp, size_t nb,
                           const double *sesf, const double *ses, size_t nses, double band_lo,
@@ -468,8 +487,7 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
 {
     spall_figure fig;
     spall_plot_mark marks[256];
-    spall_plot_fault_band bands[256];
-    size_t nm = 0, nbd = 0;
+    size_t nm = 0;
     double fmx = fmin(fs / 2, 6.0 * fmax(f->bpfi, fmax(f->bpfo, f->bsf2)));
     char yl[96], title[200];
     if (freq && amp && nb > 1) {
@@ -488,18 +506,10 @@ void cli_analysis_figures(cli_figs *F, const char *channel, const char *unit, co
         snprintf(yl, sizeof yl, "squared envelope (%s)^2", unit);
         snprintf(title, sizeof title, "Squared-envelope spectrum of %s, band %.0f-%.0f Hz", channel,
                  band_lo, band_hi);
-        cli_fig_begin(F, &fig, "envelope_spectrum", title, "frequency f (Hz)", yl);
-        fig.xmin = 0;
-        fig.xmax = emax;
-        nm = 0;
-        spall_plot_marks_bearing(f, SPALL_MARK_ALL, 3, emax, marks, 256, &nm);
-        if (spall_plot_fault_bands(f, SPALL_MARK_ALL, 3, tol, emax, bands, 256, &nbd)) nbd = 0;
         char cap[200];
         snprintf(cap, sizeof cap, "Squared-envelope spectrum in the demodulation band, with the fault frequencies "
                  "marked and their +-%g %% search bands (harmonics, sidebands) shaded", 100 * tol);
-        cli_fig_end(F, "envelope_spectrum",
-                    spall_plot_spectrum_bands(&fig, sesf, ses, nses, marks, nm, bands, nbd), cap);
-        spectrum_plot(F, "envelope_spectrum", "frequency f (Hz)", yl, sesf, ses, nses, f, emax, tol);
+        ses_figure(F, "envelope_spectrum", title, "frequency f (Hz)", yl, sesf, ses, nses, f, emax, tol, cap);
     }
     if (rows && nrows > 0) {
         cli_fig_begin(F, &fig, "kurtogram", "Fast kurtogram (Antoni 2007)", "frequency f (Hz)", "level k");
@@ -525,26 +535,14 @@ void cli_order_figure(cli_figs *F, const char *channel, const char *unit, const 
                       double band_hi, double tol)
 {
     if (!ord || !ses || nses < 2) return;
-    spall_figure fig;
-    spall_plot_mark marks[256];
-    spall_plot_fault_band bands[256];
-    size_t nm = 0, nbd = 0;
     double omax = fmin(0.5 * samples_per_rev, 4.0 * fmax(orders->bpfi, fmax(orders->bpfo, orders->bsf2)));
-    char yl[96], title[200];
-    static const char *xl = "order (multiples of the shaft speed)";
+    char yl[96], title[200], cap[200];
     snprintf(yl, sizeof yl, "squared envelope (%s)^2", unit);
     snprintf(title, sizeof title, "Order-domain SES of %s, band %.0f-%.0f orders", channel, band_lo, band_hi);
-    cli_fig_begin(F, &fig, "order_envelope_spectrum", title, xl, yl);
-    fig.xmin = 0;
-    fig.xmax = omax;
-    spall_plot_marks_bearing(orders, SPALL_MARK_ALL, 3, omax, marks, 256, &nm);
-    if (spall_plot_fault_bands(orders, SPALL_MARK_ALL, 3, tol, omax, bands, 256, &nbd)) nbd = 0;
-    char cap[200];
     snprintf(cap, sizeof cap, "Squared-envelope spectrum of the record resampled to constant angle steps (computed "
              "order tracking), with the fault orders and their +-%g %% bands", 100 * tol);
-    cli_fig_end(F, "order_envelope_spectrum",
-                spall_plot_spectrum_bands(&fig, ord, ses, nses, marks, nm, bands, nbd), cap);
-    spectrum_plot(F, "order_envelope_spectrum", xl, yl, ord, ses, nses, orders, omax, tol);
+    ses_figure(F, "order_envelope_spectrum", title, "order (multiples of the shaft speed)", yl, ord, ses, nses,
+               orders, omax, tol, cap);
 }
 
 void cli_run_figures(cli_figs *F, const cli_run_data *d)
