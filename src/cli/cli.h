@@ -86,6 +86,9 @@ void cli_json_num(cJSON *obj, const char *key, double v);
  * schema, partial false, and input {path, kind, channel, samples, sample_rate_hz, rpm};
  * *in (may be NULL) receives the input object. */
 struct spall_record;
+
+/* A result's "frequencies" object: shaft, ftf, bpfo, bpfi, bsf, bsf2 in Hz. */
+cJSON *cli_freqs_json(const spall_freqs *f);
 cJSON *cli_record_summary(const char *kind, const char *input, const struct spall_record *rec, double fs,
                           double rpm, cJSON **in);
 

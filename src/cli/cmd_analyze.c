@@ -762,13 +762,7 @@ int cmd_analyze(int argc, char **argv)
     cJSON_AddStringToObject(in, "rpm_source", rpm_source);
     cJSON_AddStringToObject(root, "bearing", b.name);
     if (geometry || orders || catalogue) cJSON_AddStringToObject(root, "bearing_source", b.source);
-    cJSON *fj = cJSON_AddObjectToObject(root, "frequencies");
-    cli_json_num(fj, "shaft_hz", fq.shaft);
-    cli_json_num(fj, "ftf_hz", fq.ftf);
-    cli_json_num(fj, "bpfo_hz", fq.bpfo);
-    cli_json_num(fj, "bpfi_hz", fq.bpfi);
-    cli_json_num(fj, "bsf_hz", fq.bsf);
-    cli_json_num(fj, "bsf2_hz", fq.bsf2);
+    cJSON_AddItemToObject(root, "frequencies", cli_freqs_json(&fq));
     if (have_se) {
         if (have_se > 0)
             cli_json_num(aj, "shaft_speed_estimate_rpm", se.rpm);

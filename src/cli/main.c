@@ -111,6 +111,18 @@ void cli_json_num(cJSON *obj, const char *key, double v)
         cJSON_AddNullToObject(obj, key);
 }
 
+cJSON *cli_freqs_json(const spall_freqs *f)
+{
+    cJSON *o = cJSON_CreateObject();
+    cli_json_num(o, "shaft_hz", f->shaft);
+    cli_json_num(o, "ftf_hz", f->ftf);
+    cli_json_num(o, "bpfo_hz", f->bpfo);
+    cli_json_num(o, "bpfi_hz", f->bpfi);
+    cli_json_num(o, "bsf_hz", f->bsf);
+    cli_json_num(o, "bsf2_hz", f->bsf2);
+    return o;
+}
+
 cJSON *cli_record_summary(const char *kind, const char *input, const struct spall_record *rec, double fs,
                           double rpm, cJSON **in)
 {

@@ -153,18 +153,6 @@ static cJSON *motion_json(const spall_model *m, const spall_sim_result *r, spall
     return o;
 }
 
-static cJSON *freqs_json(const spall_freqs *f)
-{
-    cJSON *o = cJSON_CreateObject();
-    cli_json_num(o, "shaft_hz", f->shaft);
-    cli_json_num(o, "ftf_hz", f->ftf);
-    cli_json_num(o, "bpfo_hz", f->bpfo);
-    cli_json_num(o, "bpfi_hz", f->bpfi);
-    cli_json_num(o, "bsf_hz", f->bsf);
-    cli_json_num(o, "bsf2_hz", f->bsf2);
-    return o;
-}
-
 static cJSON *counters_json(const spall_counters *k)
 {
     cJSON *o = cJSON_CreateObject();
@@ -435,7 +423,7 @@ int run_output_simulate(const spall_case *c, const run_output_opts *o)
     }
     cJSON_AddStringToObject(root, "model", m.type->name);
     cJSON_AddStringToObject(root, "bearing", b.name);
-    cJSON_AddItemToObject(root, "frequencies", freqs_json(&m.freqs));
+    cJSON_AddItemToObject(root, "frequencies", cli_freqs_json(&m.freqs));
     cJSON *run = cJSON_AddObjectToObject(root, "run");
     cJSON_AddStringToObject(run, "integrator", so.integrator);
     cli_json_num(run, "step_s", so.iopts.h);
