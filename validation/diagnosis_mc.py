@@ -29,6 +29,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from docsection import write_section  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 BPFO_M, BPFI_M, BSF2_M, FTF_M = 3.5848, 5.4152, 4.7135, 0.39828  # 6205 multipliers
@@ -340,17 +343,7 @@ def write_doc(rows, errors, quick):
     except ImportError:
         lines += ["", "(ROC figure not drawn: python3-matplotlib is not installed)"]
     lines += ["", "<!-- diagnosis-mc:end -->"]
-    p = os.path.join(ROOT, "docs", "validation.md")
-    s = open(p).read()
-    block = "\n".join(lines) + "\n"
-    b0, b1 = "<!-- diagnosis-mc:begin", "<!-- diagnosis-mc:end -->"
-    if b0 in s and b1 in s:
-        i = s.index(b0)
-        j = s.index(b1) + len(b1) + 1
-        s = s[:i] + block + s[j:]
-    else:
-        s = s.rstrip("\n") + "\n\n## Diagnosis: false alarms and detection (Monte Carlo)\n\n" + block
-    open(p, "w").write(s)
+    write_section("diagnosis-mc", "Diagnosis: false alarms and detection (Monte Carlo)", lines)
     print("\n".join(lines))
 
 

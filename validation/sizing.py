@@ -25,6 +25,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from docsection import write_section  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 CWRU = os.path.join(ROOT, "..", "shared", "data", "cwru")
@@ -301,17 +304,7 @@ def write_doc(rows, crows, errors, quick, mrows=()):
     except ImportError:
         lines += ["", "(figure not drawn: python3-matplotlib is not installed)"]
     lines += ["", "<!-- sizing:end -->"]
-    p = os.path.join(ROOT, "docs", "validation.md")
-    s = open(p).read()
-    block = "\n".join(lines) + "\n"
-    b0, b1 = "<!-- sizing:begin", "<!-- sizing:end -->"
-    if b0 in s and b1 in s:
-        i = s.index(b0)
-        j = s.index(b1) + len(b1) + 1
-        s = s[:i] + block + s[j:]
-    else:
-        s = s.rstrip("\n") + "\n\n## Defect sizing: estimated against true width\n\n" + block
-    open(p, "w").write(s)
+    write_section("sizing", "Defect sizing: estimated against true width", lines)
     print("\n".join(lines))
 
 
